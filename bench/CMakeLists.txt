@@ -1,0 +1,1 @@
+# Benchmark programs; figures go to bench/RESULTS.md.

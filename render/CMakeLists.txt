@@ -1,0 +1,1 @@
+# OSMesa renderer (the only code that includes GL/OSMesa headers).

@@ -1,0 +1,3 @@
+add_executable(granbox main.cpp)
+target_link_libraries(granbox PRIVATE granbox_scene granbox_prep granbox_engines granbox_measure
+  granbox_output CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,34 @@
+#pragma once
+// Bad input: one message naming the file, the line and the key. The CLI prints what() and
+// exits with code 2, before any work starts.
+#include <stdexcept>
+#include <string>
+
+namespace granbox {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& message)
+      : std::runtime_error(format(file, line, key, message)),
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 0 when no line applies
+  const std::string& key() const { return key_; }  // dotted key, e.g. "grains.packing_fraction"
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& key,
+                            const std::string& message) {
+    std::string s = file.empty() ? std::string("<scene>") : file;
+    if (line > 0) s += ":" + std::to_string(line);
+    s += ": ";
+    if (!key.empty()) s += "key '" + key + "': ";
+    return s + message;
+  }
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+}  // namespace granbox

@@ -1,0 +1,147 @@
+#pragma once
+// The engine-neutral description of a run: SI units, every default resolved.
+// Defaults are the values of docs/paper-setup (Carvalho & Franklin 2022); the scene file
+// (src/scene) overrides them. See docs/scene-format.md for the file keys.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/material.h"
+#include "core/vec2.h"
+
+namespace granbox {
+
+struct CellSpec {
+  double length_x = 0.4;    // Lx, m
+  double length_y = 0.4;    // Ly, m
+  bool periodic_x = false;  // true: periodic along x (walls only at y = 0 and y = Ly)
+};
+
+enum class SizeSplit { by_area, by_count };
+
+struct GrainSpec {
+  double small_diameter = 0.004;  // m
+  double large_diameter = 0.005;  // m
+  double height = 0.0032;         // disk thickness, m (enters the mass)
+  Material material{"polyurethane", 4.14e6, 0.50, 1280.0};
+  SizeSplit split = SizeSplit::by_area;  // how large_fraction is counted
+  double large_fraction = 0.5;  // share of large grains (of the grain area, or of the count)
+  // Exactly one of the two sets the number of grains.
+  std::optional<double> packing_fraction = 0.76;  // phi: disk area / cell area, intruders included
+  std::optional<int> count;                       // total number of grains
+};
+
+enum class Arrangement { single, type_I, type_II, type_III, type_IV, list };
+
+struct IntruderSpec {
+  double diameter = 0.016;  // d_int, m
+  double height = 0.0036;   // m
+  Material material{"steel", 1.96e9, 0.29, 7800.0};
+  Arrangement arrangement = Arrangement::single;
+  double dx = 0.0;  // Delta x: centre-centre separation along x, m
+  double dy = 0.0;  // Delta y: centre-centre separation along y, m
+  // Centroid of the group's bounding box at the start, m; defaults resolved by the reader
+  // to (Lx/4, Ly/2).
+  Vec2 start{0.1, 0.2};
+  std::vector<Vec2> positions;  // arrangement == list: explicit centres, m
+};
+
+enum class DrivingMode { velocity, thrust };
+
+struct DrivingSpec {
+  DrivingMode mode = DrivingMode::velocity;
+  double velocity = 2.7e-3;  // V, imposed x-velocity, m/s (mode velocity)
+  double thrust = 0.8;       // F_T, force along +x on each intruder, N (mode thrust)
+  bool fix_rotation = true;  // velocity mode: intruders do not rotate (true) or rotate freely
+};
+
+// Pair coefficients, one per kind of contact.
+struct PairTable {
+  PairCoefficients grain_grain{0.30, 1.20};
+  PairCoefficients grain_intruder{0.70, 1.80};
+  PairCoefficients grain_wall{0.70, 0.40};
+  PairCoefficients intruder_intruder{0.56, 0.57};
+  // Not given by the paper; the grain-wall values are the closest measured pair.
+  PairCoefficients intruder_wall{0.70, 0.40};
+
+  const PairCoefficients& get(BodyClass a, BodyClass b) const;
+};
+
+struct BasalSpec {
+  BasalFriction grain{0.70, 0.40};
+  BasalFriction intruder{0.70, 0.70};
+  double threshold_speed = 5e-4;  // v': static regime below, dynamic above, m/s
+  double gravity = 9.81;          // g, only loads the basal friction, m/s^2
+};
+
+struct Box2dSettings {
+  double dt = 2.0e-4;                   // Box2D step (one b2World::Step), s
+  int velocity_iterations = 30;         // velocity-solver iterations per step
+  int position_iterations = 10;         // position-correction iterations per step
+  double restitution_threshold = 1e-3;  // normal approach speed below which contacts are
+                                        // inelastic (Box2D restitution threshold), m/s
+  bool warm_starting = true;            // reuse last step's impulses as the solver's start
+};
+
+struct DemSettings {
+  double dt = 3.2e-6;                // time step, s
+  std::string normal_law = "hertz";  // registered normal law ("hertz", "hertz_disk")
+  double skin = 0.0005;              // Verlet-list skin, m
+  double inertia_factor = 0.5;       // I = factor m r^2: 0.5 flat disk; 0.4 matches LIGGGHTS
+                                     // spheres, non-dimensional
+};
+
+struct RunSpec {
+  std::string engine = "box2d";  // "box2d" or "dem"
+  double duration = 10.0;        // simulated time, s (maximum, whatever end condition)
+  // End conditions besides the duration (any one that holds ends the run):
+  bool stop_at_far_wall = false;  // stop when the leading intruder centre is within
+  double far_wall_distance = 0.032;  // this distance of the far (+x) wall, m (2 d_int)
+  bool stop_when_stalled = false;  // stop when every intruder's speed stayed below
+  double stall_speed = 1e-4;       // this speed, m/s,
+  double stall_time = 1.0;         // for this long, s (counted after drag_skip)
+  double sample_interval = 0.1;  // time between samples (time series, contact snapshots), s
+  std::uint64_t seed = 1;        // seed of the packing generator
+  int threads = 1;               // worker threads (dem engine)
+  double drag_skip = 0.0;        // start-up time excluded from time averages, s
+  Box2dSettings box2d;
+  DemSettings dem;
+};
+
+struct PrepSpec {
+  double initial_spread = 1.3;   // grains first placed over a box this many times the cell side
+  double relax_time = 0.2;       // relaxation after compression, s (of preparation dynamics)
+  std::string packing_file;      // load a saved packing instead of generating (empty: generate)
+};
+
+struct OutputSpec {
+  bool contacts = true;            // write contact snapshots at the sample interval
+  double contacts_interval = 0.0;  // s; 0 means the run's sample interval
+  double frames_interval = 0.0;    // s; 0: no frames
+  int frame_width = 1280;          // px
+  int frame_height = 1280;         // px
+};
+
+struct Scene {
+  std::string source_path;  // the scene file it was read from ("" if built in code)
+  std::string name = "scene";
+  CellSpec cell;
+  GrainSpec grains;
+  IntruderSpec intruders;
+  DrivingSpec driving;
+  PairTable pairs;
+  BasalSpec basal;
+  Material wall_material{"glass", 0.64e11, 0.23, 2500.0};
+  RunSpec run;
+  PrepSpec prep;
+  OutputSpec output;
+};
+
+// Mass and moment of inertia of a flat disk (short cylinder) of radius r, height h.
+inline double disk_mass(double density, double radius, double height) {
+  return density * 3.14159265358979323846 * radius * radius * height;
+}
+inline double disk_inertia(double mass, double radius) { return 0.5 * mass * radius * radius; }
+
+}  // namespace granbox

@@ -1,0 +1,3 @@
+# The only code that includes <box2d/...>.
+add_library(granbox_box2d STATIC box2d_engine.cpp)
+target_link_libraries(granbox_box2d PUBLIC granbox_core PRIVATE box2d::box2d)

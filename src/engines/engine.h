@@ -1,0 +1,37 @@
+#pragma once
+// The engine interface. An engine owns the dynamics of one run; everything downstream sees
+// only Snapshot / BodyState / ContactRecord. make_engine picks an engine by name.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/packing.h"
+#include "core/scene.h"
+#include "core/snapshot.h"
+
+namespace granbox {
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual std::string_view name() const = 0;
+  virtual double dt() const = 0;            // time step, s
+  virtual double time() const = 0;          // simulated time, s
+  virtual std::int64_t steps() const = 0;   // steps taken
+  virtual void step() = 0;                  // advance by dt()
+  // The whole state. Contacts (every touching pair, with forces) only if with_contacts.
+  virtual void snapshot(Snapshot& out, bool with_contacts) const = 0;
+  // The intruders only (bodies[0..intruder_count)); cheap enough to call every step.
+  virtual void intruders(std::vector<BodyState>& out) const = 0;
+};
+
+// Names of the registered engines, in registry order.
+std::vector<std::string> engine_names();
+
+// Builds the engine named scene.run.engine on the given packing. Throws std::invalid_argument
+// for an unknown name.
+std::unique_ptr<Engine> make_engine(const Scene& scene, const Packing& packing);
+
+}  // namespace granbox

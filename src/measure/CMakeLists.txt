@@ -1,0 +1,2 @@
+add_library(granbox_measure STATIC measure_stub.cpp)
+target_link_libraries(granbox_measure PUBLIC granbox_core)

@@ -1,0 +1,22 @@
+#pragma once
+// Scene files (TOML) -> Scene, and Scene -> resolved TOML. Keys: docs/scene-format.md.
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/scene.h"
+
+namespace granbox {
+
+// Reads and validates a scene file. overrides are "dotted.key=value" strings (TOML values)
+// applied before validation, as if written in the file. Throws InputError on bad input.
+Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same, from a string (tests, fuzzing). source_name is used in messages.
+Scene read_scene_string(const std::string& text, const std::string& source_name,
+                        const std::vector<std::string>& overrides = {});
+
+// The fully resolved scene as a TOML document that read_scene_string reads back unchanged.
+std::string write_scene_toml(const Scene& scene);
+
+}  // namespace granbox

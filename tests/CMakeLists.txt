@@ -1,0 +1,31 @@
+# granbox_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s])
+# One GoogleTest executable per area; each TEST becomes a ctest test.
+# Label "long" marks physics runs that the default suite (and CI) skips.
+function(granbox_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${T_NAME} PRIVATE
+    GRANBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GRANBOX_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${T_NAME}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(scene)
+add_subdirectory(prep)
+add_subdirectory(engines)
+add_subdirectory(measure)
+add_subdirectory(cli)
+if(GRANBOX_BUILD_RENDER)
+  add_subdirectory(render)
+endif()

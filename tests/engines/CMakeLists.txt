@@ -1,0 +1,1 @@
+# Tests for engines are added here.

@@ -1,0 +1,1 @@
+# Tests for measure are added here.

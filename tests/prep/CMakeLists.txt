@@ -1,0 +1,1 @@
+# Tests for prep are added here.

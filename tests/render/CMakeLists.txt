@@ -1,0 +1,1 @@
+# Tests for render are added here.
