@@ -1,1 +1,2 @@
-# Tests for engines are added here.
+add_subdirectory(box2d)
+add_subdirectory(dem)

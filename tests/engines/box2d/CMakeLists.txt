@@ -1,0 +1,1 @@
+# box2d engine tests
