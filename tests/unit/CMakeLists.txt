@@ -1,1 +1,2 @@
 granbox_add_test(NAME core_test SOURCES core_test.cpp LIBS granbox_core granbox_measure)
+granbox_add_test(NAME snapshot_io_test SOURCES snapshot_io_test.cpp LIBS granbox_output)
