@@ -1,1 +1,53 @@
-int main() { return 0; }
+// granbox command line: check, prepare, run (and, as they land, analyze, render).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/commands.h"
+
+namespace {
+
+void add_scene_options(CLI::App* command, granbox::SceneArgs& args) {
+  command->add_option("scene", args.scene_path, "scene file (TOML)")->required();
+  command->add_option("--set", args.overrides,
+                      "override a scene key, e.g. --set grains.packing_fraction=0.72 "
+                      "(TOML value; repeatable)");
+  command->add_option("--engine", args.engine, "engine: box2d or dem (overrides run.engine)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"granbox: dense 2D granular media with driven intruders"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "granbox 0.1.0");
+
+  granbox::SceneArgs check_args;
+  CLI::App* check = app.add_subcommand("check", "validate a scene and print it fully resolved");
+  add_scene_options(check, check_args);
+
+  granbox::RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
+  add_scene_options(run, run_args.scene);
+  run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
+  run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
+  run->add_flag("-q,--quiet", run_args.quiet, "no progress line");
+
+  granbox::SceneArgs prepare_args;
+  std::string packing_path;
+  bool prepare_force = false;
+  CLI::App* prepare = app.add_subcommand("prepare", "prepare a packing and save it for reuse");
+  add_scene_options(prepare, prepare_args);
+  prepare->add_option("-o,--output", packing_path, "packing file to write")->required();
+  prepare->add_flag("--force", prepare_force, "overwrite an existing packing file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (*check) return granbox::check_command(check_args);
+  if (*run) return granbox::run_command(run_args);
+  if (*prepare) return granbox::prepare_command(prepare_args, packing_path, prepare_force);
+  return 2;
+}

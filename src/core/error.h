@@ -20,11 +20,13 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
+    // Built with append(): GCC 12 warns falsely (-Wrestrict) on chained operator+.
     std::string s = file.empty() ? std::string("<scene>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += "key '" + key + "': ";
-    return s + message;
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ");
+    if (!key.empty()) s.append("key '").append(key).append("': ");
+    s.append(message);
+    return s;
   }
   std::string file_;
   int line_;

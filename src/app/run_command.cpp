@@ -1,0 +1,108 @@
+// granbox run: scene -> packing -> engine steps -> samples -> outputs (see ARCHITECTURE.md).
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/run_loop.h"
+#include "core/error.h"
+#include "engines/engine.h"
+#include "output/atomic_file.h"
+#include "prep/packing_prep.h"
+#include "scene/scene_io.h"
+
+namespace granbox {
+namespace {
+
+std::atomic<int> g_signal{0};
+
+void on_signal(int sig) { g_signal.store(sig); }
+
+void install_signal_handlers() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::string default_out_dir(const Scene& scene) { return "runs/" + scene.name; }
+
+// Loads the scene's packing file, or prepares a packing; the result is saved in the run dir.
+Packing obtain_packing(const Scene& scene, bool quiet) {
+  if (!scene.prep.packing_file.empty()) return load_packing(scene.prep.packing_file);
+  std::function<void(double)> progress;
+  if (!quiet)
+    progress = [](double f) { std::fprintf(stderr, "\rpreparing packing: %3.0f%%", 100.0 * f); };
+  Packing packing = prepare_packing(scene, progress);
+  if (!quiet) std::fprintf(stderr, "\n");
+  return packing;
+}
+
+// A loaded packing must fit the scene it is used with.
+void check_packing_matches(const Scene& scene, const Packing& packing) {
+  const auto mismatch = [&](const std::string& what) {
+    throw InputError(scene.source_path, 0, "prep.packing_file",
+                     "packing '" + scene.prep.packing_file + "' does not match the scene: " + what);
+  };
+  if (std::abs(packing.length_x - scene.cell.length_x) > 1e-12 ||
+      std::abs(packing.length_y - scene.cell.length_y) > 1e-12)
+    mismatch("cell size differs");
+  if (packing.periodic_x != scene.cell.periodic_x) mismatch("periodicity differs");
+  if (static_cast<std::size_t>(packing.intruder_count) != intruder_positions(scene).size())
+    mismatch("number of intruders differs");
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  Scene scene;
+  Packing packing;
+  std::string out_dir;
+  // Everything that can be bad input is checked before the output directory is touched.
+  try {
+    scene = load_scene(args.scene);
+    out_dir = args.out_dir.empty() ? default_out_dir(scene) : args.out_dir;
+    if (!scene.prep.packing_file.empty()) {
+      packing = load_packing(scene.prep.packing_file);
+      check_packing_matches(scene, packing);
+    }
+    prepare_run_directory(out_dir, args.force);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
+
+  install_signal_handlers();
+  try {
+    write_file_atomic(out_dir + "/scene.toml", write_scene_toml(scene));
+    if (packing.disks.empty()) packing = obtain_packing(scene, args.quiet);
+    save_packing(packing, out_dir + "/packing.txt");
+    RunLoop loop(scene, packing, out_dir, args.quiet, &g_signal);
+    const RunOutcome outcome = loop.run();
+    if (!args.quiet) std::cerr << outcome.message << "\n";
+    return outcome.exit_code;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace granbox

@@ -1,0 +1,231 @@
+#include "app/run_loop.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "measure/drag.h"
+#include "measure/statistics.h"
+#include "output/atomic_file.h"
+#include "output/snapshot_io.h"
+
+namespace granbox {
+namespace {
+
+double wall_seconds() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+std::int64_t steps_for(double interval, double dt) {
+  return std::max<std::int64_t>(1, std::llround(interval / dt));
+}
+
+std::string format_hms(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const long s = std::lround(seconds);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buffer;
+}
+
+const std::vector<std::string> kIntruderColumns = {
+    "t_s",  "id",   "x_m",  "y_m",        "vx_m_s",     "vy_m_s",     "omega_rad_s",
+    "Fx_N", "Fy_N", "Fdrive_x_N", "drag_N", "drag_mean_N"};
+
+}  // namespace
+
+RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir, bool quiet,
+                 const std::atomic<int>* signal)
+    : scene_(scene), packing_(packing), out_dir_(std::move(out_dir)), quiet_(quiet),
+      signal_(signal) {
+  engine_ = make_engine(scene_, packing_);
+  const double dt = engine_->dt();
+  total_steps_ = std::llround(scene_.run.duration / dt);
+  sample_every_ = steps_for(scene_.run.sample_interval, dt);
+  const double contacts_interval = scene_.output.contacts_interval > 0
+                                       ? scene_.output.contacts_interval
+                                       : scene_.run.sample_interval;
+  contacts_every_ = sample_every_ * std::max<std::int64_t>(
+                                        1, std::llround(contacts_interval /
+                                                        (static_cast<double>(sample_every_) * dt)));
+  const int n = packing_.intruder_count;
+  drag_sum_.assign(n, 0.0);
+  drag_series_.assign(n, {});
+  intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns);
+  if (scene_.output.contacts) std::filesystem::create_directories(out_dir_ + "/snapshots");
+}
+
+RunLoop::~RunLoop() = default;
+
+void RunLoop::accumulate_step() {
+  engine_->intruders(intruders_);
+  for (std::size_t k = 0; k < intruders_.size(); ++k)
+    drag_sum_[k] += intruder_drag(intruders_[k], scene_.driving);
+  ++drag_steps_;
+}
+
+void RunLoop::sample(bool with_contacts) {
+  const double t = engine_->time();
+  Snapshot snap;
+  if (with_contacts) {
+    engine_->snapshot(snap, true);
+    write_snapshot_file(snap, out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
+    ++snapshots_written_;
+  }
+  engine_->intruders(intruders_);
+  for (std::size_t k = 0; k < intruders_.size(); ++k) {
+    const BodyState& b = intruders_[k];
+    const Vec2 medium = b.contact_force + b.basal_force;
+    const double drag = intruder_drag(b, scene_.driving);
+    const double mean = drag_steps_ > 0 ? drag_sum_[k] / static_cast<double>(drag_steps_) : drag;
+    intruder_csv_->row({t, static_cast<double>(b.id), b.position.x(), b.position.y(),
+                        b.velocity.x(), b.velocity.y(), b.omega, medium.x(), medium.y(),
+                        b.drive_force.x(), drag, mean});
+    // Interval means over the window after the start-up transient enter the time average.
+    if (drag_steps_ > 0 && t - scene_.run.sample_interval >= scene_.run.drag_skip - 1e-12)
+      drag_series_[k].push_back(mean);
+    drag_sum_[k] = 0.0;
+  }
+  drag_steps_ = 0;
+  intruder_csv_->flush();
+}
+
+std::string RunLoop::check_end_conditions() {
+  if (signal_ && signal_->load() != 0) return "signal";
+  const RunSpec& run = scene_.run;
+  if (run.stop_at_far_wall) {
+    for (const BodyState& b : intruders_)
+      if (b.position.x() >= scene_.cell.length_x - run.far_wall_distance) return "far_wall";
+  }
+  if (run.stop_when_stalled && engine_->time() >= run.drag_skip) {
+    bool all_slow = true;
+    for (const BodyState& b : intruders_) all_slow = all_slow && b.velocity.norm() < run.stall_speed;
+    if (!all_slow) {
+      stalled_since_ = -1.0;
+    } else {
+      if (stalled_since_ < 0) stalled_since_ = engine_->time();
+      if (engine_->time() - stalled_since_ >= run.stall_time) return "stalled";
+    }
+  }
+  return "";
+}
+
+void RunLoop::progress_line(bool final_line) {
+  if (quiet_) return;
+  const double now = wall_seconds();
+  if (!final_line && now - last_progress_ < 1.0) return;
+  last_progress_ = now;
+  const double elapsed = now - wall_start_;
+  const double done = static_cast<double>(engine_->steps()) / static_cast<double>(total_steps_);
+  const double steps_per_s = static_cast<double>(engine_->steps()) / std::max(elapsed, 1e-9);
+  const double eta = done > 0 ? elapsed * (1.0 - done) / done : -1.0;
+  std::fprintf(stderr, "%st = %.4g s (%5.1f%%)  %.0f steps/s  elapsed %s  ETA %s%s",
+               isatty(2) ? "\r" : "", engine_->time(), 100.0 * done, steps_per_s,
+               format_hms(elapsed).c_str(), format_hms(eta).c_str(),
+               isatty(2) && !final_line ? "   " : "\n");
+  std::fflush(stderr);
+}
+
+RunOutcome RunLoop::run() {
+  wall_start_ = wall_seconds();
+  RunOutcome outcome;
+  try {
+    engine_->intruders(intruders_);
+    sample(scene_.output.contacts);
+    std::string reason;
+    while (engine_->steps() < total_steps_) {
+      engine_->step();
+      accumulate_step();
+      const std::int64_t n = engine_->steps();
+      reason = check_end_conditions();
+      if (n % sample_every_ == 0 || !reason.empty())
+        sample(scene_.output.contacts && (n % contacts_every_ == 0 || !reason.empty()));
+      if (!reason.empty()) break;
+      progress_line(false);
+    }
+    progress_line(true);
+    if (reason.empty()) reason = "duration";
+    outcome.reason = reason;
+    if (reason == "signal") {
+      const int sig = signal_->load();
+      outcome.status = "interrupted";
+      outcome.exit_code = 128 + sig;
+      outcome.message = "interrupted by signal " + std::to_string(sig) + " at t = " +
+                        std::to_string(engine_->time()) + " s; outputs in " + out_dir_;
+    } else {
+      outcome.status = "completed";
+      outcome.message = "completed (" + reason + ") at t = " + std::to_string(engine_->time()) +
+                        " s; outputs in " + out_dir_;
+    }
+  } catch (const std::exception& e) {
+    outcome.status = "failed";
+    outcome.reason = e.what();
+    outcome.exit_code = 1;
+    outcome.message = std::string("run failed: ") + e.what();
+    try {
+      intruder_csv_->flush();
+    } catch (const std::exception&) {
+    }
+  }
+  write_summary(outcome);
+  if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
+  return outcome;
+}
+
+void RunLoop::write_summary(const RunOutcome& outcome) {
+  using nlohmann::json;
+  json s;
+  s["granbox_version"] = "0.1.0";
+  s["scene"] = scene_.name;
+  s["scene_file"] = scene_.source_path;
+  s["engine"] = std::string(engine_->name());
+  s["status"] = outcome.status;
+  s["end_reason"] = outcome.reason;
+  s["dt_s"] = engine_->dt();
+  s["steps"] = engine_->steps();
+  s["simulated_time_s"] = engine_->time();
+  s["wall_time_s"] = wall_seconds() - wall_start_;
+  s["sample_interval_s"] = static_cast<double>(sample_every_) * engine_->dt();
+  s["snapshots_written"] = snapshots_written_;
+  s["grains"] = static_cast<int>(packing_.disks.size()) - packing_.intruder_count;
+  s["intruders"] = packing_.intruder_count;
+  s["packing_fraction"] = packing_.packing_fraction();
+  s["drag_window_start_s"] = scene_.run.drag_skip;
+
+  json per_intruder = json::array();
+  std::vector<double> means;
+  engine_->intruders(intruders_);
+  for (std::size_t k = 0; k < intruders_.size(); ++k) {
+    const BlockingResult m = blocking_standard_error(drag_series_[k]);
+    means.push_back(m.mean);
+    per_intruder.push_back({{"id", intruders_[k].id},
+                            {"drag_mean_N", m.mean},
+                            {"drag_stderr_N", m.standard_error},
+                            {"drag_stderr_converged", m.plateau_found},
+                            {"samples", drag_series_[k].size()},
+                            {"final_x_m", intruders_[k].position.x()},
+                            {"final_y_m", intruders_[k].position.y()}});
+  }
+  s["intruder"] = per_intruder;
+  // Mean over intruders of the per-sample group mean, with its own blocked error.
+  std::vector<double> group;
+  if (!drag_series_.empty()) {
+    const std::size_t n = drag_series_[0].size();
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (const auto& series : drag_series_) sum += series[i];
+      group.push_back(sum / static_cast<double>(drag_series_.size()));
+    }
+  }
+  const BlockingResult g = blocking_standard_error(group);
+  s["drag_mean_over_intruders_N"] = g.mean;
+  s["drag_mean_over_intruders_stderr_N"] = g.standard_error;
+  write_file_atomic(out_dir_ + "/summary.json", s.dump(2) + "\n");
+}
+
+}  // namespace granbox

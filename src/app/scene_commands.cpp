@@ -1,0 +1,58 @@
+// check and prepare: read a scene, validate it, print or save what it resolves to.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "prep/packing_prep.h"
+#include "scene/scene_io.h"
+
+namespace granbox {
+
+Scene load_scene(const SceneArgs& args) {
+  std::vector<std::string> overrides = args.overrides;
+  if (!args.engine.empty()) overrides.push_back("run.engine=\"" + args.engine + "\"");
+  Scene scene = read_scene_file(args.scene_path, overrides);
+  validate_packing_request(scene);
+  return scene;
+}
+
+int check_command(const SceneArgs& args) {
+  try {
+    const Scene scene = load_scene(args);
+    for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
+    std::cout << write_scene_toml(scene);
+    std::cerr << args.scene_path << ": ok\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int prepare_command(const SceneArgs& args, const std::string& packing_path, bool force) {
+  Scene scene;
+  try {
+    scene = load_scene(args);
+    if (std::filesystem::exists(packing_path) && !force)
+      throw InputError(packing_path, 0, "",
+                       "packing file exists; choose another path or pass --force");
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const Packing packing = prepare_packing(scene);
+    save_packing(packing, packing_path);
+    std::fprintf(stderr, "%s: %zu disks (%d intruders), packing fraction %.4f\n",
+                 packing_path.c_str(), packing.disks.size(), packing.intruder_count,
+                 packing.packing_fraction());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace granbox

@@ -1,0 +1,39 @@
+#pragma once
+// The run directory and its plain-text outputs. Every writer reports I/O failure (full
+// disk, unwritable file) as std::runtime_error naming the file; what was already written
+// stays valid: CSV rows are written whole and flushed at each sample, JSON files atomically.
+#include <string>
+#include <vector>
+
+namespace granbox {
+
+// Creates `dir` for a new run. Refuses (std::invalid_argument, message for the user) an
+// existing non-empty directory unless `force`; with `force` an earlier granbox run directory
+// (one holding scene.toml) is emptied, anything else is still refused.
+void prepare_run_directory(const std::string& dir, bool force);
+
+// A CSV file written row by row; the header names every column with its unit (t_s, x_m, ...).
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  // Appends one row to the buffer (values formatted with %.9g).
+  void row(const std::vector<double>& values);
+  // Writes the buffered rows. On failure the file is cut back to its last complete row and
+  // std::runtime_error names the file and the system error.
+  void flush();
+  const std::string& path() const { return path_; }
+
+ private:
+  void write_all(const std::string& bytes);
+  std::string path_;
+  int fd_ = -1;
+  std::size_t columns_ = 0;
+  std::string pending_;        // complete rows not yet written
+  long long committed_ = 0;    // bytes of the file known to end on a row boundary
+};
+
+}  // namespace granbox

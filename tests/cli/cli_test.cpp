@@ -1,0 +1,166 @@
+// End-to-end tests of the granbox command line: exit codes, messages, run outputs.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox";
+const std::string kScenes = std::string(GRANBOX_SOURCE_DIR) + "/scenes";
+
+struct Result {
+  int exit_code = -1;
+  std::string err;  // stderr
+  std::string out;  // stdout
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("granbox_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs granbox with args (shell-quoted by the caller where needed), capturing both streams.
+Result granbox(const std::string& args) {
+  const fs::path dir = temp_dir("io");
+  const std::string cmd = kGranbox + " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string();
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  fs::remove_all(dir);
+  return r;
+}
+
+// A fast variant of the small scene for tests.
+const std::string kShortRun = kScenes + "/small.toml --set run.duration=0.2 --quiet";
+
+}  // namespace
+
+TEST(Cli, CheckPrintsTheResolvedScene) {
+  const Result r = granbox("check " + kScenes + "/small.toml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("packing_fraction"), std::string::npos);
+  EXPECT_NE(r.out.find("[run]"), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsWithCode2AndNamesFileLineKey) {
+  const fs::path dir = temp_dir("bad");
+  const fs::path scene = dir / "typo.toml";
+  std::ofstream(scene) << "[grains]\npacking_fracton = 0.7\n";
+  const fs::path out = dir / "run";
+  const Result r = granbox("run " + scene.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scene.string() + ":2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("packing_fraction"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "bad input must not create the output directory";
+  fs::remove_all(dir);
+}
+
+TEST(Cli, MissingSceneFileExitsWithCode2) {
+  const Result r = granbox("check /nonexistent/scene.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/scene.toml"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UnknownOptionExitsWithCode2) {
+  EXPECT_EQ(granbox("run --no-such-flag x.toml").exit_code, 2);
+}
+
+TEST(Cli, ShortRunWritesEveryOutputAndAPositiveDrag) {
+  const fs::path dir = temp_dir("run");
+  const fs::path out = dir / "run";
+  const Result r = granbox("run " + kShortRun + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"scene.toml", "packing.txt", "intruders.csv", "summary.json", "DONE"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_FALSE(fs::is_empty(out / "snapshots"));
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "completed");
+  const double drag = summary["intruder"][0]["drag_mean_N"];
+  EXPECT_TRUE(std::isfinite(drag));
+  EXPECT_GT(drag, 0.0);
+  const std::string csv = slurp(out / "intruders.csv");
+  EXPECT_EQ(csv.rfind("t_s,id,x_m,y_m,vx_m_s,vy_m_s", 0), 0u) << "header with units";
+  fs::remove_all(dir);
+}
+
+TEST(Cli, NonEmptyOutputDirectoryIsRefusedUnlessForce) {
+  const fs::path dir = temp_dir("force");
+  std::ofstream(dir / "precious.txt") << "user data";
+  Result r = granbox("run " + kShortRun + " -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
+  r = granbox("run " + kShortRun + " -o " + dir.string() + " --force");
+  EXPECT_EQ(r.exit_code, 2) << "--force must not delete a directory that holds no run";
+  EXPECT_TRUE(fs::exists(dir / "precious.txt"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SameSeedGivesIdenticalOutputs) {
+  const fs::path dir = temp_dir("det");
+  ASSERT_EQ(granbox("run " + kShortRun + " -o " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(granbox("run " + kShortRun + " -o " + (dir / "b").string()).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "a" / "intruders.csv"), slurp(dir / "b" / "intruders.csv"));
+  EXPECT_EQ(slurp(dir / "a" / "packing.txt"), slurp(dir / "b" / "packing.txt"));
+  ASSERT_EQ(granbox("run " + kShortRun + " --force --set run.seed=7 -o " + (dir / "b").string())
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(dir / "a" / "packing.txt"), slurp(dir / "b" / "packing.txt"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SigtermStopsCleanlyWithOutputsFlushed) {
+  const fs::path dir = temp_dir("sig");
+  const fs::path out = dir / "run";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string scene = kScenes + "/small.toml";
+    execl(kGranbox.c_str(), "granbox", "run", scene.c_str(), "--set", "run.duration=1000",
+          "--quiet", "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run has started writing samples, then ask it to stop.
+  std::error_code ec;
+  for (int k = 0; k < 600; ++k) {
+    const auto size = fs::file_size(out / "intruders.csv", ec);
+    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 400) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_FALSE(fs::exists(out / "DONE"));
+  const std::string csv = slurp(out / "intruders.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n') << "last CSV row complete";
+  fs::remove_all(dir);
+}
