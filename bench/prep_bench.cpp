@@ -1,0 +1,60 @@
+// Packing preparation timing: the 0.4 m x 0.4 m cell (single intruder) and the 0.8 m x 0.4 m
+// cell (type I trio), phi = 0.76, each prepared `repeats` times (argument 1, default 3);
+// prints every time and the median, in seconds of wall time.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "prep/packing_prep.h"
+
+namespace {
+
+granbox::Scene single_cell() {
+  granbox::Scene s;
+  s.name = "single_0.4x0.4";
+  s.intruders.arrangement = granbox::Arrangement::single;
+  s.intruders.start = granbox::Vec2(0.1, 0.2);
+  return s;
+}
+
+granbox::Scene trio_cell() {
+  granbox::Scene s;
+  s.name = "trio_type_I_0.8x0.4";
+  s.cell.length_x = 0.8;
+  s.intruders.arrangement = granbox::Arrangement::type_I;
+  s.intruders.dx = 5.00 * s.intruders.diameter;
+  s.intruders.dy = 1.88 * s.intruders.diameter;
+  s.intruders.start = granbox::Vec2(0.2, 0.2);
+  return s;
+}
+
+double seconds_to_prepare(const granbox::Scene& scene, granbox::Packing& packing) {
+  const auto t0 = std::chrono::steady_clock::now();
+  packing = granbox::prepare_packing(scene);
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double>(t1 - t0).count();
+}
+
+void run(const granbox::Scene& scene, int repeats) {
+  std::vector<double> times;
+  granbox::Packing packing;
+  for (int i = 0; i < repeats; ++i) {
+    times.push_back(seconds_to_prepare(scene, packing));
+    std::printf("%s run %d: %.2f s\n", scene.name.c_str(), i + 1, times.back());
+    std::fflush(stdout);
+  }
+  std::sort(times.begin(), times.end());
+  std::printf("%s: %zu disks, phi = %.4f, median %.2f s over %d runs\n", scene.name.c_str(),
+              packing.disks.size(), packing.packing_fraction(), times[times.size() / 2], repeats);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  run(single_cell(), repeats);
+  run(trio_cell(), repeats);
+  return 0;
+}
