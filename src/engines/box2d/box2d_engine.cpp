@@ -1,11 +1,186 @@
 #include "engines/box2d/box2d_engine.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+
+#include "core/basal.h"
+#include "core/error.h"
+#include "engines/box2d/box2d_units.h"
+#include "engines/box2d/box2d_world_engine.h"
 
 namespace granbox {
+namespace {
 
-std::unique_ptr<Engine> make_box2d_engine(const Scene&, const Packing&) {
-  throw std::runtime_error("the box2d engine is not built yet");
+// The speed that selects the basal regime: that of the fastest point of the disk's face
+// relative to the plate, |v| + |omega| r. A disk spinning in place slides on the plate
+// (dynamic regime) although its centre is at rest.
+double basal_slip_speed(const b2Body& body, double radius) {
+  const double speed = body.GetLinearVelocity().Length() / b2units::velocity;
+  return speed + std::abs(body.GetAngularVelocity()) * radius;
+}
+
+void validate(const Scene& scene, const Packing& packing) {
+  const std::string& file = scene.source_path;
+  if (scene.cell.periodic_x || packing.periodic_x)
+    throw InputError(file, 0, "cell.periodic_x",
+                     "the box2d engine has no periodic boundaries (Box2D cannot connect "
+                     "contacts across the seam); use walls or engine = \"dem\"");
+  const Box2dSettings& s = scene.run.box2d;
+  if (!(s.dt > 0)) throw InputError(file, 0, "run.box2d.dt", "must be > 0");
+  if (s.velocity_iterations < 1)
+    throw InputError(file, 0, "run.box2d.velocity_iterations", "must be >= 1");
+  if (s.position_iterations < 0)
+    throw InputError(file, 0, "run.box2d.position_iterations", "must be >= 0");
+  if (s.restitution_threshold < 0)
+    throw InputError(file, 0, "run.box2d.restitution_threshold", "must be >= 0");
+  if (packing.intruder_count < 0 || packing.intruder_count > static_cast<int>(packing.disks.size()))
+    throw std::invalid_argument("box2d engine: packing intruder_count out of range");
+  for (std::size_t i = 0; i < packing.disks.size(); ++i) {
+    const bool intruder = static_cast<int>(i) < packing.intruder_count;
+    if ((packing.disks[i].kind == BodyKind::intruder) != intruder)
+      throw std::invalid_argument("box2d engine: packing intruders must come first");
+    if (!(packing.disks[i].radius > 0))
+      throw std::invalid_argument("box2d engine: disk radius must be > 0");
+  }
+}
+
+}  // namespace
+
+Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
+    : settings_(scene.run.box2d),
+      driving_(scene.driving),
+      gravity_(scene.basal.gravity),
+      threshold_speed_(scene.basal.threshold_speed),
+      intruder_count_(packing.intruder_count),
+      centre_(0.5 * packing.length_x, 0.5 * packing.length_y),
+      world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
+      listener_(scene.pairs, packing.intruder_count,
+                static_cast<float>(scene.run.box2d.restitution_threshold * b2units::velocity)) {
+  world_->SetAllowSleeping(false);      // one island spans a dense packing; keep it simple
+  world_->SetContinuousPhysics(false);  // steps move bodies far less than a radius
+  world_->SetSubStepping(false);
+  world_->SetWarmStarting(settings_.warm_starting);
+  world_->SetContactListener(&listener_);
+  b2BodyDef ground_def;  // static anchor of the basal joints, without fixtures
+  b2Body* ground = world_->CreateBody(&ground_def);
+  create_walls(*world_, packing.length_x, packing.length_y);
+  disks_ = create_disks(*world_, ground, scene, packing);
+  for (const Disk& d : packing.disks) start_positions_.push_back(d.position);
+  external_forces_.assign(disks_.size(), Vec2::Zero());
+  impose_driven_velocities();
+  for (const DiskBody& d : disks_) update_basal_limits(d);
+  record_start_transforms();
+}
+
+void Box2dWorldEngine::step() {
+  record_start_transforms();
+  apply_forces();
+  world_->Step(static_cast<float>(settings_.dt), settings_.velocity_iterations,
+               settings_.position_iterations);
+  ++steps_;
+  check_caps();
+  impose_driven_velocities();
+  for (const DiskBody& d : disks_) update_basal_limits(d);
+  accumulate_profile();
+}
+
+void Box2dWorldEngine::apply_forces() {
+  if (driving_.mode == DrivingMode::thrust) {
+    const b2Vec2 thrust(static_cast<float>(driving_.thrust * b2units::force), 0.0f);
+    for (int i = 0; i < intruder_count_; ++i) disks_[i].body->ApplyForceToCenter(thrust, true);
+  }
+  for (std::size_t i = 0; i < disks_.size(); ++i)
+    if (external_forces_[i] != Vec2::Zero())
+      disks_[i].body->ApplyForceToCenter(b2units::to_b2(external_forces_[i], b2units::force), true);
+}
+
+// An imposed velocity: each velocity-driven intruder is put back on its exact path
+// x0 + V t, y0 (double precision, so float rounding cannot accumulate) at velocity (V, 0).
+void Box2dWorldEngine::impose_driven_velocities() {
+  if (driving_.mode != DrivingMode::velocity) return;
+  const b2Vec2 velocity(static_cast<float>(driving_.velocity * b2units::velocity), 0.0f);
+  for (int i = 0; i < intruder_count_; ++i) {
+    b2Body* body = disks_[i].body;
+    const Vec2 target = start_positions_[i] + Vec2(driving_.velocity * time(), 0.0);
+    body->SetTransform(b2units::to_b2_position(target, centre_), body->GetAngle());
+    body->SetLinearVelocity(velocity);
+  }
+}
+
+// basal_limits (src/core/basal.h) from the disk's current state, for the next step.
+void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
+  const double slip = basal_slip_speed(*disk.body, disk.radius);
+  const BasalLimits limits = basal_limits(disk.basal_coefficients, disk.mass, disk.radius, gravity_,
+                                          slip, threshold_speed_);
+  // A velocity-driven disk's basal force is applied analytically (see finish_forces).
+  const double max_force = disk.velocity_driven ? 0.0 : limits.max_force;
+  disk.basal->SetMaxForce(static_cast<float>(max_force * b2units::force));
+  disk.basal->SetMaxTorque(static_cast<float>(limits.max_torque * b2units::torque));
+}
+
+void Box2dWorldEngine::check_caps() {
+  const float h = static_cast<float>(settings_.dt);
+  double worst = 0.0;
+  int worst_id = -1;
+  for (std::size_t i = 0; i < disks_.size(); ++i) {
+    const b2Body& body = *disks_[i].body;
+    const double translation = body.GetLinearVelocity().Length() * h / b2_maxTranslation;
+    const double rotation = std::abs(body.GetAngularVelocity()) * h / b2_maxRotation;
+    caps_.max_translation_fraction = std::max(caps_.max_translation_fraction, translation);
+    caps_.max_rotation_fraction = std::max(caps_.max_rotation_fraction, rotation);
+    if (std::max(translation, rotation) > worst) {
+      worst = std::max(translation, rotation);
+      worst_id = static_cast<int>(i);
+    }
+  }
+  if (worst < 0.5) return;
+  ++caps_.near_cap_steps;
+  if (cap_warned_) return;
+  cap_warned_ = true;
+  std::fprintf(stderr,
+               "granbox box2d: warning: at t = %.6g s body %d moved %.0f%% of Box2D's per-step "
+               "motion cap (b2_maxTranslation = 2 mm, b2_maxRotation = pi/2); above 100%% "
+               "Box2D silently slows it. Reduce run.box2d.dt (now %.3g s).\n",
+               time(), worst_id, 100.0 * worst, settings_.dt);
+}
+
+void Box2dWorldEngine::accumulate_profile() {
+  const b2Profile& p = world_->GetProfile();
+  profile_.step += p.step;
+  profile_.collide += p.collide;
+  profile_.solve += p.solve;
+  profile_.solve_init += p.solveInit;
+  profile_.solve_velocity += p.solveVelocity;
+  profile_.solve_position += p.solvePosition;
+  profile_.broadphase += p.broadphase;
+}
+
+void Box2dWorldEngine::record_start_transforms() {
+  start_transforms_.resize(disks_.size());
+  for (std::size_t i = 0; i < disks_.size(); ++i)
+    start_transforms_[i] = disks_[i].body->GetTransform();
+}
+
+void Box2dWorldEngine::set_velocity(int body, const Vec2& velocity, double omega) {
+  DiskBody& d = disks_.at(body);
+  d.body->SetLinearVelocity(b2units::to_b2(velocity, b2units::velocity));
+  d.body->SetAngularVelocity(static_cast<float>(omega));
+  update_basal_limits(d);
+}
+
+void Box2dWorldEngine::set_external_force(int body, const Vec2& force) {
+  external_forces_.at(body) = force;
+}
+
+std::unique_ptr<Box2dEngine> make_box2d(const Scene& scene, const Packing& packing) {
+  validate(scene, packing);
+  return std::make_unique<Box2dWorldEngine>(scene, packing);
+}
+
+std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Packing& packing) {
+  return make_box2d(scene, packing);
 }
 
 }  // namespace granbox

@@ -1,11 +1,52 @@
 #pragma once
+// The rapid-prototyping engine: Box2D 2.4 rigid contacts + basal friction + driving.
+// Choices and limitations: docs/box2d-engine.md.
+#include <cstdint>
 #include <memory>
 
 #include "engines/engine.h"
 
 namespace granbox {
 
-// The rapid-prototyping engine: Box2D 2.4 rigid contacts + basal friction + driving.
+// How close the run came to Box2D's per-step motion caps (b2_maxTranslation = 2 mm and
+// b2_maxRotation = pi/2 per step in this build). Box2D silently scales a body's velocity
+// down when it would move farther in one step; the engine counts the steps in which any body
+// came within half of a cap, and warns once on stderr, so that the cap never shapes the
+// dynamics unnoticed.
+struct Box2dCapCounters {
+  std::int64_t near_cap_steps = 0;      // steps with some body at >= 50% of a cap
+  double max_translation_fraction = 0;  // largest |v| dt / b2_maxTranslation seen, non-dim.
+  double max_rotation_fraction = 0;     // largest |omega| dt / b2_maxRotation seen, non-dim.
+};
+
+// Wall-clock time Box2D spent in each phase, summed over all steps so far (b2Profile), ms.
+struct Box2dProfile {
+  double step = 0;            // whole b2World::Step, ms
+  double collide = 0;         // narrow phase (contact manifolds), ms
+  double solve = 0;           // island building + solver + broad-phase sync, ms
+  double solve_init = 0;      // solver set-up and warm starting, ms
+  double solve_velocity = 0;  // velocity iterations (contacts + friction joints), ms
+  double solve_position = 0;  // position iterations, ms
+  double broadphase = 0;      // broad-phase update and new pairs, ms
+};
+
+// The box2d engine with its own diagnostics and two hooks used by tests and set-up code.
+class Box2dEngine : public Engine {
+ public:
+  virtual Box2dCapCounters cap_counters() const = 0;
+  virtual Box2dProfile profile() const = 0;
+  virtual int contact_count() const = 0;  // Box2D contacts (touching or not; AABBs overlap)
+  // Sets a body's velocity (m/s) and angular velocity (rad/s) now, e.g. to launch a grain.
+  virtual void set_velocity(int body, const Vec2& velocity, double omega) = 0;
+  // An in-plane force (N) applied at the body's centre at every following step.
+  virtual void set_external_force(int body, const Vec2& force) = 0;
+};
+
+// Throws InputError for a scene the engine cannot run (periodic cell) and
+// std::invalid_argument for a packing that does not match the scene.
+std::unique_ptr<Box2dEngine> make_box2d(const Scene& scene, const Packing& packing);
+
+// The registry's entry point (same engine, as the generic interface).
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Packing& packing);
 
 }  // namespace granbox

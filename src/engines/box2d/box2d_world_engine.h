@@ -1,0 +1,64 @@
+#pragma once
+// The box2d engine's implementation class (internal to src/engines/box2d).
+#include <box2d/b2_world.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/snapshot.h"
+#include "engines/box2d/box2d_engine.h"
+#include "engines/box2d/contact_readout.h"
+#include "engines/box2d/pair_listener.h"
+#include "engines/box2d/world_builder.h"
+
+namespace granbox {
+
+class Box2dWorldEngine final : public Box2dEngine {
+ public:
+  Box2dWorldEngine(const Scene& scene, const Packing& packing);
+
+  std::string_view name() const override { return "box2d"; }
+  double dt() const override { return settings_.dt; }
+  double time() const override { return static_cast<double>(steps_) * settings_.dt; }
+  std::int64_t steps() const override { return steps_; }
+  void step() override;
+  void snapshot(Snapshot& out, bool with_contacts) const override;
+  void intruders(std::vector<BodyState>& out) const override;
+
+  Box2dCapCounters cap_counters() const override { return caps_; }
+  Box2dProfile profile() const override { return profile_; }
+  int contact_count() const override { return world_->GetContactCount(); }
+  void set_velocity(int body, const Vec2& velocity, double omega) override;
+  void set_external_force(int body, const Vec2& force) override;
+
+ private:
+  void apply_forces();
+  void impose_driven_velocities();
+  void update_basal_limits(const DiskBody& disk);
+  void check_caps();
+  void accumulate_profile();
+  void record_start_transforms();
+  BodyState kinematic_state(int id) const;  // everything but the forces
+  void add_contact_force(BodyState& body, const ContactReading& contact, bool on_b) const;
+  void finish_forces(BodyState& body) const;  // basal and drive force, once contacts are in
+  ContactRecord to_record(const ContactReading& contact) const;
+
+  Box2dSettings settings_;
+  DrivingSpec driving_;
+  double gravity_;          // m/s^2
+  double threshold_speed_;  // v', m/s
+  int intruder_count_;
+  Vec2 centre_;  // cell centre = Box2D origin, m
+  std::unique_ptr<b2World> world_;
+  PairCoefficientListener listener_;
+  std::vector<DiskBody> disks_;                // packing order
+  std::vector<Vec2> start_positions_;          // initial centres, m (velocity drive)
+  std::vector<Vec2> external_forces_;          // N, per body
+  std::vector<b2Transform> start_transforms_;  // each disk's at the start of the last step
+  std::int64_t steps_ = 0;
+  Box2dCapCounters caps_;
+  Box2dProfile profile_;
+  bool cap_warned_ = false;
+};
+
+}  // namespace granbox

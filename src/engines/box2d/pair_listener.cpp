@@ -1,0 +1,18 @@
+#include "engines/box2d/pair_listener.h"
+
+#include <box2d/b2_contact.h>
+
+#include "engines/box2d/body_ids.h"
+
+namespace granbox {
+
+void PairCoefficientListener::BeginContact(b2Contact* contact) {
+  const BodyClass a = b2ids::body_class(b2ids::of(contact->GetFixtureA()), intruder_count_);
+  const BodyClass b = b2ids::body_class(b2ids::of(contact->GetFixtureB()), intruder_count_);
+  const PairCoefficients& pair = pairs_.get(a, b);
+  contact->SetFriction(static_cast<float>(pair.friction));
+  contact->SetRestitution(static_cast<float>(pair.restitution));
+  contact->SetRestitutionThreshold(restitution_threshold_);
+}
+
+}  // namespace granbox

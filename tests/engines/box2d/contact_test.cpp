@@ -1,0 +1,118 @@
+// Masses, per-pair restitution of head-on collisions, refused scenes.
+#include <gtest/gtest.h>
+
+#include "box2d_test_scenes.h"
+#include "core/error.h"
+
+namespace granbox::box2d_test {
+namespace {
+
+// Box2D's GetMass / GetInertia (reported by the snapshot) are the flat disk's.
+TEST(Box2dContact, MassAndInertiaAreFlatDisks) {
+  Scene scene = open_plate_scene();
+  scene.driving.mode = DrivingMode::thrust;  // a free intruder: its Box2D mass is its own
+  auto engine = make_box2d(
+      scene, packing_of(scene, {intruder(0.05, 0.05), grain(0.1, 0.1), grain(0.15, 0.15, true)}));
+  Snapshot s;
+  engine->snapshot(s, false);
+  ASSERT_EQ(s.bodies.size(), 3u);
+  const double rho_h[3] = {7800.0 * 0.0036, 1280.0 * 0.0032, 1280.0 * 0.0032};
+  for (int i = 0; i < 3; ++i) {
+    const BodyState& b = s.bodies[i];
+    const double mass = rho_h[i] * kPi * b.radius * b.radius;
+    EXPECT_NEAR(b.mass, mass, 1e-6 * mass) << i;
+    EXPECT_NEAR(b.inertia, 0.5 * mass * b.radius * b.radius, 1e-6 * b.inertia) << i;
+  }
+}
+
+struct Collision {
+  double before = 0;  // relative normal velocity before, m/s (< 0: approaching)
+  double after = 0;   // after the bodies separated, m/s
+};
+
+// Runs until a contact has formed and ended; relative velocity of bodies 0 and 1 along x,
+// or of body 0 alone against a wall when there is one body.
+Collision collide(Engine& engine) {
+  Collision c;
+  bool touched = false;
+  Snapshot s;
+  for (int k = 0; k < 2000; ++k) {
+    engine.snapshot(s, true);
+    const double v = s.bodies.size() > 1 ? s.bodies[1].velocity.x() - s.bodies[0].velocity.x()
+                                         : s.bodies[0].velocity.x();
+    if (s.contacts.empty() && !touched) c.before = v;
+    if (!s.contacts.empty()) touched = true;
+    if (s.contacts.empty() && touched) {
+      c.after = v;
+      return c;
+    }
+    engine.step();
+  }
+  ADD_FAILURE() << "no complete collision";
+  return c;
+}
+
+// Plate friction off (g = 0) so that the contact alone acts: the restitution is the pair's.
+Scene frictionless_plate() {
+  Scene scene = open_plate_scene();
+  scene.basal.gravity = 0.0;
+  return scene;
+}
+
+TEST(Box2dContact, GrainGrainRestitutionIsPairValue) {
+  const Scene scene = frictionless_plate();
+  auto engine = make_box2d(scene, packing_of(scene, {grain(0.09, 0.1), grain(0.11, 0.1)}));
+  engine->set_velocity(0, Vec2(0.25, 0), 0);
+  engine->set_velocity(1, Vec2(-0.25, 0), 0);
+  const Collision c = collide(*engine);
+  EXPECT_NEAR(-c.after / c.before, scene.pairs.grain_grain.restitution, 0.01);
+}
+
+TEST(Box2dContact, GrainWallRestitutionIsPairValue) {
+  const Scene scene = frictionless_plate();
+  auto engine = make_box2d(scene, packing_of(scene, {grain(0.01, 0.1)}));
+  engine->set_velocity(0, Vec2(-0.3, 0), 0);
+  const Collision c = collide(*engine);
+  EXPECT_NEAR(-c.after / c.before, scene.pairs.grain_wall.restitution, 0.01);
+}
+
+TEST(Box2dContact, GrainIntruderRestitutionIsPairValue) {
+  Scene scene = frictionless_plate();
+  scene.driving.mode = DrivingMode::thrust;
+  scene.driving.thrust = 0.0;  // a free intruder
+  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.1, 0.1), grain(0.12, 0.1)}));
+  engine->set_velocity(1, Vec2(-0.3, 0), 0);
+  const Collision c = collide(*engine);
+  EXPECT_NEAR(-c.after / c.before, scene.pairs.grain_intruder.restitution, 0.01);
+}
+
+// Below the restitution threshold an impact is inelastic (Box2D's rule, scene's threshold):
+// the grain comes to rest on the wall instead of bouncing.
+TEST(Box2dContact, ImpactBelowRestitutionThresholdIsInelastic) {
+  const Scene scene = frictionless_plate();
+  auto engine = make_box2d(scene, packing_of(scene, {grain(0.00201, 0.1)}));  // 10 um gap
+  const double v0 = 0.5 * scene.run.box2d.restitution_threshold;
+  engine->set_velocity(0, Vec2(-v0, 0), 0);
+  run_steps(*engine, 200);  // 10 um at v0 = 0.5 mm/s: 20 ms = 100 steps
+  Snapshot s;
+  engine->snapshot(s, true);
+  ASSERT_EQ(s.contacts.size(), 1u);
+  EXPECT_EQ(s.contacts[0].j, wall_left);
+  EXPECT_NEAR(s.bodies[0].velocity.x(), 0.0, 1e-3 * v0);
+}
+
+TEST(Box2dContact, PeriodicCellIsRefused) {
+  Scene scene = open_plate_scene();
+  scene.cell.periodic_x = true;
+  Packing packing = packing_of(scene, {grain(0.1, 0.1)});
+  packing.periodic_x = true;
+  try {
+    make_box2d(scene, packing);
+    FAIL() << "periodic scene accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "cell.periodic_x");
+  }
+}
+
+}  // namespace
+}  // namespace granbox::box2d_test
