@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/runaway.h"
 #include "measure/drag.h"
 #include "measure/statistics.h"
 #include "output/atomic_file.h"
@@ -44,6 +45,7 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
     : scene_(scene), packing_(packing), out_dir_(std::move(out_dir)), quiet_(quiet),
       signal_(signal) {
   engine_ = make_engine(scene_, packing_);
+  runaway_limits_ = runaway_limits(scene_);
   const double dt = engine_->dt();
   total_steps_ = std::llround(scene_.run.duration / dt);
   sample_every_ = steps_for(scene_.run.sample_interval, dt);
@@ -69,12 +71,12 @@ void RunLoop::accumulate_step() {
   ++drag_steps_;
 }
 
-void RunLoop::sample(bool with_contacts) {
+void RunLoop::sample(bool write_contacts) {
   const double t = engine_->time();
-  Snapshot snap;
-  if (with_contacts) {
-    engine_->snapshot(snap, true);
-    write_snapshot_file(snap, out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
+  engine_->snapshot(snapshot_, true);
+  if (write_contacts) {
+    write_snapshot_file(snapshot_,
+                        out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
     ++snapshots_written_;
   }
   engine_->intruders(intruders_);
@@ -93,6 +95,8 @@ void RunLoop::sample(bool with_contacts) {
   }
   drag_steps_ = 0;
   intruder_csv_->flush();
+  if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
+    throw std::runtime_error("runaway: " + *problem);
 }
 
 std::string RunLoop::check_end_conditions() {
@@ -169,7 +173,10 @@ RunOutcome RunLoop::run() {
     outcome.message = std::string("run failed: ") + e.what();
     try {
       intruder_csv_->flush();
+      // The last sampled state, for diagnosis.
+      if (!snapshot_.bodies.empty()) write_snapshot_file(snapshot_, out_dir_ + "/failed_state.gbs");
     } catch (const std::exception&) {
+      // Already failing; the summary below still records the first error.
     }
   }
   write_summary(outcome);

@@ -7,6 +7,7 @@
 
 #include "core/packing.h"
 #include "core/scene.h"
+#include "app/runaway.h"
 #include "engines/engine.h"
 #include "output/run_output.h"
 
@@ -28,7 +29,9 @@ class RunLoop {
   RunOutcome run();
 
  private:
-  void sample(bool with_contacts);
+  // Takes a snapshot (with contacts), writes the time-series rows, checks for a runaway;
+  // the snapshot file is written when write_contacts.
+  void sample(bool write_contacts);
   void accumulate_step();
   std::string check_end_conditions();
   void progress_line(bool final_line);
@@ -46,6 +49,8 @@ class RunLoop {
   std::int64_t sample_every_ = 1;      // steps between samples
   std::int64_t contacts_every_ = 1;    // steps between contact snapshots
   std::vector<BodyState> intruders_;   // scratch, refreshed every step
+  Snapshot snapshot_;                  // the latest sample
+  RunawayLimits runaway_limits_;
   std::vector<double> drag_sum_;       // per intruder, since the last sample, N
   std::int64_t drag_steps_ = 0;        // steps accumulated in drag_sum_
   std::vector<std::vector<double>> drag_series_;  // per intruder, interval means after skip, N
