@@ -21,6 +21,14 @@ constexpr EngineEntry kEngines[] = {
 
 }  // namespace
 
+std::string Engine::save_state() const {
+  throw std::runtime_error("the " + std::string(name()) + " engine cannot write checkpoints");
+}
+
+void Engine::restore_state(const std::string&) {
+  throw std::runtime_error("the " + std::string(name()) + " engine cannot resume checkpoints");
+}
+
 std::vector<std::string> engine_names() {
   std::vector<std::string> names;
   for (const EngineEntry& e : kEngines) names.emplace_back(e.name);

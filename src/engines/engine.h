@@ -25,6 +25,14 @@ class Engine {
   virtual void snapshot(Snapshot& out, bool with_contacts) const = 0;
   // The intruders only (bodies[0..intruder_count)); cheap enough to call every step.
   virtual void intruders(std::vector<BodyState>& out) const = 0;
+
+  // Checkpoints: the whole dynamic state (positions, velocities, contact history, time,
+  // step count, ...) as bytes, and its restoration into an engine built from the same scene
+  // and packing. What a restored run guarantees is the engine's to state (docs). Engines
+  // without support keep these defaults, which throw std::runtime_error.
+  virtual bool supports_checkpoints() const { return false; }
+  virtual std::string save_state() const;
+  virtual void restore_state(const std::string& bytes);
 };
 
 // Names of the registered engines, in registry order.
