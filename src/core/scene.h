@@ -121,6 +121,8 @@ struct OutputSpec {
   double frames_interval = 0.0;    // s; 0: no frames
   int frame_width = 1280;          // px
   int frame_height = 1280;         // px
+  double checkpoint_interval = 10.0;  // simulated time between checkpoints, s; 0: only on
+                                      // SIGINT/SIGTERM
 };
 
 struct Scene {
