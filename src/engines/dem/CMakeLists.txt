@@ -1,2 +1,6 @@
-add_library(granbox_dem STATIC dem_engine.cpp)
+add_library(granbox_dem STATIC
+  dem_engine.cpp
+  dem_setup.cpp
+  contact_list.cpp
+  law_registry.cpp)
 target_link_libraries(granbox_dem PUBLIC granbox_core PRIVATE OpenMP::OpenMP_CXX)

@@ -1,11 +1,308 @@
 #include "engines/dem/dem_engine.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "core/basal.h"
+#include "core/error.h"
+#include "engines/dem/basal_force.h"
+#include "engines/dem/contact_list.h"
+#include "engines/dem/dem_setup.h"
+#include "engines/dem/law_registry.h"
+#include "engines/dem/particles.h"
+
+namespace granbox {
+namespace dem {
+namespace {
+
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+class DemEngine final : public Engine {
+ public:
+  DemEngine(const Scene& scene, const Packing& packing);
+  std::string_view name() const override { return "dem"; }
+  double dt() const override { return dt_; }
+  double time() const override { return time_; }
+  std::int64_t steps() const override { return steps_; }
+  void step() override;
+  void snapshot(Snapshot& out, bool with_contacts) const override;
+  void intruders(std::vector<BodyState>& out) const override;
+  DemEngineInfo info() const;
+  void set_velocity(int body, const Vec2& velocity, double omega) {
+    p_.vx.at(body) = velocity.x(), p_.vy.at(body) = velocity.y(), p_.omega.at(body) = omega;
+  }
+
+ private:
+  bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
+  double kick_and_drift();  // returns the largest squared displacement since the last rebuild
+  void rebuild();
+  void evaluate_forces(double history_dt, bool closing_kick);
+  void gather_body(int i, bool closing_kick);
+  BodyState body_state(int i) const;
+  void append_contact(int k, std::vector<ContactRecord>& out) const;
+
+  double dt_ = 0.0;
+  double skin_ = 0.0;
+  int threads_ = 1;
+  int intruder_count_ = 0;
+  bool velocity_mode_ = true;
+  double imposed_velocity_ = 0.0;  // m/s
+  double thrust_ = 0.0;            // N
+  bool fix_rotation_ = true;
+  BasalFriction basal_[2];        // per PartnerClass (grain, intruder)
+  double gravity_ = 0.0;          // m/s^2
+  double threshold_speed_ = 0.0;  // m/s
+  double rayleigh_time_ = 0.0;    // s
+  const NormalLawEntry* law_ = nullptr;
+  PairConstants table_[3][3];
+  Box box_;
+  Particles p_;
+  ContactList list_;
+  std::vector<double> ref_x_, ref_y_;  // positions at the last rebuild, m
+  std::vector<Vec2> drive_force_;      // per intruder, N
+  std::int64_t rebuilds_ = 0;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
+  check_dem_settings(scene);
+  law_ = find_normal_law(scene.run.dem.normal_law);
+  if (!law_)
+    throw InputError(scene.source_path, 0, "run.dem.normal_law",
+                     "unknown normal law '" + scene.run.dem.normal_law + "'");
+  dt_ = scene.run.dem.dt;
+  skin_ = scene.run.dem.skin;
+  threads_ = scene.run.threads;
+  intruder_count_ = packing.intruder_count;
+  velocity_mode_ = scene.driving.mode == DrivingMode::velocity;
+  imposed_velocity_ = scene.driving.velocity;
+  thrust_ = scene.driving.thrust;
+  fix_rotation_ = scene.driving.fix_rotation;
+  basal_[grain_class] = scene.basal.grain;
+  basal_[intruder_class] = scene.basal.intruder;
+  gravity_ = scene.basal.gravity;
+  threshold_speed_ = scene.basal.threshold_speed;
+  rayleigh_time_ = scene_rayleigh_time(scene);
+  make_pair_table(scene, table_);
+  box_ = {packing.length_x, packing.length_y, packing.periodic_x};
+  p_ = make_particles(scene, packing);
+  drive_force_.assign(intruder_count_, Vec2(0, 0));
+  for (int i = 0; i < intruder_count_; ++i)
+    if (velocity_mode_) p_.vx[i] = imposed_velocity_;
+  rebuild();
+  evaluate_forces(0.0, false);
+}
+
+// Opening half kick and drift of velocity Verlet (v_{n+1/2}, x_{n+1}).
+double DemEngine::kick_and_drift() {
+  Particles& p = p_;
+  const double half = 0.5 * dt_;
+  double max_move2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_move2)
+  for (int i = 0; i < p.count; ++i) {
+    if (imposed(i)) {
+      p.vx[i] = imposed_velocity_, p.vy[i] = 0.0;
+    } else {
+      p.vx[i] += half * p.fx[i] / p.mass[i];
+      p.vy[i] += half * p.fy[i] / p.mass[i];
+    }
+    if (!(imposed(i) && fix_rotation_)) p.omega[i] += half * p.torque[i] / p.inertia[i];
+    p.x[i] += dt_ * p.vx[i];
+    p.y[i] += dt_ * p.vy[i];
+    p.angle[i] += dt_ * p.omega[i];
+    if (box_.periodic_x) p.x[i] -= box_.length_x * std::floor(p.x[i] / box_.length_x);
+    const double mx = box_.wrap_dx(p.x[i] - ref_x_[i]), my = p.y[i] - ref_y_[i];
+    max_move2 = std::max(max_move2, mx * mx + my * my);
+  }
+  return max_move2;
+}
+
+void DemEngine::rebuild() {
+  rebuild_contact_list(p_, intruder_count_, box_, skin_, list_);
+  ref_x_ = p_.x;
+  ref_y_ = p_.y;
+  ++rebuilds_;
+}
+
+void DemEngine::step() {
+  const double max_move2 = kick_and_drift();
+  if (max_move2 > 0.25 * skin_ * skin_) rebuild();
+  evaluate_forces(dt_, true);
+  time_ += dt_;
+  ++steps_;
+}
+
+void DemEngine::evaluate_forces(double history_dt, bool closing_kick) {
+  KernelContext ctx{&p_, box_, table_, history_dt, threads_};
+  law_->compute_forces(ctx, list_);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < p_.count; ++i) gather_body(i, closing_kick);
+}
+
+// Sums body i's contact slots in list order, adds basal friction and driving, and (inside a
+// step) applies the closing half kick.
+void DemEngine::gather_body(int i, bool closing_kick) {
+  Particles& p = p_;
+  double fx = 0.0, fy = 0.0, tq = 0.0;
+  for (int r = list_.offsets[i]; r < list_.offsets[i + 1]; ++r) {
+    const int k = list_.refs[r] >> 1;
+    if (list_.refs[r] & 1) {
+      fx += list_.fx[k], fy += list_.fy[k], tq += list_.torque_second[k];
+    } else {
+      fx -= list_.fx[k], fy -= list_.fy[k], tq += list_.torque_first[k];
+    }
+  }
+  p.contact_fx[i] = fx, p.contact_fy[i] = fy, p.contact_torque[i] = tq;
+  const bool thrusted = !velocity_mode_ && i < intruder_count_;
+  const Vec2 other(fx + (thrusted ? thrust_ : 0.0), fy);
+  const Vec2 v(p.vx[i], p.vy[i]);
+  const BasalFriction& mu = basal_[p.partner_class[i]];
+  const BasalLimits force_limits =
+      basal_limits(mu, p.mass[i], p.radius[i], gravity_, v.norm(), threshold_speed_);
+  const BasalLimits torque_limits = basal_limits(
+      mu, p.mass[i], p.radius[i], gravity_, std::fabs(p.omega[i]) * p.radius[i], threshold_speed_);
+  const Vec2 basal = basal_friction_force(v, other, p.mass[i], dt_, force_limits);
+  const double basal_torque =
+      basal_friction_torque(p.omega[i], tq, p.inertia[i], dt_, torque_limits);
+  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = basal_torque;
+  p.fx[i] = other.x() + basal.x();
+  p.fy[i] = other.y() + basal.y();
+  p.torque[i] = tq + basal_torque;
+  if (i < intruder_count_)
+    drive_force_[i] = thrusted ? Vec2(thrust_, 0.0) : Vec2(-p.fx[i], -p.fy[i]);
+  if (!closing_kick) return;
+  const double half = 0.5 * dt_;
+  if (!imposed(i)) {
+    p.vx[i] += half * p.fx[i] / p.mass[i];
+    p.vy[i] += half * p.fy[i] / p.mass[i];
+  }
+  if (!(imposed(i) && fix_rotation_)) p.omega[i] += half * p.torque[i] / p.inertia[i];
+}
+
+BodyState DemEngine::body_state(int i) const {
+  const Particles& p = p_;
+  BodyState b;
+  b.id = i;
+  b.kind = static_cast<BodyKind>(p.kind[i]);
+  b.radius = p.radius[i];
+  b.mass = p.mass[i];
+  b.inertia = p.inertia[i];
+  b.position = Vec2(p.x[i], p.y[i]);
+  b.angle = p.angle[i];
+  b.velocity = Vec2(p.vx[i], p.vy[i]);
+  b.omega = p.omega[i];
+  b.contact_force = Vec2(p.contact_fx[i], p.contact_fy[i]);
+  b.basal_force = Vec2(p.basal_fx[i], p.basal_fy[i]);
+  b.contact_torque = p.contact_torque[i];
+  b.basal_torque = p.basal_torque[i];
+  if (i < intruder_count_) b.drive_force = drive_force_[i];
+  return b;
+}
+
+void DemEngine::append_contact(int k, std::vector<ContactRecord>& out) const {
+  const Particles& p = p_;
+  const int i = list_.first[k], j = list_.second[k];
+  ContactRecord c;
+  c.i = i, c.j = j;
+  double nx, ny;
+  if (j >= 0) {
+    const double dx = box_.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+    const double reach = p.radius[i] + p.radius[j], d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach) return;
+    const double d = std::sqrt(d2);
+    nx = dx / d, ny = dy / d, c.overlap = reach - d;
+  } else {
+    double gap;
+    wall_geometry(j, box_, p.x[i], p.y[i], gap, nx, ny);
+    if (gap >= p.radius[i]) return;
+    c.overlap = p.radius[i] - gap;
+  }
+  const double arm = p.radius[i] - 0.5 * c.overlap;
+  c.normal = Vec2(nx, ny);
+  c.point = Vec2(p.x[i] + arm * nx, p.y[i] + arm * ny);
+  // The damping can make the applied normal force slightly attractive at the end of a fast
+  // collision (LIGGGHTS without limitForce); the record keeps its repulsive part only.
+  c.normal_force = std::max(0.0, list_.fx[k] * nx + list_.fy[k] * ny);
+  c.tangential_force = -list_.fx[k] * ny + list_.fy[k] * nx;
+  out.push_back(c);
+}
+
+void DemEngine::snapshot(Snapshot& out, bool with_contacts) const {
+  out.time = time_;
+  out.step = steps_;
+  out.intruder_count = intruder_count_;
+  out.bodies.resize(p_.count);
+  for (int i = 0; i < p_.count; ++i) out.bodies[i] = body_state(i);
+  out.contacts.clear();
+  if (!with_contacts) return;
+  for (int k = 0; k < list_.size(); ++k) append_contact(k, out.contacts);
+}
+
+void DemEngine::intruders(std::vector<BodyState>& out) const {
+  out.resize(intruder_count_);
+  for (int i = 0; i < intruder_count_; ++i) out[i] = body_state(i);
+}
+
+DemEngineInfo DemEngine::info() const {
+  std::size_t total = 0;
+  for (const auto* v : {&p_.x,
+                        &p_.y,
+                        &p_.vx,
+                        &p_.vy,
+                        &p_.angle,
+                        &p_.omega,
+                        &p_.fx,
+                        &p_.fy,
+                        &p_.torque,
+                        &p_.contact_fx,
+                        &p_.contact_fy,
+                        &p_.contact_torque,
+                        &p_.basal_fx,
+                        &p_.basal_fy,
+                        &p_.basal_torque,
+                        &p_.radius,
+                        &p_.height,
+                        &p_.mass,
+                        &p_.inertia,
+                        &ref_x_,
+                        &ref_y_,
+                        &list_.spring,
+                        &list_.fx,
+                        &list_.fy,
+                        &list_.torque_first,
+                        &list_.torque_second})
+    total += bytes(*v);
+  total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
+           bytes(list_.offsets) + bytes(list_.refs) + bytes(drive_force_);
+  return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
+}
+
+}  // namespace
+}  // namespace dem
+
+std::unique_ptr<Engine> make_dem_engine(const Scene& scene, const Packing& packing) {
+  return std::make_unique<dem::DemEngine>(scene, packing);
+}
+
+DemEngineInfo dem_engine_info(const Engine& engine) {
+  const auto* dem_engine = dynamic_cast<const dem::DemEngine*>(&engine);
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
+  return dem_engine->info();
+}
+
+}  // namespace granbox
 
 namespace granbox {
 
-std::unique_ptr<Engine> make_dem_engine(const Scene&, const Packing&) {
-  throw std::runtime_error("the dem engine is not built yet");
+void set_dem_body_velocity(Engine& engine, int body, const Vec2& velocity, double omega) {
+  auto* dem_engine = dynamic_cast<dem::DemEngine*>(&engine);
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
+  dem_engine->set_velocity(body, velocity, omega);
 }
 
 }  // namespace granbox

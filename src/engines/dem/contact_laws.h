@@ -1,0 +1,104 @@
+#pragma once
+// Contact laws of the dem engine as small pure functions and value types (SI units).
+// Normal laws are value types with evaluate(); they are listed once in law_registry.cpp.
+// Damping (restitution based) and tangential history are the LIGGGHTS hertz/history forms
+// (Di Renzo & Di Maio 2005). See docs/dem-engine.md for the formulas and choices.
+#include <cmath>
+#include <numbers>
+
+#include "core/material.h"
+
+namespace granbox::dem {
+
+// Effective moduli of a contact between two materials.
+struct EffectiveModuli {
+  double youngs = 0.0;  // Y*, Pa
+  double shear = 0.0;   // G*, Pa
+};
+
+inline EffectiveModuli effective_moduli(const Material& a, const Material& b) {
+  const double y = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                          (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+  const double g =
+      1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus +
+             2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
+  return {y, g};
+}
+
+// beta = ln e / sqrt(ln^2 e + pi^2), non-dimensional, in [-1, 0]; e <= 0 gives -1.
+inline double damping_beta(double restitution) {
+  if (restitution <= 0.0) return -1.0;
+  if (restitution >= 1.0) return 0.0;
+  const double l = std::log(restitution);
+  return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+}
+
+// gamma = -2 sqrt(5/6) beta sqrt(S m*), kg/s, for a contact of tangent stiffness S (N/m) and
+// reduced mass m* (kg).
+inline double damping_coefficient(double beta, double stiffness, double reduced_mass) {
+  return -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * reduced_mass);
+}
+
+// What a normal law gives for one overlap.
+struct NormalSpring {
+  double force = 0.0;              // elastic repulsion k_n delta, N
+  double tangent_stiffness = 0.0;  // S_n = dF/d(delta), enters the damping, N/m
+};
+
+// Inputs of a normal law for one contact.
+struct NormalInput {
+  double youngs = 0.0;          // Y*, Pa
+  double reduced_radius = 0.0;  // R*, m
+  double overlap = 0.0;         // delta > 0, m
+  double root = 0.0;            // sqrt(R* delta), m (computed once by the caller)
+  double height_sum = 0.0;      // H = h_i + h_j, m (thickness-aware laws)
+};
+
+// LIGGGHTS "model hertz": k_n = 4/3 Y* sqrt(R* delta), S_n = 2 Y* sqrt(R* delta).
+struct HertzLaw {
+  static NormalSpring evaluate(const NormalInput& in) {
+    return {(4.0 / 3.0) * in.youngs * in.root * in.overlap, 2.0 * in.youngs * in.root};
+  }
+};
+
+// DESIgn toolbox disk law: k_n = pi Y* H f(x), x = delta R* / (2 H^2),
+// f(x) = (0.9117 x^2 + 0.2722 x + 0.003324) / (x^2 + 1.524 x + 0.03159); S_n = dF/d(delta).
+struct HertzDiskLaw {
+  static NormalSpring evaluate(const NormalInput& in) {
+    const double h = in.height_sum;
+    const double x = in.overlap * in.reduced_radius / (2.0 * h * h);
+    const double num = (0.9117 * x + 0.2722) * x + 0.003324;
+    const double den = (x + 1.524) * x + 0.03159;
+    const double f = num / den;
+    const double df = ((2.0 * 0.9117 * x + 0.2722) * den - num * (2.0 * x + 1.524)) / (den * den);
+    const double scale = std::numbers::pi * in.youngs * h;
+    return {scale * f * in.overlap, scale * (f + x * df)};
+  }
+};
+
+// Mindlin tangential stiffness of LIGGGHTS "tangential history": k_t = S_t = 8 G* sqrt(R* delta).
+inline double tangential_stiffness(double shear_modulus, double root) {
+  return 8.0 * shear_modulus * root;
+}
+
+// Result of one tangential-history update.
+struct TangentialUpdate {
+  double force = 0.0;   // tangential force on body j along t, N
+  double spring = 0.0;  // updated tangential spring (history) s, m
+};
+
+// Spring s accumulates the slip velocity u_t (of j relative to i at the contact, along t);
+// force = -(k_t s + gamma_t u_t). If |k_t s| exceeds the Coulomb limit mu |F_n|, s is rescaled
+// so that |k_t s| = mu |F_n| and the force is the spring alone (no damping), as LIGGGHTS.
+inline TangentialUpdate tangential_history(double spring, double slip_velocity, double dt,
+                                           double stiffness, double damping, double coulomb_limit) {
+  const double s = spring + slip_velocity * dt;
+  const double elastic = stiffness * std::fabs(s);
+  if (elastic > coulomb_limit) {
+    const double scaled = s * (coulomb_limit / elastic);
+    return {-stiffness * scaled, scaled};
+  }
+  return {-(stiffness * s + damping * slip_velocity), s};
+}
+
+}  // namespace granbox::dem

@@ -1,0 +1,163 @@
+#include "engines/dem/contact_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/snapshot.h"
+
+namespace granbox::dem {
+namespace {
+
+// Uniform grid over the box holding the grains (bodies >= first_body), by counting sort, so
+// that each cell lists its bodies in ascending id.
+struct CellGrid {
+  int nx = 1, ny = 1;
+  double width_x = 1.0, width_y = 1.0;  // cell sizes, m
+  std::vector<int> start;               // cell c: items[start[c] .. start[c+1])
+  std::vector<int> items;
+
+  int cell_x(double x) const { return std::clamp(static_cast<int>(x / width_x), 0, nx - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>(y / width_y), 0, ny - 1); }
+};
+
+CellGrid make_grid(const Particles& p, int first_body, const Box& box, double cell_size) {
+  CellGrid g;
+  g.nx = std::max(1, static_cast<int>(box.length_x / cell_size));
+  g.ny = std::max(1, static_cast<int>(box.length_y / cell_size));
+  g.width_x = box.length_x / g.nx;
+  g.width_y = box.length_y / g.ny;
+  std::vector<int> cell_of(p.count, 0);
+  g.start.assign(g.nx * g.ny + 1, 0);
+  for (int i = first_body; i < p.count; ++i) {
+    cell_of[i] = g.cell_y(p.y[i]) * g.nx + g.cell_x(p.x[i]);
+    ++g.start[cell_of[i] + 1];
+  }
+  for (int c = 0; c < g.nx * g.ny; ++c) g.start[c + 1] += g.start[c];
+  g.items.resize(g.start.back());
+  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  for (int i = first_body; i < p.count; ++i) g.items[fill[cell_of[i]]++] = i;
+  return g;
+}
+
+// Neighbouring columns of column c (itself included), each once.
+std::vector<int> neighbour_columns(int c, int n, bool periodic) {
+  std::vector<int> out;
+  for (int d = -1; d <= 1; ++d) {
+    int k = c + d;
+    if (periodic) k = (k % n + n) % n;
+    if (k < 0 || k >= n) continue;
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  }
+  return out;
+}
+
+bool within(const Particles& p, const Box& box, int i, int j, double skin) {
+  const double dx = box.wrap_dx(p.x[j] - p.x[i]);
+  const double dy = p.y[j] - p.y[i];
+  const double reach = p.radius[i] + p.radius[j] + skin;
+  return dx * dx + dy * dy < reach * reach;
+}
+
+void collect_candidates(const Particles& p, int i, int intruder_count, const Box& box, double skin,
+                        const CellGrid& grid, const std::vector<int>& walls,
+                        std::vector<int>& out) {
+  out.clear();
+  for (int w : walls) {
+    double gap, nx, ny;
+    wall_geometry(w, box, p.x[i], p.y[i], gap, nx, ny);
+    if (gap < p.radius[i] + skin) out.push_back(w);
+  }
+  if (i < intruder_count) {
+    for (int j = i + 1; j < p.count; ++j)
+      if (within(p, box, i, j, skin)) out.push_back(j);
+  } else {
+    const int cy = grid.cell_y(p.y[i]);
+    for (int ky : neighbour_columns(cy, grid.ny, false))
+      for (int kx : neighbour_columns(grid.cell_x(p.x[i]), grid.nx, box.periodic_x)) {
+        const int c = ky * grid.nx + kx;
+        for (int s = grid.start[c]; s < grid.start[c + 1]; ++s) {
+          const int j = grid.items[s];
+          if (j > i && within(p, box, i, j, skin)) out.push_back(j);
+        }
+      }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+void build_refs(int body_count, ContactList& list) {
+  list.offsets.assign(body_count + 1, 0);
+  for (int k = 0; k < list.size(); ++k) {
+    ++list.offsets[list.first[k] + 1];
+    if (list.second[k] >= 0) ++list.offsets[list.second[k] + 1];
+  }
+  for (int b = 0; b < body_count; ++b) list.offsets[b + 1] += list.offsets[b];
+  list.refs.resize(list.offsets.back());
+  std::vector<int> fill(list.offsets.begin(), list.offsets.end() - 1);
+  for (int k = 0; k < list.size(); ++k) {
+    list.refs[fill[list.first[k]]++] = 2 * k;
+    if (list.second[k] >= 0) list.refs[fill[list.second[k]]++] = 2 * k + 1;
+  }
+}
+
+}  // namespace
+
+std::vector<int> box_walls(const Box& box) {
+  if (box.periodic_x) return {wall_top, wall_bottom};
+  return {wall_top, wall_bottom, wall_right, wall_left};
+}
+
+void wall_geometry(int wall, const Box& box, double x, double y, double& gap, double& nx,
+                   double& ny) {
+  switch (wall) {
+    case wall_left:
+      gap = x, nx = -1.0, ny = 0.0;
+      return;
+    case wall_right:
+      gap = box.length_x - x, nx = 1.0, ny = 0.0;
+      return;
+    case wall_bottom:
+      gap = y, nx = 0.0, ny = -1.0;
+      return;
+    default:
+      gap = box.length_y - y, nx = 0.0, ny = 1.0;
+      return;
+  }
+}
+
+void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box, double skin,
+                          ContactList& list) {
+  double grain_radius = 0.0;
+  for (int i = intruder_count; i < p.count; ++i) grain_radius = std::max(grain_radius, p.radius[i]);
+  const CellGrid grid =
+      make_grid(p, intruder_count, box, std::max(2.0 * grain_radius + skin, 1e-12));
+  const std::vector<int> walls = box_walls(box);
+
+  ContactList next;
+  next.first.reserve(list.first.size() + 16);
+  next.second.reserve(list.first.size() + 16);
+  next.spring.reserve(list.first.size() + 16);
+  std::vector<int> candidates;
+  int old = 0;
+  for (int i = 0; i < p.count; ++i) {
+    collect_candidates(p, i, intruder_count, box, skin, grid, walls, candidates);
+    for (int j : candidates) {
+      // Both lists are sorted by (first, second): a merge finds the surviving history.
+      while (old < list.size() &&
+             (list.first[old] < i || (list.first[old] == i && list.second[old] < j)))
+        ++old;
+      const bool kept = old < list.size() && list.first[old] == i && list.second[old] == j;
+      next.first.push_back(i);
+      next.second.push_back(j);
+      next.spring.push_back(kept ? list.spring[old] : 0.0);
+    }
+  }
+  const std::size_t n = next.first.size();
+  next.fx.assign(n, 0.0);
+  next.fy.assign(n, 0.0);
+  next.torque_first.assign(n, 0.0);
+  next.torque_second.assign(n, 0.0);
+  build_refs(p.count, next);
+  list = std::move(next);
+}
+
+}  // namespace granbox::dem

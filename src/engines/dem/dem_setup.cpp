@@ -1,0 +1,91 @@
+#include "engines/dem/dem_setup.h"
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "core/error.h"
+#include "engines/dem/contact_laws.h"
+
+namespace granbox::dem {
+namespace {
+
+InputError dem_error(const Scene& scene, const std::string& key, const std::string& message) {
+  return InputError(scene.source_path, 0, key, message);
+}
+
+BodyClass body_class(int c) {
+  return c == grain_class ? BodyClass::grain
+                          : (c == intruder_class ? BodyClass::intruder : BodyClass::wall);
+}
+
+const Material& class_material(const Scene& scene, int c) {
+  if (c == grain_class) return scene.grains.material;
+  if (c == intruder_class) return scene.intruders.material;
+  return scene.wall_material;
+}
+
+}  // namespace
+
+double rayleigh_time(const Material& m, double radius) {
+  const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  return std::numbers::pi * radius * std::sqrt(m.density / shear_modulus) /
+         (0.1631 * m.poisson_ratio + 0.8766);
+}
+
+double scene_rayleigh_time(const Scene& scene) {
+  const double grain = rayleigh_time(scene.grains.material, 0.5 * scene.grains.small_diameter);
+  const double intruder = rayleigh_time(scene.intruders.material, 0.5 * scene.intruders.diameter);
+  return std::min(grain, intruder);
+}
+
+void check_dem_settings(const Scene& scene) {
+  const DemSettings& s = scene.run.dem;
+  if (!(s.dt > 0.0)) throw dem_error(scene, "run.dem.dt", "time step must be positive");
+  const double tr = scene_rayleigh_time(scene);
+  const std::string ratio = std::to_string(100.0 * s.dt / tr);
+  if (s.dt > 0.2 * tr)
+    throw dem_error(scene, "run.dem.dt",
+                    "time step " + std::to_string(s.dt) + " s is " + ratio +
+                        "% of the Rayleigh time " + std::to_string(tr) +
+                        " s; the dem engine refuses more than 20%");
+  if (s.dt > 0.1 * tr)
+    std::cerr << "warning: dem time step is " << ratio << "% of the Rayleigh time " << tr
+              << " s (above 10%)\n";
+  if (!(s.skin >= 0.0)) throw dem_error(scene, "run.dem.skin", "skin must be >= 0");
+  if (!(s.inertia_factor > 0.0))
+    throw dem_error(scene, "run.dem.inertia_factor", "inertia factor must be positive");
+  if (scene.run.threads < 1) throw dem_error(scene, "run.threads", "threads must be >= 1");
+}
+
+Particles make_particles(const Scene& scene, const Packing& packing) {
+  Particles p;
+  p.resize(static_cast<int>(packing.disks.size()));
+  for (int i = 0; i < p.count; ++i) {
+    const Disk& d = packing.disks[i];
+    const bool intruder = d.kind == BodyKind::intruder;
+    const Material& m = intruder ? scene.intruders.material : scene.grains.material;
+    p.x[i] = d.position.x();
+    p.y[i] = d.position.y();
+    p.radius[i] = d.radius;
+    p.height[i] = intruder ? scene.intruders.height : scene.grains.height;
+    p.mass[i] = disk_mass(m.density, d.radius, p.height[i]);
+    p.inertia[i] = scene.run.dem.inertia_factor * p.mass[i] * d.radius * d.radius;
+    p.partner_class[i] = intruder ? intruder_class : grain_class;
+    p.kind[i] = static_cast<std::uint8_t>(d.kind);
+  }
+  return p;
+}
+
+void make_pair_table(const Scene& scene, PairConstants (&table)[3][3]) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const EffectiveModuli e =
+          effective_moduli(class_material(scene, a), class_material(scene, b));
+      const PairCoefficients& c = scene.pairs.get(body_class(a), body_class(b));
+      table[a][b] = {e.youngs, e.shear, damping_beta(c.restitution), c.friction};
+    }
+}
+
+}  // namespace granbox::dem

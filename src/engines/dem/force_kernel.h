@@ -1,0 +1,119 @@
+#pragma once
+// Per-slot force of the neighbour loop (law_registry.cpp), generic over the normal law: for a pair
+// slot of the contact list, the normal force (law + restitution damping) and the tangential history
+// force (Mindlin spring, Coulomb cap), written to the slot. Pairs that do not touch get zero force
+// and lose their history.
+#include <cmath>
+
+#include "engines/dem/contact_laws.h"
+#include "engines/dem/contact_list.h"
+#include "engines/dem/particles.h"
+
+namespace granbox::dem {
+
+// Constants of one class pair (grain, intruder, wall).
+struct PairConstants {
+  double youngs = 0.0;    // Y*, Pa
+  double shear = 0.0;     // G*, Pa
+  double beta = 0.0;      // damping beta from the restitution, non-dimensional
+  double friction = 0.0;  // Coulomb mu, non-dimensional
+};
+
+struct KernelContext {
+  const Particles* particles = nullptr;
+  Box box;
+  const PairConstants (*table)[3] = nullptr;  // table[class_i][class_j]
+  double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
+  int threads = 1;          // OpenMP threads
+};
+
+// Relative motion of a contact, j relative to i, in the contact frame.
+struct ContactKinematics {
+  double nx = 1.0, ny = 0.0;     // unit normal from i to j
+  double overlap = 0.0;          // delta, m
+  double arm_i = 0.0;            // lever arm r_i - delta/2, m
+  double arm_j = 0.0;            // lever arm r_j - delta/2 (walls: unused), m
+  double normal_velocity = 0.0;  // u . n, > 0 separating, m/s
+  double slip_velocity = 0.0;    // u . t at the contact, rotation included, m/s
+};
+
+// Force on j of one touching contact, in the contact frame.
+struct ContactForce {
+  double normal = 0.0;      // along n, > 0 repulsive, N
+  double tangential = 0.0;  // along t = (-n_y, n_x), N
+  double spring = 0.0;      // updated tangential history, m
+};
+
+template <class Law>
+ContactForce contact_force(const ContactKinematics& k, const PairConstants& c,
+                           double reduced_radius, double reduced_mass, double height_sum,
+                           double spring, double history_dt) {
+  const double root = std::sqrt(reduced_radius * k.overlap);
+  const NormalSpring s = Law::evaluate({c.youngs, reduced_radius, k.overlap, root, height_sum});
+  const double fn =
+      s.force - damping_coefficient(c.beta, s.tangent_stiffness, reduced_mass) * k.normal_velocity;
+  const double kt = tangential_stiffness(c.shear, root);
+  const TangentialUpdate t =
+      tangential_history(spring, k.slip_velocity, history_dt, kt,
+                         damping_coefficient(c.beta, kt, reduced_mass), c.friction * std::fabs(fn));
+  return {fn, t.force, t.spring};
+}
+
+inline void clear_slot(ContactList& l, int k) {
+  l.fx[k] = l.fy[k] = l.torque_first[k] = l.torque_second[k] = l.spring[k] = 0.0;
+}
+
+inline void store_slot(ContactList& l, int k, const ContactKinematics& m, const ContactForce& f) {
+  l.fx[k] = f.normal * m.nx - f.tangential * m.ny;
+  l.fy[k] = f.normal * m.ny + f.tangential * m.nx;
+  l.torque_first[k] = -m.arm_i * f.tangential;
+  l.torque_second[k] = -m.arm_j * f.tangential;
+  l.spring[k] = f.spring;
+}
+
+template <class Law>
+void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
+  const Particles& p = *ctx.particles;
+  const int i = l.first[k], j = l.second[k];
+  const double dx = ctx.box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+  const double reach = p.radius[i] + p.radius[j];
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= reach * reach) return clear_slot(l, k);
+  ContactKinematics m;
+  const double d = std::sqrt(d2);
+  m.nx = dx / d, m.ny = dy / d;
+  m.overlap = reach - d;
+  m.arm_i = p.radius[i] - 0.5 * m.overlap;
+  m.arm_j = p.radius[j] - 0.5 * m.overlap;
+  const double ux = p.vx[j] - p.vx[i], uy = p.vy[j] - p.vy[i];
+  m.normal_velocity = ux * m.nx + uy * m.ny;
+  m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i - p.omega[j] * m.arm_j;
+  const double radius = p.radius[i] * p.radius[j] / reach;
+  const double mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+  const ContactForce f =
+      contact_force<Law>(m, ctx.table[p.partner_class[i]][p.partner_class[j]], radius, mass,
+                         p.height[i] + p.height[j], l.spring[k], ctx.history_dt);
+  store_slot(l, k, m, f);
+}
+
+// A wall is a fixed plane: R* = r_i, m* = m_i, H = 2 h_i (mirror-image disk).
+template <class Law>
+void disk_wall(const KernelContext& ctx, ContactList& l, int k) {
+  const Particles& p = *ctx.particles;
+  const int i = l.first[k];
+  double gap;
+  ContactKinematics m;
+  wall_geometry(l.second[k], ctx.box, p.x[i], p.y[i], gap, m.nx, m.ny);
+  if (gap >= p.radius[i]) return clear_slot(l, k);
+  m.overlap = p.radius[i] - gap;
+  m.arm_i = p.radius[i] - 0.5 * m.overlap;
+  const double ux = -p.vx[i], uy = -p.vy[i];
+  m.normal_velocity = ux * m.nx + uy * m.ny;
+  m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i;
+  const ContactForce f =
+      contact_force<Law>(m, ctx.table[p.partner_class[i]][wall_class], p.radius[i], p.mass[i],
+                         2.0 * p.height[i], l.spring[k], ctx.history_dt);
+  store_slot(l, k, m, f);
+}
+
+}  // namespace granbox::dem

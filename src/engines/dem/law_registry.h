@@ -1,0 +1,24 @@
+#pragma once
+// The one registry of normal contact laws: name -> value type, instantiated in the generic
+// neighbour loop. Adding a law = one value type in contact_laws.h + one row in
+// law_registry.cpp.
+#include <span>
+#include <string_view>
+
+#include "engines/dem/contact_laws.h"
+#include "engines/dem/force_kernel.h"
+
+namespace granbox::dem {
+
+struct NormalLawEntry {
+  const char* name;                                            // scene key run.dem.normal_law
+  void (*compute_forces)(const KernelContext&, ContactList&);  // the neighbour loop
+  NormalSpring (*evaluate)(const NormalInput&);                // the law alone (tests)
+};
+
+std::span<const NormalLawEntry> normal_laws();
+
+// nullptr if no law has that name.
+const NormalLawEntry* find_normal_law(std::string_view name);
+
+}  // namespace granbox::dem

@@ -1,0 +1,134 @@
+// Contact laws alone and through the engine: static Hertz force, the hertz_disk law, every
+// registered law's tangent stiffness against a finite difference, the Coulomb reset, the
+// time-step guard, periodic x.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "dem_test_util.h"
+#include "engines/dem/contact_laws.h"
+#include "engines/dem/law_registry.h"
+
+namespace granbox {
+namespace {
+
+// Two grains at rest overlapping by delta: the record holds the law's elastic force.
+double static_force(const std::string& law, double delta) {
+  Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
+  scene.run.dem.normal_law = law;
+  const double r = 0.002;
+  const Packing p = dem_test::packing_of(
+      scene, {dem_test::grain(0.05, 0.05, r), dem_test::grain(0.05 + 2 * r - delta, 0.05, r)});
+  auto engine = make_dem_engine(scene, p);
+  Snapshot s;
+  engine->snapshot(s, true);
+  EXPECT_EQ(s.contacts.size(), 1u);
+  EXPECT_NEAR(s.contacts[0].overlap, delta, 1e-15);
+  EXPECT_NEAR(s.bodies[1].contact_force.x(), s.contacts[0].normal_force, 1e-15);
+  return s.contacts[0].normal_force;
+}
+
+TEST(ContactLaw, StaticHertzForce) {
+  const Scene scene;
+  const double ys = dem_test::reduced_youngs(scene.grains.material, scene.grains.material);
+  const double delta = 2e-5, r = 0.001;
+  EXPECT_NEAR(static_force("hertz", delta), 4.0 / 3.0 * ys * std::sqrt(r) * std::pow(delta, 1.5),
+              1e-12);
+}
+
+TEST(ContactLaw, StaticHertzDiskForce) {
+  const Scene scene;
+  const double ys = dem_test::reduced_youngs(scene.grains.material, scene.grains.material);
+  const double delta = 2e-5, r = 0.001, h = 2 * scene.grains.height;
+  const double x = delta * r / (2 * h * h);
+  const double f = (0.9117 * x * x + 0.2722 * x + 0.003324) / (x * x + 1.524 * x + 0.03159);
+  EXPECT_NEAR(static_force("hertz_disk", delta), std::numbers::pi * ys * h * f * delta, 1e-12);
+}
+
+TEST(ContactLaw, EveryRegisteredLawHasConsistentTangentStiffness) {
+  ASSERT_GE(dem::normal_laws().size(), 2u);
+  EXPECT_STREQ(dem::normal_laws()[0].name, "hertz");
+  for (const dem::NormalLawEntry& law : dem::normal_laws()) {
+    for (double delta : {1e-7, 1e-6, 1e-5, 1e-4}) {
+      auto eval = [&](double d) {
+        return law.evaluate({2.76e6, 1e-3, d, std::sqrt(1e-3 * d), 0.0064}).force;
+      };
+      const double h = 1e-4 * delta;
+      const double fd = (eval(delta + h) - eval(delta - h)) / (2 * h);
+      const double s =
+          law.evaluate({2.76e6, 1e-3, delta, std::sqrt(1e-3 * delta), 0.0064}).tangent_stiffness;
+      EXPECT_NEAR(s, fd, 1e-6 * std::fabs(fd)) << law.name << " delta " << delta;
+      EXPECT_GT(eval(delta), 0.0);
+    }
+  }
+  EXPECT_EQ(dem::find_normal_law("no_such_law"), nullptr);
+}
+
+TEST(ContactLaw, CoulombResetKeepsSpringOnTheCone) {
+  const double kt = 1000, gamma = 0.5, limit = 0.01;
+  const dem::TangentialUpdate stick = dem::tangential_history(0.0, 1e-3, 1e-3, kt, gamma, limit);
+  EXPECT_DOUBLE_EQ(stick.spring, 1e-6);
+  EXPECT_DOUBLE_EQ(stick.force, -(kt * 1e-6 + gamma * 1e-3));
+  const dem::TangentialUpdate slide = dem::tangential_history(2e-5, 1e-3, 1e-3, kt, gamma, limit);
+  EXPECT_DOUBLE_EQ(std::fabs(kt * slide.spring), limit);
+  EXPECT_DOUBLE_EQ(slide.force, -limit);  // spring alone, no damping
+  const dem::TangentialUpdate back = dem::tangential_history(-2e-5, -1e-3, 1e-3, kt, gamma, limit);
+  EXPECT_DOUBLE_EQ(back.force, limit);
+}
+
+TEST(ContactLaw, DampingBetaMatchesRestitution) {
+  EXPECT_NEAR(dem::damping_beta(0.3),
+              std::log(0.3) / std::sqrt(std::pow(std::log(0.3), 2) + M_PI * M_PI), 1e-15);
+  EXPECT_EQ(dem::damping_beta(1.0), 0.0);
+}
+
+TEST(DemEngine, UnknownLawIsInputError) {
+  Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
+  scene.run.dem.normal_law = "hooke";
+  try {
+    make_dem_engine(scene, dem_test::packing_of(scene, {dem_test::grain(0.05, 0.05)}));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "run.dem.normal_law");
+  }
+}
+
+TEST(DemEngine, RefusesTimeStepAboveFifthOfRayleighTime) {
+  Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
+  auto rayleigh = [](const Material& m, double r) {
+    const double g = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
+    return M_PI * r * std::sqrt(m.density / g) / (0.1631 * m.poisson_ratio + 0.8766);
+  };
+  // The smallest over the grains (small radius) and the intruders (here the steel intruder).
+  const double tr =
+      std::min(rayleigh(scene.grains.material, 0.002), rayleigh(scene.intruders.material, 0.008));
+  EXPECT_NEAR(tr, 8.72e-5, 0.01e-5);
+  const Packing p = dem_test::packing_of(scene, {dem_test::grain(0.05, 0.05)});
+  scene.run.dem.dt = 0.19 * tr;
+  auto ok = make_dem_engine(scene, p);
+  EXPECT_NEAR(dem_engine_info(*ok).rayleigh_time, tr, 1e-12 * tr);
+  scene.run.dem.dt = 0.21 * tr;
+  try {
+    make_dem_engine(scene, p);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "run.dem.dt");
+  }
+  scene.run.dem.dt = Scene().run.dem.dt;  // the paper's 3.2e-6 s is accepted
+  EXPECT_NO_THROW(make_dem_engine(scene, p));
+}
+
+TEST(DemEngine, PeriodicXContactAcrossTheBoundary) {
+  Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
+  scene.cell.periodic_x = true;
+  const Packing p = dem_test::packing_of(
+      scene, {dem_test::grain(0.0015, 0.05), dem_test::grain(0.1 - 0.0015, 0.05)});
+  auto engine = make_dem_engine(scene, p);
+  Snapshot s;
+  engine->snapshot(s, true);
+  ASSERT_EQ(s.contacts.size(), 1u);
+  EXPECT_NEAR(s.contacts[0].overlap, 0.001, 1e-12);
+  EXPECT_GT(s.bodies[0].contact_force.x(), 0.0);  // pushed towards +x, away from its image
+}
+
+}  // namespace
+}  // namespace granbox
