@@ -1,0 +1,104 @@
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "measure/measures.h"
+
+namespace granbox {
+
+MeasureOptions default_measure_options(const Scene& scene) {
+  MeasureOptions o;
+  o.t_skip = scene.run.drag_skip;
+  o.roi_centre = Vec2(0.5 * scene.cell.length_x, 0.5 * scene.cell.length_y);
+  o.moving_roi_dy = scene.intruders.dy;
+  o.intruder_diameter = scene.intruders.diameter;
+  return o;
+}
+
+SampleRecord measure_sample(const Snapshot& s, const Scene& scene, const MeasureOptions& o,
+                            const std::vector<IntruderPair>& pairs, bool with_cavity) {
+  SampleRecord r;
+  r.time = s.time;
+  r.step = s.step;
+  for (int k = 0; k < s.intruder_count; ++k) {
+    const BodyState& b = s.bodies[k];
+    r.drag.push_back(intruder_drag(b, scene.driving));
+    r.positions.push_back(b.position);
+    r.velocities.push_back(b.velocity);
+  }
+  for (const IntruderPair& p : pairs) r.pairs.push_back(pair_separation(s, p));
+  r.has_contacts = !s.contacts.empty();
+  if (r.has_contacts) {
+    const ContactGraph graph = build_contact_graph(s, o.network);
+    r.network[0] = network_stats(s, graph, Region::cell());
+    r.network[1] = network_stats(s, graph, Region::square(o.roi_centre, o.roi_side));
+    r.network[2] = network_stats(s, graph, moving_roi(s, o.moving_roi_dy, o.intruder_diameter));
+    r.chains = chain_stats(s);
+  }
+  if (with_cavity) {
+    r.cavities = intruder_cavities(s, scene.cell, o.cavity);
+    r.has_cavity = true;
+  }
+  return r;
+}
+
+MeasureObserver::MeasureObserver(const Scene& scene)
+    : MeasureObserver(scene, default_measure_options(scene)) {}
+
+MeasureObserver::MeasureObserver(const Scene& scene, MeasureOptions options)
+    : scene_(scene), options_(std::move(options)) {}
+
+void MeasureObserver::on_sample(const Snapshot& s) {
+  if (records_.empty()) {
+    roles_ = intruder_roles(scene_.intruders.arrangement, s);
+    pairs_ = intruder_pairs(roles_);
+  }
+  const long index = static_cast<long>(records_.size());
+  const bool cavity = options_.cavity_every > 0 && index % options_.cavity_every == 0;
+  records_.push_back(measure_sample(s, scene_, options_, pairs_, cavity));
+  if (options_.field_every > 0 && index % options_.field_every == 0 &&
+      !options_.field_dir.empty()) {
+    const CoarseField f = coarse_grain(s, scene_.cell, options_.field);
+    write_field_file(f, options_.field_dir + "/" + field_file_name(s.step));
+  }
+}
+
+GroupOutcome MeasureObserver::pattern() const {
+  std::vector<PairSeries> series(pairs_.size());
+  for (const SampleRecord& r : records_)
+    for (std::size_t p = 0; p < pairs_.size() && p < r.pairs.size(); ++p) {
+      series[p].times.push_back(r.time);
+      series[p].values.push_back(r.pairs[p]);
+    }
+  return classify_group(pairs_, series, static_cast<int>(roles_.size()), options_.intruder_diameter,
+                        options_.pattern);
+}
+
+void MeasureObserver::finish(nlohmann::json& summary, const std::string& out_dir) const {
+  const std::vector<CsvTable> t = tables();
+  const std::vector<std::string> names = table_names();
+  for (std::size_t k = 0; k < t.size(); ++k) t[k].write(out_dir + "/" + names[k]);
+  summary["measures"] = summary_json();
+}
+
+std::string MeasureObserver::summary_text() const {
+  const nlohmann::json m = summary_json();
+  std::ostringstream out;
+  char line[200];
+  const auto& drag = m["drag"]["mean_over_intruders"];
+  std::snprintf(line, sizeof(line), "drag (mean over intruders): %.4g +- %.2g N (%d samples)\n",
+                drag["mean"].get<double>(), drag["stderr"].get<double>(),
+                drag["samples"].get<int>());
+  out << line;
+  if (m["network"].contains("cell")) {
+    const auto& c = m["network"]["cell"];
+    std::snprintf(line, sizeof(line), "whole cell: Z = %.3f, N = %.0f, rho = %.3f\n",
+                  c["Z"]["mean"].get<double>(), c["N"]["mean"].get<double>(),
+                  c["rho"]["mean"].get<double>());
+    out << line;
+  }
+  out << "pattern: " << m["trajectories"]["pattern"].get<std::string>() << "\n";
+  return out.str();
+}
+
+}  // namespace granbox
