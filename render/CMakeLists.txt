@@ -1,1 +1,26 @@
-# OSMesa renderer (the only code that includes GL/OSMesa headers).
+# OSMesa renderer (the only code that includes GL/OSMesa headers). Depends on granbox_core only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(ZLIB REQUIRED)
+
+add_library(granbox_render STATIC
+  chains.cpp
+  palette.cpp
+  view.cpp
+  world_layers.cpp
+  overlay.cpp
+  osmesa_context.cpp
+  gl_pipeline.cpp
+  renderer.cpp
+  png.cpp
+  ffmpeg_pipe.cpp
+  frame_sink.cpp
+  frame_schedule.cpp)
+target_include_directories(granbox_render PUBLIC ${PROJECT_SOURCE_DIR})
+# stb is used header-only (implementations compiled static inside our own files), so only its
+# include directory is taken from pkg-config, not libstb.so.
+target_include_directories(granbox_render PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(granbox_render
+  PUBLIC granbox_core Threads::Threads
+  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB)

@@ -1,0 +1,144 @@
+#include "render/ffmpeg_pipe.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+extern char** environ;
+
+namespace granbox::render {
+namespace {
+
+// write() that reports a closed pipe as EPIPE instead of killing the process with SIGPIPE:
+// SIGPIPE is blocked on this thread for the call and a pending one is consumed afterwards.
+bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
+  sigset_t pipe_signal, previous;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, &previous);
+  bool ok = true;
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ok = false;
+      break;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  if (!ok && errno == EPIPE) {
+    const timespec zero{0, 0};
+    sigtimedwait(&pipe_signal, nullptr, &zero);
+  }
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  return ok;
+}
+
+}  // namespace
+
+std::string find_executable(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+FfmpegPipe::FfmpegPipe(const std::filesystem::path& movie, int width, int height, double fps)
+    : movie_(movie), width_(width), height_(height) {
+  const std::string ffmpeg = find_executable("ffmpeg");
+  if (ffmpeg.empty())
+    throw std::runtime_error("ffmpeg not found on PATH: no movie " + movie.string() +
+                             " (install ffmpeg, e.g. apt-get install ffmpeg)");
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot create a pipe to ffmpeg: ") +
+                             std::strerror(errno));
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string rate = std::to_string(fps);
+  std::vector<std::string> args = {"ffmpeg",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   size,
+                                   "-r",
+                                   rate,
+                                   "-i",
+                                   "-",
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   "veryfast",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   movie.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (error != 0) {
+    ::close(fds[1]);
+    throw std::runtime_error("cannot start " + ffmpeg + ": " + std::strerror(error));
+  }
+  fd_ = fds[1];
+  pid_ = pid;
+}
+
+FfmpegPipe::~FfmpegPipe() {
+  try {
+    close();
+  } catch (...) {
+    // destructors do not throw; close() explicitly to see the error
+  }
+}
+
+void FfmpegPipe::write(const Image& frame) {
+  if (fd_ < 0) throw std::runtime_error("movie " + movie_.string() + " is already closed");
+  if (frame.width != width_ || frame.height != height_)
+    throw std::runtime_error("movie frames must all have the same size");
+  if (!write_all(fd_, frame.rgb.data(), frame.rgb.size()))
+    throw std::runtime_error("ffmpeg stopped accepting frames for " + movie_.string() + ": " +
+                             std::strerror(errno));
+}
+
+void FfmpegPipe::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (pid_ < 0) return;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("ffmpeg failed to write " + movie_.string() + " (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+}
+
+}  // namespace granbox::render
