@@ -1,2 +1,7 @@
-add_library(granbox_scene STATIC scene_io.cpp)
+add_library(granbox_scene STATIC
+  scene_io.cpp
+  scene_keys.cpp
+  scene_reader.cpp
+  scene_writer.cpp
+  toml_access.cpp)
 target_link_libraries(granbox_scene PUBLIC granbox_core PRIVATE tomlplusplus::tomlplusplus)

@@ -16,7 +16,13 @@ Scene read_scene_file(const std::string& path, const std::vector<std::string>& o
 Scene read_scene_string(const std::string& text, const std::string& source_name,
                         const std::vector<std::string>& overrides = {});
 
-// The fully resolved scene as a TOML document that read_scene_string reads back unchanged.
+// The fully resolved scene as a TOML document that read_scene_string reads back unchanged
+// (every key, the materials used included). Throws std::invalid_argument when two
+// different materials share a name (a file cannot express that).
 std::string write_scene_toml(const Scene& scene);
+
+// Conditions that are allowed but suspicious (e.g. run.dem.dt above 10% of the Rayleigh
+// time), one sentence each, for the CLI to print; empty when there are none.
+std::vector<std::string> scene_warnings(const Scene& scene);
 
 }  // namespace granbox

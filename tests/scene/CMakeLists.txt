@@ -1,1 +1,4 @@
-# Tests for scene are added here.
+granbox_add_test(NAME scene_test
+  SOURCES scene_defaults_test.cpp scene_errors_test.cpp scene_override_test.cpp
+          scene_files_test.cpp
+  LIBS granbox_scene tomlplusplus::tomlplusplus)

@@ -1,0 +1,145 @@
+#include "scene/scene_keys.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace granbox::scene_detail {
+
+const std::vector<TableSchema>& scene_schema() {
+  static const std::vector<TableSchema> schema = {
+      {"",
+       {"name"},
+       {"cell", "grains", "intruders", "driving", "materials", "pairs", "basal", "run", "prep",
+        "output"}},
+      {"cell", {"Lx", "Ly", "periodic_x", "wall_material"}, {}},
+      {"grains",
+       {"small_diameter", "large_diameter", "height", "material", "split", "large_fraction",
+        "packing_fraction", "count"},
+       {}},
+      {"intruders",
+       {"diameter", "height", "material", "arrangement", "dx", "dy", "dx_d", "dy_d", "start",
+        "positions"},
+       {}},
+      {"driving", {"mode", "velocity", "thrust", "fix_rotation"}, {}},
+      {"materials", {}, {"*"}},
+      {"materials.*", {"E", "nu", "rho"}, {}},
+      {"pairs",
+       {},
+       {"grain_grain", "grain_intruder", "grain_wall", "intruder_intruder", "intruder_wall"}},
+      {"pairs.grain_grain", {"restitution", "friction"}, {}},
+      {"pairs.grain_intruder", {"restitution", "friction"}, {}},
+      {"pairs.grain_wall", {"restitution", "friction"}, {}},
+      {"pairs.intruder_intruder", {"restitution", "friction"}, {}},
+      {"pairs.intruder_wall", {"restitution", "friction"}, {}},
+      {"basal", {"threshold_speed", "gravity"}, {"grain", "intruder"}},
+      {"basal.grain", {"static", "dynamic"}, {}},
+      {"basal.intruder", {"static", "dynamic"}, {}},
+      {"run",
+       {"engine", "duration", "sample_interval", "seed", "threads", "drag_skip", "stop_at_far_wall",
+        "far_wall_distance", "stop_when_stalled", "stall_speed", "stall_time"},
+       {"box2d", "dem"}},
+      {"run.box2d",
+       {"dt", "velocity_iterations", "position_iterations", "restitution_threshold",
+        "warm_starting"},
+       {}},
+      {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
+      {"prep", {"initial_spread", "relax_time", "packing_file"}, {}},
+      {"output",
+       {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height"},
+       {}},
+  };
+  return schema;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      row[j] = std::min({above + 1, row[j - 1] + 1, substitution});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest_key(std::string_view key, const std::vector<std::string_view>& candidates) {
+  const std::size_t limit = std::max<std::size_t>(2, key.size() / 3);
+  std::string best;
+  std::size_t best_distance = limit + 1;
+  for (std::string_view c : candidates) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = std::string(c);
+    }
+  }
+  return best;
+}
+
+namespace {
+
+const TableSchema* find_schema(std::string_view path) {
+  for (const TableSchema& t : scene_schema()) {
+    if (t.path == path) return &t;
+  }
+  return nullptr;
+}
+
+std::string join(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+bool contains(const std::vector<std::string_view>& list, std::string_view name) {
+  return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+[[noreturn]] void refuse_unknown(const TableSchema& schema, const std::string& dotted,
+                                 const toml::key& key, const toml::node& node,
+                                 const Locator& locator) {
+  std::vector<std::string_view> candidates = schema.keys;
+  for (std::string_view t : schema.tables) {
+    if (t != "*") candidates.push_back(t);
+  }
+  std::string message =
+      std::string(node.is_table() ? "unknown table '" : "unknown key '") + dotted + "'";
+  const std::string suggestion = nearest_key(key.str(), candidates);
+  if (!suggestion.empty()) {
+    message += "; did you mean '" + suggestion + "'?";
+  } else {
+    std::string list;
+    for (std::string_view c : candidates) list += (list.empty() ? "" : ", ") + std::string(c);
+    message += "; valid here: " + list;
+  }
+  const toml::source_region& where = key.source().begin.line ? key.source() : node.source();
+  locator.fail(dotted, where, message);
+}
+
+void check_table(const toml::table& table, const TableSchema& schema, const std::string& prefix,
+                 const Locator& locator) {
+  for (auto&& [key, node] : table) {
+    const std::string dotted = join(prefix, key.str());
+    if (contains(schema.keys, key.str())) continue;  // value types are checked when read
+    const bool named_table = contains(schema.tables, key.str());
+    if (!named_table && !contains(schema.tables, "*")) {
+      refuse_unknown(schema, dotted, key, node, locator);
+    }
+    if (!node.is_table()) {
+      locator.fail(dotted, node.source(), "expected a table, got " + describe_type(node));
+    }
+    const std::string child_path = join(std::string(schema.path), named_table ? key.str() : "*");
+    check_table(*node.as_table(), *find_schema(child_path), dotted, locator);
+  }
+}
+
+}  // namespace
+
+void check_known_keys(const toml::table& root, const Locator& locator) {
+  check_table(root, *find_schema(""), "", locator);
+}
+
+}  // namespace granbox::scene_detail

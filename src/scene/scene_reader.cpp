@@ -1,0 +1,317 @@
+#include "scene/scene_reader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "core/rayleigh.h"
+#include "scene/scene_names.h"
+
+namespace granbox::scene_detail {
+namespace {
+
+constexpr double kMaxDemStepFraction = 0.2;  // dt refused above this share of T_R
+constexpr int kMaxThreads = 4096;
+constexpr int kMaxIterations = 100000;
+constexpr int kMaxFrameSide = 16384;  // px
+
+const Range& poisson_range() {
+  static const Range r = interval(-1.0, false, 0.5, true);
+  return r;
+}
+
+// The materials a scene can name: the built-in ones (the defaults of core/scene.h), then
+// those of [materials.<name>] (overriding or new).
+class MaterialTable {
+ public:
+  explicit MaterialTable(const Scene& defaults)
+      : list_{defaults.grains.material, defaults.intruders.material, defaults.wall_material} {}
+
+  void read(const Section& materials) {
+    if (!materials.table()) return;
+    for (auto&& [key, node] : *materials.table()) read_one(materials.sub(key.str()));
+  }
+
+  Material resolve(const Section& s, std::string_view key, const Material& current) const {
+    std::string name = current.name;
+    s.string(key, name);
+    for (const Material& m : list_) {
+      if (m.name == name) return m;
+    }
+    std::string known;
+    for (const Material& m : list_) known += (known.empty() ? "\"" : ", \"") + m.name + "\"";
+    s.fail(key, "unknown material \"" + name + "\"; known: " + known + " (add a [materials." +
+                    name + "] table with E, nu and rho)");
+  }
+
+ private:
+  void read_one(const Section& s) {
+    const std::string name = s.path().substr(std::string("materials.").size());
+    Material* m = find(name);
+    const bool is_new = m == nullptr;
+    Material fresh{name, NAN, NAN, NAN};
+    Material& target = is_new ? fresh : *m;
+    s.number("E", target.youngs_modulus, positive());
+    s.number("nu", target.poisson_ratio, poisson_range());
+    s.number("rho", target.density, positive());
+    for (std::string_view key : {"E", "nu", "rho"}) {
+      if (is_new && !s.has(key)) {
+        s.fail(key, "new material \"" + name + "\" needs E, nu and rho; " + std::string(key) +
+                        " is missing");
+      }
+    }
+    if (is_new) list_.push_back(fresh);
+  }
+  Material* find(const std::string& name) {
+    for (Material& m : list_) {
+      if (m.name == name) return &m;
+    }
+    return nullptr;
+  }
+  std::vector<Material> list_;
+};
+
+template <class Enum>
+void read_choice(const Section& s, std::string_view key, const std::vector<std::string_view>& names,
+                 Enum& out) {
+  std::size_t index = 0;
+  if (s.choice(key, names, index)) out = static_cast<Enum>(index);
+}
+
+void read_name_choice(const Section& s, std::string_view key,
+                      const std::vector<std::string_view>& names, std::string& out) {
+  std::size_t index = 0;
+  if (s.choice(key, names, index)) out = std::string(names[index]);
+}
+
+void read_cell(const Section& s, const MaterialTable& materials, Scene& scene) {
+  s.number("Lx", scene.cell.length_x, positive());
+  s.number("Ly", scene.cell.length_y, positive());
+  s.boolean("periodic_x", scene.cell.periodic_x);
+  scene.wall_material = materials.resolve(s, "wall_material", scene.wall_material);
+}
+
+void read_grain_amount(const Section& s, GrainSpec& g) {
+  double phi = 0.0;
+  std::int64_t count = 0;
+  const bool has_phi = s.number("packing_fraction", phi, interval(0.0, false, 0.9, true));
+  const bool has_count = s.integer("count", count, 1, std::numeric_limits<int>::max());
+  if (has_phi && has_count) {
+    s.fail("count", "give grains.packing_fraction or grains.count, not both");
+  }
+  if (has_phi) {
+    g.packing_fraction = phi;
+    g.count.reset();
+  }
+  if (has_count) {
+    g.count = static_cast<int>(count);
+    g.packing_fraction.reset();
+  }
+}
+
+void read_grains(const Section& s, const MaterialTable& materials, GrainSpec& g) {
+  s.number("small_diameter", g.small_diameter, positive());
+  s.number("large_diameter", g.large_diameter, positive());
+  s.number("height", g.height, positive());
+  g.material = materials.resolve(s, "material", g.material);
+  read_choice(s, "split", split_names(), g.split);
+  s.number("large_fraction", g.large_fraction, interval(0.0, true, 1.0, true));
+  read_grain_amount(s, g);
+  if (g.small_diameter > g.large_diameter) {
+    s.fail(s.has("small_diameter") ? "small_diameter" : "large_diameter",
+           "small_diameter (" + format_plain(g.small_diameter) +
+               " m) is larger than large_diameter (" + format_plain(g.large_diameter) + " m)");
+  }
+}
+
+// A separation given in metres (key) or in intruder diameters (key + "_d").
+void read_separation(const Section& s, const std::string& key, double diameter, double& out) {
+  const std::string in_diameters = key + "_d";
+  double ratio = 0.0;
+  const bool metres = s.number(key, out, non_negative());
+  if (s.number(in_diameters, ratio, non_negative())) {
+    if (metres) {
+      s.fail(in_diameters, "give intruders." + key + " (m) or intruders." + in_diameters +
+                               " (intruder diameters), not both");
+    }
+    out = ratio * diameter;
+  }
+}
+
+void read_positions(const Section& s, IntruderSpec& in) {
+  const bool listed = in.arrangement == Arrangement::list;
+  const bool given = s.point_list("positions", in.positions);
+  if (listed && (!given || in.positions.empty())) {
+    s.fail(given ? "positions" : "arrangement",
+           "arrangement \"list\" needs intruders.positions = [[x, y], ...] (m)");
+  }
+  if (!listed && given) {
+    s.fail("positions", "intruders.positions is only read with arrangement = \"list\" (here \"" +
+                            std::string(arrangement_names()[static_cast<int>(in.arrangement)]) +
+                            "\")");
+  }
+}
+
+void read_intruders(const Section& s, const MaterialTable& materials, const CellSpec& cell,
+                    IntruderSpec& in) {
+  s.number("diameter", in.diameter, positive());
+  s.number("height", in.height, positive());
+  in.material = materials.resolve(s, "material", in.material);
+  read_choice(s, "arrangement", arrangement_names(), in.arrangement);
+  read_separation(s, "dx", in.diameter, in.dx);
+  read_separation(s, "dy", in.diameter, in.dy);
+  if (!s.point("start", in.start)) in.start = Vec2(cell.length_x / 4.0, cell.length_y / 2.0);
+  read_positions(s, in);
+}
+
+void read_driving(const Section& s, DrivingSpec& d) {
+  read_choice(s, "mode", driving_mode_names(), d.mode);
+  s.number("velocity", d.velocity, positive());
+  s.number("thrust", d.thrust, positive());
+  s.boolean("fix_rotation", d.fix_rotation);
+}
+
+void read_pair(const Section& s, PairCoefficients& p) {
+  s.number("restitution", p.restitution, interval(0.0, false, 1.0, true));
+  s.number("friction", p.friction, non_negative());
+}
+
+void read_pairs(const Section& s, PairTable& p) {
+  read_pair(s.sub("grain_grain"), p.grain_grain);
+  read_pair(s.sub("grain_intruder"), p.grain_intruder);
+  read_pair(s.sub("grain_wall"), p.grain_wall);
+  read_pair(s.sub("intruder_intruder"), p.intruder_intruder);
+  read_pair(s.sub("intruder_wall"), p.intruder_wall);
+}
+
+void read_basal_friction(const Section& s, BasalFriction& f) {
+  s.number("static", f.static_coefficient, non_negative());
+  s.number("dynamic", f.dynamic_coefficient, non_negative());
+}
+
+void read_basal(const Section& s, BasalSpec& b) {
+  s.number("threshold_speed", b.threshold_speed, positive());
+  s.number("gravity", b.gravity, positive());
+  read_basal_friction(s.sub("grain"), b.grain);
+  read_basal_friction(s.sub("intruder"), b.intruder);
+}
+
+void read_box2d(const Section& s, Box2dSettings& b) {
+  s.number("dt", b.dt, positive());
+  s.integer("velocity_iterations", b.velocity_iterations, 1, kMaxIterations);
+  s.integer("position_iterations", b.position_iterations, 0, kMaxIterations);
+  s.number("restitution_threshold", b.restitution_threshold, non_negative());
+  s.boolean("warm_starting", b.warm_starting);
+}
+
+void read_dem(const Section& s, DemSettings& d) {
+  s.number("dt", d.dt, positive());
+  read_name_choice(s, "normal_law", normal_law_names(), d.normal_law);
+  s.number("skin", d.skin, non_negative());
+  s.number("inertia_factor", d.inertia_factor, interval(0.0, false, 1.0, true));
+}
+
+void read_end_conditions(const Section& s, RunSpec& r) {
+  s.boolean("stop_at_far_wall", r.stop_at_far_wall);
+  s.number("far_wall_distance", r.far_wall_distance, positive());
+  s.boolean("stop_when_stalled", r.stop_when_stalled);
+  s.number("stall_speed", r.stall_speed, positive());
+  s.number("stall_time", r.stall_time, positive());
+}
+
+void check_run_times(const Section& s, const RunSpec& r) {
+  if (r.sample_interval > r.duration) {
+    s.fail(s.has("sample_interval") ? "sample_interval" : "duration",
+           "sample_interval (" + format_plain(r.sample_interval) + " s) is longer than duration (" +
+               format_plain(r.duration) + " s)");
+  }
+  if (r.drag_skip >= r.duration) {
+    s.fail(s.has("drag_skip") ? "drag_skip" : "duration",
+           "drag_skip (" + format_plain(r.drag_skip) + " s) leaves nothing of duration (" +
+               format_plain(r.duration) + " s) to average");
+  }
+}
+
+// The dem engine integrates explicitly: refuse steps that cannot resolve a contact.
+void check_dem_step(const Section& run, const Scene& scene) {
+  if (scene.run.engine != "dem") return;
+  const double rayleigh = scene_rayleigh_time(scene);
+  const double limit = kMaxDemStepFraction * rayleigh;
+  if (scene.run.dem.dt <= limit) return;
+  const Section dem = run.sub("dem");
+  const std::string message = "run.dem.dt = " + format_plain(scene.run.dem.dt) +
+                              " s is above 20% of the Rayleigh time " + format_plain(rayleigh) +
+                              " s (limit " + format_plain(limit) + " s; the paper used under 10%)";
+  if (dem.has("dt")) dem.fail("dt", message);
+  run.fail_at("engine", "run.dem.dt", message + "; the default dt applies: set run.dem.dt");
+}
+
+void read_run(const Section& s, RunSpec& r) {
+  read_name_choice(s, "engine", engine_names(), r.engine);
+  s.number("duration", r.duration, positive());
+  s.number("sample_interval", r.sample_interval, positive());
+  std::int64_t seed = 0;
+  if (s.integer("seed", seed, 0)) r.seed = static_cast<std::uint64_t>(seed);
+  s.integer("threads", r.threads, 1, kMaxThreads);
+  s.number("drag_skip", r.drag_skip, non_negative());
+  read_end_conditions(s, r);
+  check_run_times(s, r);
+  read_box2d(s.sub("box2d"), r.box2d);
+  read_dem(s.sub("dem"), r.dem);
+}
+
+void read_packing_file(const Section& s, const std::string& base_directory, std::string& out) {
+  std::string file;
+  if (!s.string("packing_file", file) || file.empty()) return;
+  namespace fs = std::filesystem;
+  fs::path path(file);
+  if (path.is_relative()) path = fs::absolute(fs::path(base_directory) / path);
+  path = path.lexically_normal();
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    s.fail("packing_file", "packing file not found: " + path.string());
+  }
+  out = path.string();
+}
+
+void read_prep(const Section& s, const std::string& base_directory, PrepSpec& p) {
+  s.number("initial_spread", p.initial_spread, interval(1.0, true, INFINITY, true));
+  s.number("relax_time", p.relax_time, non_negative());
+  read_packing_file(s, base_directory, p.packing_file);
+}
+
+void read_output(const Section& s, OutputSpec& o) {
+  s.boolean("contacts", o.contacts);
+  s.number("contacts_interval", o.contacts_interval, non_negative());
+  s.number("frames_interval", o.frames_interval, non_negative());
+  s.integer("frame_width", o.frame_width, 1, kMaxFrameSide);
+  s.integer("frame_height", o.frame_height, 1, kMaxFrameSide);
+}
+
+void read_name(const Section& root, std::string& name) {
+  if (root.string("name", name) && name.empty()) root.fail("name", "must not be empty");
+}
+
+}  // namespace
+
+Scene scene_from_table(const toml::table& root, const Locator& locator,
+                       const std::string& base_directory) {
+  Scene scene;
+  const Section doc(locator, &root, "");
+  MaterialTable materials(scene);
+  materials.read(doc.sub("materials"));
+  read_name(doc, scene.name);
+  read_cell(doc.sub("cell"), materials, scene);
+  read_grains(doc.sub("grains"), materials, scene.grains);
+  read_intruders(doc.sub("intruders"), materials, scene.cell, scene.intruders);
+  read_driving(doc.sub("driving"), scene.driving);
+  read_pairs(doc.sub("pairs"), scene.pairs);
+  read_basal(doc.sub("basal"), scene.basal);
+  read_run(doc.sub("run"), scene.run);
+  check_dem_step(doc.sub("run"), scene);
+  read_prep(doc.sub("prep"), base_directory, scene.prep);
+  read_output(doc.sub("output"), scene.output);
+  return scene;
+}
+
+}  // namespace granbox::scene_detail
