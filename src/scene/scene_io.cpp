@@ -95,7 +95,7 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
     if (dt > kDemStepWarningFraction * rayleigh) {
       warnings.push_back("run.dem.dt = " + scene_detail::format_plain(dt) +
                          " s is above 10% of the Rayleigh time " +
-                         scene_detail::format_plain(rayleigh) +
+                         scene_detail::format_short(rayleigh) +
                          " s; contacts may be poorly resolved");
     }
   }

@@ -240,8 +240,8 @@ void check_dem_step(const Section& run, const Scene& scene) {
   if (scene.run.dem.dt <= limit) return;
   const Section dem = run.sub("dem");
   const std::string message = "run.dem.dt = " + format_plain(scene.run.dem.dt) +
-                              " s is above 20% of the Rayleigh time " + format_plain(rayleigh) +
-                              " s (limit " + format_plain(limit) + " s; the paper used under 10%)";
+                              " s is above 20% of the Rayleigh time " + format_short(rayleigh) +
+                              " s (limit " + format_short(limit) + " s; the paper used under 10%)";
   if (dem.has("dt")) dem.fail("dt", message);
   run.fail_at("engine", "run.dem.dt", message + "; the default dt applies: set run.dem.dt");
 }

@@ -45,6 +45,13 @@ std::string format_plain(double v) {
   return std::string(buffer, result.ptr);
 }
 
+std::string format_short(double v) {
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 4);
+  return std::string(buffer, result.ptr);
+}
+
 std::string format_number(double v) {
   std::string text = format_plain(v);
   if (text.find_first_of(".eni") == std::string::npos) text += ".0";  // keep it a TOML float

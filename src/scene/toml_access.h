@@ -49,6 +49,7 @@ Range interval(double lo, bool lo_in, double hi, bool hi_in);
 // ("1.0", "2e-05"); format_plain leaves integral values bare ("1"), for messages.
 std::string format_number(double v);
 std::string format_plain(double v);
+std::string format_short(double v);  // 4 significant digits, for derived values in messages
 
 // One table of the document (possibly absent: then every getter finds nothing).
 class Section {

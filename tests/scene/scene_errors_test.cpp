@@ -117,7 +117,7 @@ const std::vector<BadCase>& bad_cases() {
       {"ThreadsZero", "[run]\nthreads = 0\n", "run.threads", 2, "must be in [1, 4096] (got 0)"},
       {"NegativeSeed", "[run]\nseed = -3\n", "run.seed", 2, "must be >= 0"},
       {"DemDtAboveRayleigh", "[run]\nengine = \"dem\"\n[run.dem]\ndt = 2e-5\n", "run.dem.dt", 4,
-       "run.dem.dt = 2e-05 s is above 20% of the Rayleigh time 8.7165"},
+       "run.dem.dt = 2e-05 s is above 20% of the Rayleigh time 8.717e-05 s (limit 1.743e-05 s"},
       {"DemDefaultDtAboveRayleigh",
        "[run]\nengine = \"dem\"\n[materials.steel]\nE = 1e14\n[materials.polyurethane]\nE = "
        "1e14\n",
