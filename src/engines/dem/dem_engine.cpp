@@ -6,6 +6,7 @@
 
 #include "core/basal.h"
 #include "core/error.h"
+#include "core/rayleigh.h"
 #include "engines/dem/basal_force.h"
 #include "engines/dem/contact_list.h"
 #include "engines/dem/dem_setup.h"

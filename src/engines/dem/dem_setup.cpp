@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/rayleigh.h"
 #include "engines/dem/contact_laws.h"
 
 namespace granbox::dem {
@@ -27,18 +28,6 @@ const Material& class_material(const Scene& scene, int c) {
 }
 
 }  // namespace
-
-double rayleigh_time(const Material& m, double radius) {
-  const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
-  return std::numbers::pi * radius * std::sqrt(m.density / shear_modulus) /
-         (0.1631 * m.poisson_ratio + 0.8766);
-}
-
-double scene_rayleigh_time(const Scene& scene) {
-  const double grain = rayleigh_time(scene.grains.material, 0.5 * scene.grains.small_diameter);
-  const double intruder = rayleigh_time(scene.intruders.material, 0.5 * scene.intruders.diameter);
-  return std::min(grain, intruder);
-}
 
 void check_dem_settings(const Scene& scene) {
   const DemSettings& s = scene.run.dem;

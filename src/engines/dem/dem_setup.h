@@ -8,13 +8,6 @@
 
 namespace granbox::dem {
 
-// Rayleigh time of a disk of the given material and radius, s:
-// T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
-double rayleigh_time(const Material& material, double radius);
-
-// The smallest Rayleigh time over the scene's grains (small diameter) and intruders, s.
-double scene_rayleigh_time(const Scene& scene);
-
 // Throws InputError (key run.dem.dt) when dt is not positive or above 20% of the Rayleigh
 // time; writes a warning to stderr above 10%. Also checks skin, inertia factor, threads.
 void check_dem_settings(const Scene& scene);
