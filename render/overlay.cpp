@@ -105,7 +105,7 @@ float add_gradient(std::vector<FlatVertex>& out, const BarLayout& bar, float top
 void add_force_bar(const Snapshot& snapshot, const FrameOptions& options, const BarLayout& bar,
                    float height, std::vector<FlatVertex>& out) {
   const float text_w = bar.width - 8 * bar.scale, x = bar.x + 4 * bar.scale;
-  float y = add_lines(out, x, 0.06f * height, wrap("contact force |f| / <|f|>", text_w, bar.scale),
+  float y = add_lines(out, x, 0.06f * height, wrap("contact force / mean force", text_w, bar.scale),
                       bar.scale);
   const double r_max = std::max(options.force_ratio_max, 1.5);
   std::vector<std::pair<double, std::string>> ticks;
@@ -120,7 +120,7 @@ void add_force_bar(const Snapshot& snapshot, const FrameOptions& options, const 
   const double mean = mean_contact_force(snapshot.contacts);
   std::vector<std::string> notes =
       wrap("above 1: load-bearing, below: dissipative", text_w, bar.scale);
-  notes.push_back("<|f|> =");
+  notes.push_back("mean force =");
   notes.push_back(format("%.3g N", mean));
   add_lines(out, x, y + 6 * bar.scale, notes, bar.scale);
 }
@@ -192,7 +192,7 @@ void add_overlay(const Snapshot& snapshot, const FrameOptions& options, const Vi
   if (strip <= 0) return;
   const float left = static_cast<float>(view.world_area_px);
   add_rect(out.overlay, left, 0, static_cast<float>(options.width),
-           static_cast<float>(options.height), palette::panel);
+           static_cast<float>(options.height), palette::strip);
   const int bars = (options.chains ? 1 : 0) + (options.heat_map ? 1 : 0);
   BarLayout bar{left, static_cast<float>(strip) / bars, std::max(1.0f, scale - 1)};
   if (options.chains) {

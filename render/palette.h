@@ -26,6 +26,7 @@ inline constexpr Rgba velocity{0, 158, 115, 255};       // Okabe-Ito bluish gree
 inline constexpr Rgba roi{86, 180, 233, 255};           // Okabe-Ito sky blue
 inline constexpr Rgba text{0, 0, 0, 255};               // overlay text
 inline constexpr Rgba panel{255, 255, 255, 215};        // translucent box behind overlays
+inline constexpr Rgba strip{250, 250, 250, 255};        // opaque colour-bar strip
 }  // namespace palette
 
 // Cividis at t in [0, 1] (clamped): dark blue -> grey -> yellow.

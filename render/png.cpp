@@ -40,6 +40,10 @@ unsigned char* zlib_compress_for_stb(unsigned char* data, int length, int* out_l
 namespace granbox::render {
 namespace {
 
+// Rendered frames are mostly flat colour: with no row filter, zlib's LZ77 finds the repeats
+// directly; this measured both faster and smaller than stb's per-row filter search.
+[[maybe_unused]] const bool png_filter_fixed = (stbi_write_force_png_filter = 0, true);
+
 void append_bytes(void* context, void* data, int size) {
   auto* out = static_cast<std::vector<std::uint8_t>*>(context);
   const auto* bytes = static_cast<const std::uint8_t*>(data);
