@@ -80,19 +80,26 @@ double accessible_free_area(const Snapshot& s, const CellSpec& cell, const Box& 
   Raster r = raster_over(big, h);
   const std::vector<double> d = clearance(s, cell, r, reach, -1);
   // Opening: union of the disks B(p, min(clearance(p), reach)) over the cells p whose
-  // clearance is at least the probe radius; each such disk is free space. inside[c] is the
-  // signed distance of cell c into that union.
+  // clearance is at least the probe radius; each such disk is free space. inside[q] is the
+  // signed distance of cell q into that union: a probe cell is inside its own disk; a cell
+  // nearer an obstacle looks for the probe cells around it.
+  const int k = static_cast<int>(reach / h) + 1;
   std::vector<double> inside(d.size(), -h);
   for (int j = 0; j < r.ny; ++j)
     for (int i = 0; i < r.nx; ++i) {
       const double c = d[j * r.nx + i];
-      if (c < o.probe_radius) continue;
-      const double rad = std::min(c, reach);
-      const int k = static_cast<int>(rad / h) + 1;
-      for (int dj = std::max(-k, -j); dj <= std::min(k, r.ny - 1 - j); ++dj)
-        for (int di = std::max(-k, -i); di <= std::min(k, r.nx - 1 - i); ++di) {
-          double& v = inside[(j + dj) * r.nx + i + di];
-          v = std::max(v, rad - h * std::sqrt(double(di * di + dj * dj)));
+      double& v = inside[j * r.nx + i];
+      if (c >= o.probe_radius) {
+        v = std::min(c, reach);
+        continue;
+      }
+      if (c < -h) continue;  // deep inside an obstacle
+      for (int jj = std::max(0, j - k); jj <= std::min(r.ny - 1, j + k); ++jj)
+        for (int ii = std::max(0, i - k); ii <= std::min(r.nx - 1, i + k); ++ii) {
+          const double cp = d[jj * r.nx + ii];
+          if (cp < o.probe_radius) continue;
+          const double dist = h * std::sqrt(double((ii - i) * (ii - i) + (jj - j) * (jj - j)));
+          v = std::max(v, std::min(cp, reach) - dist);
         }
     }
   double cells = 0.0;

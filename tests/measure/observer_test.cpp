@@ -1,0 +1,109 @@
+// MeasureObserver and analyze_run end to end on a small synthetic run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lattices.h"
+#include "measure/measures.h"
+#include "output/snapshot_io.h"
+
+namespace granbox {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scene duo_scene() {
+  Scene scene;
+  scene.intruders.arrangement = Arrangement::type_IV;
+  scene.intruders.dy = 0.04;
+  scene.driving.mode = DrivingMode::velocity;
+  scene.run.drag_skip = 0.5;
+  return scene;
+}
+
+// Two intruders side by side in y, pushed along x through a 10 x 10 square lattice: the
+// contact forces on the intruders give drag 1 + k % 2 (upper) and 2 (lower) at sample k.
+Snapshot sample(int k) {
+  Snapshot s = test::square_lattice(10, 0.002);
+  for (BodyState& b : s.bodies) b.id += 2;
+  for (ContactRecord& c : s.contacts) {
+    c.i += 2;
+    if (!is_wall(c.j)) c.j += 2;
+  }
+  s.intruder_count = 2;
+  s.bodies.insert(s.bodies.begin(),
+                  {test::disk(0, 0.1 + 0.001 * k, 0.18, 0.008, BodyKind::intruder),
+                   test::disk(1, 0.1 + 0.001 * k, 0.22, 0.008, BodyKind::intruder)});
+  s.bodies[0].contact_force = Vec2(-2.0, 0.3);
+  s.bodies[1].contact_force = Vec2(-1.0 - k % 2, 0.0);
+  s.time = 0.1 * k;
+  s.step = 100 * k;
+  return s;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Observer, AveragesDragOverTheWindowAndWritesTables) {
+  const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_observer_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  MeasureObserver observer(duo_scene());
+  for (int k = 0; k < 40; ++k) observer.on_sample(sample(k));
+  nlohmann::json summary = {{"scene", "duo"}};
+  observer.finish(summary, dir.string());
+
+  EXPECT_EQ(summary["scene"], "duo");  // what was there stays
+  const nlohmann::json& m = summary["measures"];
+  // Window [0.5, 3.9] s: samples 5..39. Lower intruder 2 N always; upper alternates 2, 1
+  // starting with k = 5 (2 N): 18 x 2 + 17 x 1 over 35 samples.
+  EXPECT_DOUBLE_EQ(m["drag"]["per_intruder"]["lower"]["mean"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(m["drag"]["per_intruder"]["lower"]["stderr"].get<double>(), 0.0);
+  EXPECT_NEAR(m["drag"]["per_intruder"]["upper"]["mean"].get<double>(), 53.0 / 35.0, 1e-12);
+  EXPECT_EQ(m["drag"]["mean_over_intruders"]["samples"].get<int>(), 35);
+  EXPECT_DOUBLE_EQ(m["network"]["cell"]["Z"]["mean"].get<double>(), 400.0 / 102.0);
+  EXPECT_EQ(m["trajectories"]["pattern"], "separation_kept");
+  EXPECT_NEAR(m["trajectories"]["pairs"][0]["final_dy_m"].get<double>(), 0.04, 1e-12);
+  EXPECT_TRUE(m["cavity"].contains("upper"));
+
+  for (const std::string& name : MeasureObserver::table_names())
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  const std::string drag = read_text((dir / "drag.csv").string());
+  EXPECT_EQ(drag.substr(0, drag.find('\n')), "t_s,step,drag_lower_N,drag_upper_N,drag_mean_N");
+  EXPECT_EQ(std::count(drag.begin(), drag.end(), '\n'), 41);
+  EXPECT_NE(read_text((dir / "network.csv").string()).find("cell_Z,"), std::string::npos);
+  EXPECT_NE(observer.summary_text().find("separation_kept"), std::string::npos);
+}
+
+TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
+  const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_analyze_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "snapshots");
+  MeasureObserver live(duo_scene());
+  std::vector<std::string> files;
+  for (int k = 0; k < 12; ++k) {
+    const Snapshot s = sample(k);
+    live.on_sample(s);
+    files.push_back((dir / "snapshots" / snapshot_file_name(s.step)).string());
+    write_snapshot_file(s, files.back());
+  }
+  const nlohmann::json summary = analyze_run(duo_scene(), files, (dir / "out").string());
+  EXPECT_EQ(summary["measures"], live.summary_json());
+  const std::vector<CsvTable> tables = live.tables();
+  const std::vector<std::string> names = MeasureObserver::table_names();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    EXPECT_EQ(read_text((dir / "out" / names[k]).string()), tables[k].text()) << names[k];
+  // Fields every 10 samples: samples 0 and 10.
+  EXPECT_TRUE(fs::exists(dir / "out" / "fields" / field_file_name(0)));
+  EXPECT_TRUE(fs::exists(dir / "out" / "fields" / field_file_name(1000)));
+  EXPECT_FALSE(fs::exists(dir / "out" / "fields" / field_file_name(100)));
+}
+
+}  // namespace
+}  // namespace granbox
