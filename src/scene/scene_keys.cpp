@@ -40,12 +40,13 @@ const std::vector<TableSchema>& scene_schema() {
        {"box2d", "dem"}},
       {"run.box2d",
        {"dt", "velocity_iterations", "position_iterations", "restitution_threshold",
-        "warm_starting"},
+        "warm_starting", "allow_sleeping"},
        {}},
       {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
       {"prep", {"initial_spread", "relax_time", "packing_file"}, {}},
       {"output",
-       {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height"},
+       {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",
+        "checkpoint_interval"},
        {}},
   };
   return schema;

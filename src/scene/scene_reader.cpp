@@ -202,6 +202,7 @@ void read_box2d(const Section& s, Box2dSettings& b) {
   s.integer("position_iterations", b.position_iterations, 0, kMaxIterations);
   s.number("restitution_threshold", b.restitution_threshold, non_negative());
   s.boolean("warm_starting", b.warm_starting);
+  s.boolean("allow_sleeping", b.allow_sleeping);
 }
 
 void read_dem(const Section& s, DemSettings& d) {
@@ -286,6 +287,7 @@ void read_output(const Section& s, OutputSpec& o) {
   s.number("frames_interval", o.frames_interval, non_negative());
   s.integer("frame_width", o.frame_width, 1, kMaxFrameSide);
   s.integer("frame_height", o.frame_height, 1, kMaxFrameSide);
+  s.number("checkpoint_interval", o.checkpoint_interval, non_negative());
 }
 
 void read_name(const Section& root, std::string& name) {

@@ -189,6 +189,7 @@ void write_run(TomlWriter& w, const RunSpec& r) {
   w.integer("position_iterations", r.box2d.position_iterations, "per step");
   w.number("restitution_threshold", r.box2d.restitution_threshold, "m/s");
   w.boolean("warm_starting", r.box2d.warm_starting, "");
+  w.boolean("allow_sleeping", r.box2d.allow_sleeping, "resting clusters sleep until touched");
   w.table("run.dem");
   w.number("dt", r.dem.dt, "s");
   w.string("normal_law", r.dem.normal_law, "\"hertz\" or \"hertz_disk\"");
@@ -207,6 +208,7 @@ void write_prep_output(TomlWriter& w, const PrepSpec& p, const OutputSpec& o) {
   w.number("frames_interval", o.frames_interval, "s; 0: no frames");
   w.integer("frame_width", o.frame_width, "px");
   w.integer("frame_height", o.frame_height, "px");
+  w.number("checkpoint_interval", o.checkpoint_interval, "s; 0: only on SIGINT/SIGTERM");
 }
 
 }  // namespace

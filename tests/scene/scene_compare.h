@@ -80,6 +80,7 @@ inline void expect_same_run(const RunSpec& a, const RunSpec& b) {
   EXPECT_EQ(a.box2d.position_iterations, b.box2d.position_iterations);
   EXPECT_EQ(a.box2d.restitution_threshold, b.box2d.restitution_threshold);
   EXPECT_EQ(a.box2d.warm_starting, b.box2d.warm_starting);
+  EXPECT_EQ(a.box2d.allow_sleeping, b.box2d.allow_sleeping);
   EXPECT_EQ(a.dem.dt, b.dem.dt);
   EXPECT_EQ(a.dem.normal_law, b.dem.normal_law);
   EXPECT_EQ(a.dem.skin, b.dem.skin);
@@ -95,6 +96,7 @@ inline void expect_same_io(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.output.frames_interval, b.output.frames_interval);
   EXPECT_EQ(a.output.frame_width, b.output.frame_width);
   EXPECT_EQ(a.output.frame_height, b.output.frame_height);
+  EXPECT_EQ(a.output.checkpoint_interval, b.output.checkpoint_interval);
 }
 
 // Every field except source_path.

@@ -122,10 +122,20 @@ Scene everything_changed() {
   s.run.seed = 987654321012345ULL;
   s.run.threads = 2;
   s.run.drag_skip = 0.1;
-  s.run.box2d = {1e-4, 12, 4, 0.5, false};
+  s.run.box2d.dt = 1e-4;
+  s.run.box2d.velocity_iterations = 12;
+  s.run.box2d.position_iterations = 4;
+  s.run.box2d.restitution_threshold = 0.5;
+  s.run.box2d.warm_starting = false;
+  s.run.box2d.allow_sleeping = false;
   s.run.dem = {1e-7, "hertz_disk", 1e-4, 0.4};
   s.prep = {1.5, 0.05, ""};
-  s.output = {false, 0.02, 0.04, 640, 480};
+  s.output.contacts = false;
+  s.output.contacts_interval = 0.02;
+  s.output.frames_interval = 0.04;
+  s.output.frame_width = 640;
+  s.output.frame_height = 480;
+  s.output.checkpoint_interval = 2.5;
   return s;
 }
 
