@@ -1,12 +1,9 @@
-// The paper's preparation protocol: grains placed at random without overlap over a box
-// prep.initial_spread times the cell (same centre), the intruders scaled with the box so they
-// end at their requested centres; the box is then compressed toward its centre in affine
-// steps, each followed by a soft-disk relaxation, until it is the cell; a final relaxation
-// leaves no overlap at all (every radius is inflated by a small skin while relaxing).
+// The paper's preparation protocol (see packing_prep.h). While relaxing, every radius counts
+// as radius + skin; stopping once the inflated overlaps are below the skin leaves every true
+// overlap negative, so the packing has no overlap at all.
 #include "prep/packing_prep.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "prep/grain_counts.h"
 #include "prep/random_placement.h"
@@ -20,7 +17,7 @@ constexpr int compression_steps = 30;          // affine steps from the spread b
 constexpr double skin_share = 0.002;           // relaxation skin / smallest radius
 constexpr double step_tolerance_share = 0.02;  // overlap allowed between steps / smallest radius
 constexpr int step_iterations = 4000;          // FIRE iterations at most per compression step
-constexpr int final_iterations = 400000;       // FIRE iterations at most in the final relaxation
+constexpr int final_iterations = 100000;       // FIRE iterations at most in the final relaxation
 constexpr int placement_attempts = 2000;       // random tries per grain
 
 // Grain kinds in a random order (Fisher-Yates driven by the packing's own stream).
@@ -112,10 +109,14 @@ Packing prepare_packing(const Scene& scene, const std::function<void(double)>& p
   compress(d, scene, intruders, progress);
   const prep::RelaxResult final_state = prep::relax(d, d.skin, final_iterations);
   if (!final_state.converged)
-    throw std::runtime_error("packing preparation did not relax: largest overlap " +
-                             std::to_string(final_state.max_overlap) + " m after " +
-                             std::to_string(final_state.iterations) +
-                             " iterations (packing fraction too close to jamming?)");
+    throw InputError(scene.source_path, 0,
+                     scene.grains.count ? "grains.count" : "grains.packing_fraction",
+                     "the grains jam before they fill the cell: packing fraction " +
+                         std::to_string(prep::grain_counts(scene).packing_fraction) +
+                         " left overlaps of " + std::to_string(final_state.max_overlap) +
+                         " m after " + std::to_string(final_state.iterations) +
+                         " relaxation iterations; ask for less (walls lower the jamming "
+                         "point below 0.84)");
   if (progress) progress(1.0);
   return to_packing(scene, d, kinds);
 }
