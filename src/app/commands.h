@@ -18,6 +18,7 @@ struct RunArgs {
   std::string out_dir;  // -o DIR; default runs/<scene name>
   bool force = false;   // replace an earlier run in out_dir
   bool quiet = false;   // no progress line
+  std::string resume;   // --resume RUN_DIR: continue that run from its checkpoint
 };
 
 int check_command(const SceneArgs& args);

@@ -6,8 +6,8 @@
 
 namespace {
 
-void add_scene_options(CLI::App* command, granbox::SceneArgs& args) {
-  command->add_option("scene", args.scene_path, "scene file (TOML)")->required();
+void add_scene_options(CLI::App* command, granbox::SceneArgs& args, bool required = true) {
+  command->add_option("scene", args.scene_path, "scene file (TOML)")->required(required);
   command->add_option("--set", args.overrides,
                       "override a scene key, e.g. --set grains.packing_fraction=0.72 "
                       "(TOML value; repeatable)");
@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
 
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
-  add_scene_options(run, run_args.scene);
+  add_scene_options(run, run_args.scene, false);
+  run->add_option("--resume", run_args.resume,
+                  "continue the run in RUN_DIR from its last checkpoint (no scene, no --set)");
   run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
   run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
   run->add_flag("-q,--quiet", run_args.quiet, "no progress line");

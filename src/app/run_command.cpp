@@ -62,7 +62,51 @@ void check_packing_matches(const Scene& scene, const Packing& packing) {
 
 }  // namespace
 
+namespace {
+
+// granbox run --resume RUN_DIR: the run's own scene, packing and checkpoint.
+int resume_command(const RunArgs& args) {
+  namespace fs = std::filesystem;
+  const std::string dir = args.resume;
+  Scene scene;
+  Packing packing;
+  try {
+    if (!args.scene.scene_path.empty() || !args.scene.overrides.empty() ||
+        !args.scene.engine.empty() || !args.out_dir.empty())
+      throw InputError(dir, 0, "",
+                       "--resume continues a run as it was: give no scene, --set, --engine or -o");
+    if (!fs::is_directory(dir)) throw InputError(dir, 0, "", "no such run directory");
+    if (fs::exists(fs::path(dir) / "DONE"))
+      throw InputError(dir, 0, "", "this run is already completed (DONE exists)");
+    if (!fs::exists(fs::path(dir) / "checkpoint.bin"))
+      throw InputError(dir, 0, "", "no checkpoint.bin to resume from");
+    scene = read_scene_file(dir + "/scene.toml");
+    packing = load_packing(dir + "/packing.txt");
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  install_signal_handlers();
+  try {
+    RunLoop loop(scene, packing, dir, args.quiet, &g_signal);
+    loop.resume_from_checkpoint();
+    const RunOutcome outcome = loop.run();
+    if (!args.quiet) std::cerr << outcome.message << "\n";
+    return outcome.exit_code;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
 int run_command(const RunArgs& args) {
+  if (!args.resume.empty()) return resume_command(args);
+  if (args.scene.scene_path.empty()) {
+    std::cerr << "error: run needs a scene file (or --resume RUN_DIR)\n";
+    return 2;
+  }
   Scene scene;
   Packing packing;
   std::string out_dir;

@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
-#include "app/runaway.h"
 #include "measure/drag.h"
 #include "measure/statistics.h"
 #include "output/atomic_file.h"
@@ -34,8 +35,16 @@ std::string format_hms(double seconds) {
   return buffer;
 }
 
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 const std::vector<std::string> kIntruderColumns = {
-    "t_s",  "id",   "x_m",  "y_m",        "vx_m_s",     "vy_m_s",     "omega_rad_s",
+    "t_s",  "id",   "x_m",        "y_m",    "vx_m_s",     "vy_m_s", "omega_rad_s",
     "Fx_N", "Fy_N", "Fdrive_x_N", "drag_N", "drag_mean_N"};
 
 }  // namespace
@@ -49,26 +58,49 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   const double dt = engine_->dt();
   total_steps_ = std::llround(scene_.run.duration / dt);
   sample_every_ = steps_for(scene_.run.sample_interval, dt);
+  const double sample_dt = static_cast<double>(sample_every_) * dt;
   const double contacts_interval = scene_.output.contacts_interval > 0
                                        ? scene_.output.contacts_interval
                                        : scene_.run.sample_interval;
-  contacts_every_ = sample_every_ * std::max<std::int64_t>(
-                                        1, std::llround(contacts_interval /
-                                                        (static_cast<double>(sample_every_) * dt)));
-  const int n = packing_.intruder_count;
-  drag_sum_.assign(n, 0.0);
-  drag_series_.assign(n, {});
-  intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns);
-  if (scene_.output.contacts) std::filesystem::create_directories(out_dir_ + "/snapshots");
+  contacts_every_ = sample_every_ * steps_for(contacts_interval, sample_dt);
+  if (scene_.output.checkpoint_interval > 0) {
+    if (engine_->supports_checkpoints())
+      checkpoint_every_ = sample_every_ * steps_for(scene_.output.checkpoint_interval, sample_dt);
+    else
+      checkpoint_note_ = "the " + std::string(engine_->name()) + " engine cannot checkpoint";
+  }
+  const std::size_t n = static_cast<std::size_t>(packing_.intruder_count);
+  state_.drag_sum.assign(n, 0.0);
+  state_.drag_series.assign(n, {});
 }
 
 RunLoop::~RunLoop() = default;
 
+void RunLoop::resume_from_checkpoint() {
+  const std::string path = out_dir_ + "/checkpoint.bin";
+  std::string engine_state;
+  decode_checkpoint(read_file(path), path, state_, engine_state);
+  engine_->restore_state(engine_state);
+  if (engine_->steps() != state_.step)
+    throw std::runtime_error("checkpoint '" + path + "' is inconsistent (step count)");
+  intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns.size(),
+                                              state_.intruder_csv_bytes);
+  // Snapshot files from after the checkpoint are written again as the run continues.
+  for (const std::string& f : list_snapshot_files(out_dir_)) {
+    const std::string name = std::filesystem::path(f).filename().string();
+    if (std::stoll(name.substr(5, 9)) > state_.step) std::filesystem::remove(f);
+  }
+  std::filesystem::remove(out_dir_ + "/summary.json");
+  resumed_ = true;
+}
+
+double RunLoop::wall_time() const { return state_.wall_time + (wall_seconds() - wall_start_); }
+
 void RunLoop::accumulate_step() {
   engine_->intruders(intruders_);
   for (std::size_t k = 0; k < intruders_.size(); ++k)
-    drag_sum_[k] += intruder_drag(intruders_[k], scene_.driving);
-  ++drag_steps_;
+    state_.drag_sum[k] += intruder_drag(intruders_[k], scene_.driving);
+  ++state_.drag_steps;
 }
 
 void RunLoop::sample(bool write_contacts) {
@@ -77,23 +109,25 @@ void RunLoop::sample(bool write_contacts) {
   if (write_contacts) {
     write_snapshot_file(snapshot_,
                         out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
-    ++snapshots_written_;
+    ++state_.snapshots_written;
   }
   engine_->intruders(intruders_);
+  const double steps = static_cast<double>(state_.drag_steps);
   for (std::size_t k = 0; k < intruders_.size(); ++k) {
     const BodyState& b = intruders_[k];
     const Vec2 medium = b.contact_force + b.basal_force;
     const double drag = intruder_drag(b, scene_.driving);
-    const double mean = drag_steps_ > 0 ? drag_sum_[k] / static_cast<double>(drag_steps_) : drag;
+    const double mean = state_.drag_steps > 0 ? state_.drag_sum[k] / steps : drag;
     intruder_csv_->row({t, static_cast<double>(b.id), b.position.x(), b.position.y(),
                         b.velocity.x(), b.velocity.y(), b.omega, medium.x(), medium.y(),
                         b.drive_force.x(), drag, mean});
     // Interval means over the window after the start-up transient enter the time average.
-    if (drag_steps_ > 0 && t - scene_.run.sample_interval >= scene_.run.drag_skip - 1e-12)
-      drag_series_[k].push_back(mean);
-    drag_sum_[k] = 0.0;
+    const double interval_start = t - steps * engine_->dt();
+    if (state_.drag_steps > 0 && interval_start >= scene_.run.drag_skip - 1e-12)
+      state_.drag_series[k].push_back(mean);
+    state_.drag_sum[k] = 0.0;
   }
-  drag_steps_ = 0;
+  state_.drag_steps = 0;
   intruder_csv_->flush();
   if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
     throw std::runtime_error("runaway: " + *problem);
@@ -110,13 +144,24 @@ std::string RunLoop::check_end_conditions() {
     bool all_slow = true;
     for (const BodyState& b : intruders_) all_slow = all_slow && b.velocity.norm() < run.stall_speed;
     if (!all_slow) {
-      stalled_since_ = -1.0;
+      state_.stalled_since = -1.0;
     } else {
-      if (stalled_since_ < 0) stalled_since_ = engine_->time();
-      if (engine_->time() - stalled_since_ >= run.stall_time) return "stalled";
+      if (state_.stalled_since < 0) state_.stalled_since = engine_->time();
+      if (engine_->time() - state_.stalled_since >= run.stall_time) return "stalled";
     }
   }
   return "";
+}
+
+void RunLoop::write_checkpoint() {
+  if (!engine_->supports_checkpoints()) return;
+  intruder_csv_->flush();
+  RunLoopState s = state_;
+  s.step = engine_->steps();
+  s.time = engine_->time();
+  s.wall_time = wall_time();
+  s.intruder_csv_bytes = intruder_csv_->bytes_written();
+  write_file_atomic(out_dir_ + "/checkpoint.bin", encode_checkpoint(s, engine_->save_state()));
 }
 
 void RunLoop::progress_line(bool final_line) {
@@ -126,8 +171,10 @@ void RunLoop::progress_line(bool final_line) {
   last_progress_ = now;
   const double elapsed = now - wall_start_;
   const double done = static_cast<double>(engine_->steps()) / static_cast<double>(total_steps_);
-  const double steps_per_s = static_cast<double>(engine_->steps()) / std::max(elapsed, 1e-9);
-  const double eta = done > 0 ? elapsed * (1.0 - done) / done : -1.0;
+  const double stepped = static_cast<double>(engine_->steps() - first_step_);
+  const double steps_per_s = stepped / std::max(elapsed, 1e-9);
+  const double eta =
+      steps_per_s > 0 ? static_cast<double>(total_steps_ - engine_->steps()) / steps_per_s : -1;
   std::fprintf(stderr, "%st = %.4g s (%5.1f%%)  %.0f steps/s  elapsed %s  ETA %s%s",
                isatty(2) ? "\r" : "", engine_->time(), 100.0 * done, steps_per_s,
                format_hms(elapsed).c_str(), format_hms(eta).c_str(),
@@ -139,17 +186,26 @@ RunOutcome RunLoop::run() {
   wall_start_ = wall_seconds();
   RunOutcome outcome;
   try {
-    engine_->intruders(intruders_);
-    sample(scene_.output.contacts);
+    if (!resumed_) {
+      intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns);
+      if (scene_.output.contacts) std::filesystem::create_directories(out_dir_ + "/snapshots");
+      engine_->intruders(intruders_);
+      sample(scene_.output.contacts);
+    }
+    first_step_ = engine_->steps();
     std::string reason;
     while (engine_->steps() < total_steps_) {
       engine_->step();
       accumulate_step();
       const std::int64_t n = engine_->steps();
       reason = check_end_conditions();
-      if (n % sample_every_ == 0 || !reason.empty())
-        sample(scene_.output.contacts && (n % contacts_every_ == 0 || !reason.empty()));
+      // A signal stops between samples (the checkpoint keeps the partial interval, so a
+      // resumed run samples exactly as an uninterrupted one); other ends sample the final state.
+      const bool final_sample = !reason.empty() && reason != "signal";
+      if (n % sample_every_ == 0 || final_sample)
+        sample(scene_.output.contacts && (n % contacts_every_ == 0 || final_sample));
       if (!reason.empty()) break;
+      if (checkpoint_every_ > 0 && n % checkpoint_every_ == 0) write_checkpoint();
       progress_line(false);
     }
     progress_line(true);
@@ -157,10 +213,14 @@ RunOutcome RunLoop::run() {
     outcome.reason = reason;
     if (reason == "signal") {
       const int sig = signal_->load();
+      write_checkpoint();
       outcome.status = "interrupted";
       outcome.exit_code = 128 + sig;
       outcome.message = "interrupted by signal " + std::to_string(sig) + " at t = " +
-                        std::to_string(engine_->time()) + " s; outputs in " + out_dir_;
+                        std::to_string(engine_->time()) + " s; outputs in " + out_dir_ +
+                        (engine_->supports_checkpoints()
+                             ? "; continue with: granbox run --resume " + out_dir_
+                             : "");
     } else {
       outcome.status = "completed";
       outcome.message = "completed (" + reason + ") at t = " + std::to_string(engine_->time()) +
@@ -172,7 +232,7 @@ RunOutcome RunLoop::run() {
     outcome.exit_code = 1;
     outcome.message = std::string("run failed: ") + e.what();
     try {
-      intruder_csv_->flush();
+      if (intruder_csv_) intruder_csv_->flush();
       // The last sampled state, for diagnosis.
       if (!snapshot_.bodies.empty()) write_snapshot_file(snapshot_, out_dir_ + "/failed_state.gbs");
     } catch (const std::exception&) {
@@ -193,40 +253,39 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["engine"] = std::string(engine_->name());
   s["status"] = outcome.status;
   s["end_reason"] = outcome.reason;
+  s["resumed"] = resumed_;
   s["dt_s"] = engine_->dt();
   s["steps"] = engine_->steps();
   s["simulated_time_s"] = engine_->time();
-  s["wall_time_s"] = wall_seconds() - wall_start_;
+  s["wall_time_s"] = wall_time();
   s["sample_interval_s"] = static_cast<double>(sample_every_) * engine_->dt();
-  s["snapshots_written"] = snapshots_written_;
+  s["snapshots_written"] = state_.snapshots_written;
+  s["checkpoints"] = checkpoint_note_.empty() ? "written" : checkpoint_note_;
   s["grains"] = static_cast<int>(packing_.disks.size()) - packing_.intruder_count;
   s["intruders"] = packing_.intruder_count;
   s["packing_fraction"] = packing_.packing_fraction();
   s["drag_window_start_s"] = scene_.run.drag_skip;
 
   json per_intruder = json::array();
-  std::vector<double> means;
   engine_->intruders(intruders_);
   for (std::size_t k = 0; k < intruders_.size(); ++k) {
-    const BlockingResult m = blocking_standard_error(drag_series_[k]);
-    means.push_back(m.mean);
+    const BlockingResult m = blocking_standard_error(state_.drag_series[k]);
     per_intruder.push_back({{"id", intruders_[k].id},
                             {"drag_mean_N", m.mean},
                             {"drag_stderr_N", m.standard_error},
                             {"drag_stderr_converged", m.plateau_found},
-                            {"samples", drag_series_[k].size()},
+                            {"samples", state_.drag_series[k].size()},
                             {"final_x_m", intruders_[k].position.x()},
                             {"final_y_m", intruders_[k].position.y()}});
   }
   s["intruder"] = per_intruder;
   // Mean over intruders of the per-sample group mean, with its own blocked error.
   std::vector<double> group;
-  if (!drag_series_.empty()) {
-    const std::size_t n = drag_series_[0].size();
-    for (std::size_t i = 0; i < n; ++i) {
+  if (!state_.drag_series.empty()) {
+    for (std::size_t i = 0; i < state_.drag_series[0].size(); ++i) {
       double sum = 0.0;
-      for (const auto& series : drag_series_) sum += series[i];
-      group.push_back(sum / static_cast<double>(drag_series_.size()));
+      for (const auto& series : state_.drag_series) sum += series[i];
+      group.push_back(sum / static_cast<double>(state_.drag_series.size()));
     }
   }
   const BlockingResult g = blocking_standard_error(group);

@@ -1,5 +1,6 @@
 #include "output/lammps_dump.h"
 
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -10,6 +11,21 @@ namespace granbox {
 namespace {
 
 constexpr double kHalfThickness = 0.01;  // z half-extent of the dump box, m
+
+// Shortest text that reads back to the same double (std::to_chars), then a separator.
+void put(std::string& out, double v, char sep = ' ') {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
+  out.append(buf, end);
+  out += sep;
+}
+
+void put(std::string& out, int v, char sep = ' ') {
+  char buf[16];
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
+  out.append(buf, end);
+  out += sep;
+}
 
 int lammps_type(BodyKind kind) { return static_cast<int>(kind) + 1; }
 
@@ -36,13 +52,22 @@ void append(const std::string& path, const std::string& text, bool truncate) {
 std::string lammps_particle_frame(const Snapshot& s, const CellSpec& cell) {
   std::string out = header("NUMBER OF ATOMS", s.bodies.size(), s, cell);
   out += "ITEM: ATOMS id type x y z vx vy vz omegaz fx fy fz radius\n";
-  char buf[400];
+  out.reserve(out.size() + s.bodies.size() * 120);
   for (const BodyState& b : s.bodies) {
     const Vec2 f = b.contact_force + b.basal_force + b.drive_force;
-    std::snprintf(buf, sizeof(buf), "%d %d %.9g %.9g 0 %.9g %.9g 0 %.9g %.9g %.9g 0 %.9g\n",
-                  b.id + 1, lammps_type(b.kind), b.position.x(), b.position.y(), b.velocity.x(),
-                  b.velocity.y(), b.omega, f.x(), f.y(), b.radius);
-    out += buf;
+    put(out, b.id + 1);
+    put(out, lammps_type(b.kind));
+    put(out, b.position.x());
+    put(out, b.position.y());
+    out += "0 ";
+    put(out, b.velocity.x());
+    put(out, b.velocity.y());
+    out += "0 ";
+    put(out, b.omega);
+    put(out, f.x());
+    put(out, f.y());
+    out += "0 ";
+    put(out, b.radius, '\n');
   }
   return out;
 }
@@ -51,13 +76,20 @@ std::string lammps_contact_frame(const Snapshot& s, const CellSpec& cell) {
   std::string out = header("NUMBER OF ENTRIES", s.contacts.size(), s, cell);
   out += "ITEM: ENTRIES id1 id2 x y z nx ny nz fn ft load_bearing\n";
   const std::vector<char> strong = load_bearing_flags(s.contacts);
-  char buf[400];
+  out.reserve(out.size() + s.contacts.size() * 100);
   for (std::size_t k = 0; k < s.contacts.size(); ++k) {
     const ContactRecord& c = s.contacts[k];
-    std::snprintf(buf, sizeof(buf), "%d %d %.9g %.9g 0 %.9g %.9g 0 %.9g %.9g %d\n", c.i + 1,
-                  lammps_partner_id(c.j), c.point.x(), c.point.y(), c.normal.x(), c.normal.y(),
-                  c.normal_force, c.tangential_force, strong[k]);
-    out += buf;
+    put(out, c.i + 1);
+    put(out, lammps_partner_id(c.j));
+    put(out, c.point.x());
+    put(out, c.point.y());
+    out += "0 ";
+    put(out, c.normal.x());
+    put(out, c.normal.y());
+    out += "0 ";
+    put(out, c.normal_force);
+    put(out, c.tangential_force);
+    put(out, int(strong[k]), '\n');
   }
   return out;
 }

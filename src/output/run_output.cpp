@@ -43,6 +43,14 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
   flush();
 }
 
+CsvWriter::CsvWriter(const std::string& path, std::size_t column_count, long long valid_bytes)
+    : path_(path), columns_(column_count), committed_(valid_bytes) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error("cannot open '" + path + "': " + std::strerror(errno));
+  if (::ftruncate(fd_, valid_bytes) != 0 || ::lseek(fd_, valid_bytes, SEEK_SET) < 0)
+    throw std::runtime_error("cannot cut back '" + path + "': " + std::strerror(errno));
+}
+
 CsvWriter::~CsvWriter() {
   if (fd_ >= 0) {
     try {

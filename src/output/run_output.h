@@ -16,6 +16,9 @@ void prepare_run_directory(const std::string& dir, bool force);
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  // Continues an existing file: cuts it back to its first valid_bytes bytes (a row boundary
+  // recorded earlier with bytes_written()) and appends from there.
+  CsvWriter(const std::string& path, std::size_t column_count, long long valid_bytes);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -26,6 +29,8 @@ class CsvWriter {
   // std::runtime_error names the file and the system error.
   void flush();
   const std::string& path() const { return path_; }
+  // Bytes written to the file so far (always a whole number of rows).
+  long long bytes_written() const { return committed_; }
 
  private:
   void write_all(const std::string& bytes);

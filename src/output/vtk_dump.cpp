@@ -1,5 +1,6 @@
 #include "output/vtk_dump.h"
 
+#include <charconv>
 #include <cstdio>
 
 #include "measure/chains.h"
@@ -13,11 +14,14 @@ template <typename F>
 std::string data_array(const char* type, const char* name, int ncomp, std::size_t count, F value) {
   std::string out = std::string("<DataArray type=\"") + type + "\" Name=\"" + name +
                     "\" NumberOfComponents=\"" + std::to_string(ncomp) + "\" format=\"ascii\">\n";
-  char buf[40];
+  out.reserve(out.size() + count * ncomp * 12);
+  char buf[32];
   for (std::size_t k = 0; k < count; ++k) {
     for (int c = 0; c < ncomp; ++c) {
-      std::snprintf(buf, sizeof(buf), "%.9g ", static_cast<double>(value(k, c)));
-      out += buf;
+      const auto v = value(k, c);
+      char* end = std::to_chars(buf, buf + sizeof(buf), v).ptr;  // shortest round-trip text
+      out.append(buf, end);
+      out += ' ';
     }
     out += '\n';
   }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "output/atomic_file.h"
 #include "output/snapshot_io.h"
@@ -82,4 +84,59 @@ TEST(AtomicFile, UnwritableDirectoryThrowsNamingThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_granbox/x.json"), std::string::npos);
   }
+}
+
+#include "app/checkpoint.h"
+#include "output/run_output.h"
+
+TEST(Checkpoint, RoundTripIsLossless) {
+  RunLoopState s;
+  s.step = 123456;
+  s.time = 0.395;
+  s.wall_time = 12.5;
+  s.intruder_csv_bytes = 4096;
+  s.drag_sum = {0.1, 1.0 / 3.0};
+  s.drag_steps = 17;
+  s.drag_series = {{1, 2, 3}, {4, 5}};
+  s.stalled_since = 0.25;
+  s.snapshots_written = 9;
+  const std::string engine_state("\0\1binary engine bytes", 21);
+  RunLoopState r;
+  std::string e;
+  decode_checkpoint(encode_checkpoint(s, engine_state), "mem", r, e);
+  EXPECT_EQ(r.step, s.step);
+  EXPECT_EQ(r.time, s.time);
+  EXPECT_EQ(r.intruder_csv_bytes, s.intruder_csv_bytes);
+  EXPECT_EQ(r.drag_sum, s.drag_sum);
+  EXPECT_EQ(r.drag_series, s.drag_series);
+  EXPECT_EQ(r.stalled_since, s.stalled_since);
+  EXPECT_EQ(r.snapshots_written, 9);
+  EXPECT_EQ(e, engine_state);
+  const std::string bytes = encode_checkpoint(s, engine_state);
+  EXPECT_THROW(decode_checkpoint(bytes.substr(0, bytes.size() - 1), "cut", r, e),
+               std::runtime_error);
+  EXPECT_THROW(decode_checkpoint("GBSNAP1\nxxxx", "foreign", r, e), std::runtime_error);
+}
+
+TEST(CsvWriter, ContinuesFromARecordedRowBoundary) {
+  const auto path = std::filesystem::temp_directory_path() / "granbox_csv_resume_test.csv";
+  long long mark = 0;
+  {
+    CsvWriter w(path.string(), {"t_s", "x_m"});
+    w.row({0.0, 1.5});
+    w.flush();
+    mark = w.bytes_written();
+    w.row({0.1, 2.5});  // written after the "checkpoint": must be cut back
+    w.flush();
+  }
+  {
+    CsvWriter w(path.string(), 2, mark);
+    w.row({0.1, 9.5});
+    w.flush();
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "t_s,x_m\n0,1.5\n0.1,9.5\n");
+  std::filesystem::remove(path);
 }
