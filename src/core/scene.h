@@ -82,6 +82,8 @@ struct Box2dSettings {
   double restitution_threshold = 1e-3;  // normal approach speed below which contacts are
                                         // inelastic (Box2D restitution threshold), m/s
   bool warm_starting = true;            // reuse last step's impulses as the solver's start
+  bool allow_sleeping = true;           // clusters at rest for 0.5 s sleep until touched
+                                        // (Box2D islands; exact for bodies held at rest)
 };
 
 struct DemSettings {

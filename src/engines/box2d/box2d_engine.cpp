@@ -58,7 +58,7 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       listener_(scene.pairs, packing.intruder_count,
                 static_cast<float>(scene.run.box2d.restitution_threshold * b2units::velocity)) {
-  world_->SetAllowSleeping(false);      // one island spans a dense packing; keep it simple
+  world_->SetAllowSleeping(settings_.allow_sleeping);
   world_->SetContinuousPhysics(false);  // steps move bodies far less than a radius
   world_->SetSubStepping(false);
   world_->SetWarmStarting(settings_.warm_starting);
@@ -155,6 +155,15 @@ void Box2dWorldEngine::accumulate_profile() {
   profile_.solve_velocity += p.solveVelocity;
   profile_.solve_position += p.solvePosition;
   profile_.broadphase += p.broadphase;
+}
+
+Box2dWorldStats Box2dWorldEngine::world_stats() const {
+  Box2dWorldStats stats;
+  stats.contacts = world_->GetContactCount();
+  for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
+    stats.touching_contacts += c->IsTouching() ? 1 : 0;
+  for (const DiskBody& d : disks_) stats.awake_bodies += d.body->IsAwake() ? 1 : 0;
+  return stats;
 }
 
 void Box2dWorldEngine::record_start_transforms() {

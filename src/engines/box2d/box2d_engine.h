@@ -30,12 +30,19 @@ struct Box2dProfile {
   double broadphase = 0;      // broad-phase update and new pairs, ms
 };
 
+// Size of the problem Box2D solves at this instant.
+struct Box2dWorldStats {
+  int contacts = 0;           // Box2D contacts (fattened bounding boxes overlap)
+  int touching_contacts = 0;  // of which touching (solved)
+  int awake_bodies = 0;       // disks not asleep (sleeping clusters cost nothing)
+};
+
 // The box2d engine with its own diagnostics and two hooks used by tests and set-up code.
 class Box2dEngine : public Engine {
  public:
   virtual Box2dCapCounters cap_counters() const = 0;
   virtual Box2dProfile profile() const = 0;
-  virtual int contact_count() const = 0;  // Box2D contacts (touching or not; AABBs overlap)
+  virtual Box2dWorldStats world_stats() const = 0;
   // Sets a body's velocity (m/s) and angular velocity (rad/s) now, e.g. to launch a grain.
   virtual void set_velocity(int body, const Vec2& velocity, double omega) = 0;
   // An in-plane force (N) applied at the body's centre at every following step.

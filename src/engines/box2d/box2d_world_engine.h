@@ -27,7 +27,7 @@ class Box2dWorldEngine final : public Box2dEngine {
 
   Box2dCapCounters cap_counters() const override { return caps_; }
   Box2dProfile profile() const override { return profile_; }
-  int contact_count() const override { return world_->GetContactCount(); }
+  Box2dWorldStats world_stats() const override;
   void set_velocity(int body, const Vec2& velocity, double omega) override;
   void set_external_force(int body, const Vec2& force) override;
 
