@@ -1,4 +1,5 @@
 add_library(granbox_scene STATIC
+  nearest_name.cpp
   scene_io.cpp
   scene_keys.cpp
   scene_reader.cpp

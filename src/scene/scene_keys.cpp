@@ -1,7 +1,8 @@
 #include "scene/scene_keys.h"
 
 #include <algorithm>
-#include <cctype>
+
+#include "scene/nearest_name.h"
 
 namespace granbox::scene_detail {
 
@@ -52,36 +53,6 @@ const std::vector<TableSchema>& scene_schema() {
   return schema;
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({above + 1, row[j - 1] + 1, substitution});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string nearest_key(std::string_view key, const std::vector<std::string_view>& candidates) {
-  const std::size_t limit = std::max<std::size_t>(2, key.size() / 3);
-  std::string best;
-  std::size_t best_distance = limit + 1;
-  for (std::string_view c : candidates) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = std::string(c);
-    }
-  }
-  return best;
-}
-
 namespace {
 
 const TableSchema* find_schema(std::string_view path) {
@@ -108,7 +79,7 @@ bool contains(const std::vector<std::string_view>& list, std::string_view name) 
   }
   std::string message =
       std::string(node.is_table() ? "unknown table '" : "unknown key '") + dotted + "'";
-  const std::string suggestion = nearest_key(key.str(), candidates);
+  const std::string suggestion = nearest_name(key.str(), candidates);
   if (!suggestion.empty()) {
     message += "; did you mean '" + suggestion + "'?";
   } else {

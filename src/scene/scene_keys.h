@@ -21,12 +21,6 @@ struct TableSchema {
 // Every table of the format, root first.
 const std::vector<TableSchema>& scene_schema();
 
-// Levenshtein distance between two keys.
-std::size_t edit_distance(std::string_view a, std::string_view b);
-
-// The candidate closest to `key`, or "" when none is close enough to be a likely typo.
-std::string nearest_key(std::string_view key, const std::vector<std::string_view>& candidates);
-
 // Refuses the first key or table of the document that the format does not know, with the
 // nearest valid name as a suggestion.
 void check_known_keys(const toml::table& root, const Locator& locator);

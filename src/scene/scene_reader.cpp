@@ -38,10 +38,10 @@ class MaterialTable {
     for (const Material& m : list_) {
       if (m.name == name) return m;
     }
-    std::string known;
-    for (const Material& m : list_) known += (known.empty() ? "\"" : ", \"") + m.name + "\"";
-    s.fail(key, "unknown material \"" + name + "\"; known: " + known + " (add a [materials." +
-                    name + "] table with E, nu and rho)");
+    std::vector<std::string_view> known;
+    for (const Material& m : list_) known.push_back(m.name);
+    s.fail(key, unknown_name_message("material", name, known) + " (or add a [materials." + name +
+                    "] table with E, nu and rho)");
   }
 
  private:

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "scene/nearest_name.h"
+
 namespace granbox::scene_detail {
 
 void Locator::fail(const std::string& key, const toml::source_region& where,
@@ -56,6 +58,18 @@ std::string format_number(double v) {
   std::string text = format_plain(v);
   if (text.find_first_of(".eni") == std::string::npos) text += ".0";  // keep it a TOML float
   return text;
+}
+
+std::string unknown_name_message(std::string_view what, const std::string& name,
+                                 const std::vector<std::string_view>& allowed) {
+  std::string message = "unknown " + std::string(what) + " \"" + name + "\"";
+  const std::string suggestion = nearest_name(name, allowed);
+  if (!suggestion.empty()) message += " (did you mean \"" + suggestion + "\"?)";
+  message += "; allowed: ";
+  for (std::size_t k = 0; k < allowed.size(); ++k) {
+    message += (k ? ", \"" : "\"") + std::string(allowed[k]) + "\"";
+  }
+  return message;
 }
 
 std::string describe_type(const toml::node& n) {
@@ -190,9 +204,7 @@ bool Section::choice(std::string_view key, const std::vector<std::string_view>& 
       return true;
     }
   }
-  std::string list;
-  for (std::string_view a : allowed) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
-  fail(key, "unknown value \"" + value + "\"; allowed: " + list);
+  fail(key, unknown_name_message("value", value, allowed));
 }
 
 Vec2 Section::to_point(std::string_view key, const toml::node& n) const {

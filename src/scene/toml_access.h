@@ -94,6 +94,10 @@ class Section {
   std::string path_;
 };
 
+// 'unknown <what> "name" (did you mean "x"?); allowed: "a", "b"'.
+std::string unknown_name_message(std::string_view what, const std::string& name,
+                                 const std::vector<std::string_view>& allowed);
+
 // "a string", "an integer", ... for messages.
 std::string describe_type(const toml::node& n);
 

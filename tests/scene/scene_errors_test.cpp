@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "scene/nearest_name.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -99,7 +100,11 @@ const std::vector<BadCase>& bad_cases() {
       {"UnknownSplit", "[grains]\nsplit = \"volume\"\n", "grains.split", 2,
        "allowed: \"area\", \"count\""},
       {"UnknownMaterialName", "[grains]\nmaterial = \"wood\"\n", "grains.material", 2,
-       "unknown material \"wood\"; known: \"polyurethane\", \"steel\", \"glass\""},
+       "unknown material \"wood\"; allowed: \"polyurethane\", \"steel\", \"glass\""},
+      {"MisspeltMaterialName", "[intruders]\nmaterial = \"steal\"\n", "intruders.material", 2,
+       "unknown material \"steal\" (did you mean \"steel\"?)"},
+      {"MisspeltArrangement", "[intruders]\narrangement = \"type_iv\"\n", "intruders.arrangement",
+       2, "unknown value \"type_iv\" (did you mean \"type_IV\"?); allowed:"},
       {"UnknownWallMaterial", "[cell]\nwall_material = \"perspex\"\n", "cell.wall_material", 2,
        "unknown material \"perspex\""},
       {"NewMaterialIncomplete", "[materials.wood]\nE = 1e9\nnu = 0.3\n", "materials.wood.rho", 1,
@@ -160,6 +165,19 @@ TEST(SceneLimits, InclusiveBoundsAreAccepted) {
   EXPECT_EQ(s.grains.large_fraction, 1.0);
   EXPECT_EQ(s.pairs.grain_grain.restitution, 1.0);
   EXPECT_EQ(s.pairs.grain_grain.friction, 0.0);
+}
+
+TEST(NearestName, EditDistanceIsLevenshtein) {
+  EXPECT_EQ(scene_detail::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(scene_detail::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(scene_detail::edit_distance("same", "same"), 0u);
+}
+
+TEST(NearestName, SuggestsOnlyLikelyTypos) {
+  const std::vector<std::string_view> keys = {"packing_fraction", "count", "height"};
+  EXPECT_EQ(scene_detail::nearest_name("packing_fracton", keys), "packing_fraction");
+  EXPECT_EQ(scene_detail::nearest_name("Count", keys), "count");
+  EXPECT_EQ(scene_detail::nearest_name("temperature", keys), "");
 }
 
 TEST(SceneLimits, MissingFileIsAnInputError) {
