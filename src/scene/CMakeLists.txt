@@ -2,6 +2,7 @@ add_library(granbox_scene STATIC
   nearest_name.cpp
   scene_io.cpp
   scene_keys.cpp
+  scene_materials.cpp
   scene_reader.cpp
   scene_writer.cpp
   toml_access.cpp)
