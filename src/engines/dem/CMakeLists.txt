@@ -4,3 +4,5 @@ add_library(granbox_dem STATIC
   contact_list.cpp
   law_registry.cpp)
 target_link_libraries(granbox_dem PUBLIC granbox_core PRIVATE OpenMP::OpenMP_CXX)
+# sqrt without errno handling: same results, no branch to the library call.
+target_compile_options(granbox_dem PRIVATE -fno-math-errno)

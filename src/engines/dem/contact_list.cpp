@@ -84,6 +84,15 @@ void collect_candidates(const Particles& p, int i, int intruder_count, const Box
   std::sort(out.begin(), out.end());
 }
 
+SlotConstants slot_constants(const Particles& p, int i, int j) {
+  if (j < 0)
+    return {p.radius[i], p.radius[i], p.mass[i], 2.0 * p.height[i],
+            3 * p.partner_class[i] + wall_class};
+  const double reach = p.radius[i] + p.radius[j];
+  return {reach, p.radius[i] * p.radius[j] / reach, p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
+          p.height[i] + p.height[j], 3 * p.partner_class[i] + p.partner_class[j]};
+}
+
 void build_refs(int body_count, ContactList& list) {
   list.offsets.assign(body_count + 1, 0);
   for (int k = 0; k < list.size(); ++k) {
@@ -152,10 +161,10 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
     }
   }
   const std::size_t n = next.first.size();
-  next.fx.assign(n, 0.0);
-  next.fy.assign(n, 0.0);
-  next.torque_first.assign(n, 0.0);
-  next.torque_second.assign(n, 0.0);
+  next.force.assign(n, SlotForce{});
+  next.constants.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    next.constants[k] = slot_constants(p, next.first[k], next.second[k]);
   build_refs(p.count, next);
   list = std::move(next);
 }

@@ -11,15 +11,29 @@
 
 namespace granbox::dem {
 
+// What one pair slot passes to its two bodies (one cache line holds two slots).
+struct SlotForce {
+  double fx = 0.0, fy = 0.0;  // force on second (from first), N
+  double torque[2] = {0, 0};  // torque on first [0] and on second [1], N m
+};
+
+// Constants of one pair slot, fixed between rebuilds.
+struct SlotConstants {
+  double reach = 0.0;           // r_i + r_j (walls: r_i), m
+  double reduced_radius = 0.0;  // R* (walls: r_i), m
+  double reduced_mass = 0.0;    // m* (walls: m_i), kg
+  double height_sum = 0.0;      // H = h_i + h_j (walls: 2 h_i), m
+  int pair_class = 0;           // 3 * PartnerClass(i) + PartnerClass(j or wall)
+};
+
 struct ContactList {
-  std::vector<int> first;             // body id i
-  std::vector<int> second;            // body id j > i, or a WallId (< 0)
-  std::vector<double> spring;         // tangential history s along t, m
-  std::vector<double> fx, fy;         // force on second (from first), N
-  std::vector<double> torque_first;   // torque on first, N m
-  std::vector<double> torque_second;  // torque on second, N m
-  std::vector<int> offsets;           // body p's slots: refs[offsets[p] .. offsets[p+1])
-  std::vector<int> refs;              // 2 * slot + (1 if p is the slot's second, 0 if first)
+  std::vector<int> first;                // body id i
+  std::vector<int> second;               // body id j > i, or a WallId (< 0)
+  std::vector<double> spring;            // tangential history s along t, m
+  std::vector<SlotForce> force;          // per slot
+  std::vector<SlotConstants> constants;  // per slot
+  std::vector<int> offsets;              // body p's slots: refs[offsets[p] .. offsets[p+1])
+  std::vector<int> refs;                 // 2 * slot + (1 if p is the slot's second, 0 if first)
 
   int size() const { return static_cast<int>(first.size()); }
 };

@@ -42,6 +42,7 @@ class DemEngine final : public Engine {
   double kick_and_drift();  // returns the largest squared displacement since the last rebuild
   void rebuild();
   void evaluate_forces(double history_dt, bool closing_kick);
+  void gather_contacts(int i, double& fx, double& fy, double& torque) const;
   void gather_body(int i, bool closing_kick);
   BodyState body_state(int i) const;
   void append_contact(int k, std::vector<ContactRecord>& out) const;
@@ -59,7 +60,7 @@ class DemEngine final : public Engine {
   double threshold_speed_ = 0.0;  // m/s
   double rayleigh_time_ = 0.0;    // s
   const NormalLawEntry* law_ = nullptr;
-  PairConstants table_[3][3];
+  PairConstants table_[9];  // [3 * class_i + class_j]
   Box box_;
   Particles p_;
   ContactList list_;
@@ -104,7 +105,9 @@ double DemEngine::kick_and_drift() {
   Particles& p = p_;
   const double half = 0.5 * dt_;
   double max_move2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_move2)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
+    reduction(max                                                                 \
+              : max_move2)
   for (int i = 0; i < p.count; ++i) {
     if (imposed(i)) {
       p.vx[i] = imposed_velocity_, p.vy[i] = 0.0;
@@ -141,24 +144,28 @@ void DemEngine::step() {
 void DemEngine::evaluate_forces(double history_dt, bool closing_kick) {
   KernelContext ctx{&p_, box_, table_, history_dt, threads_};
   law_->compute_forces(ctx, list_);
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < p_.count; ++i) gather_body(i, closing_kick);
+}
+
+// Sums body i's contact slots in list order (the same order whoever calls it).
+void DemEngine::gather_contacts(int i, double& fx, double& fy, double& tq) const {
+  fx = fy = tq = 0.0;
+  const SlotForce* slots = list_.force.data();
+  for (int r = list_.offsets[i]; r < list_.offsets[i + 1]; ++r) {
+    const int side = list_.refs[r] & 1;  // 1: i is the slot's second body
+    const SlotForce& f = slots[list_.refs[r] >> 1];
+    const double sign = 2.0 * side - 1.0;
+    fx += sign * f.fx, fy += sign * f.fy, tq += f.torque[side];
+  }
 }
 
 // Sums body i's contact slots in list order, adds basal friction and driving, and (inside a
 // step) applies the closing half kick.
 void DemEngine::gather_body(int i, bool closing_kick) {
   Particles& p = p_;
-  double fx = 0.0, fy = 0.0, tq = 0.0;
-  for (int r = list_.offsets[i]; r < list_.offsets[i + 1]; ++r) {
-    const int k = list_.refs[r] >> 1;
-    if (list_.refs[r] & 1) {
-      fx += list_.fx[k], fy += list_.fy[k], tq += list_.torque_second[k];
-    } else {
-      fx -= list_.fx[k], fy -= list_.fy[k], tq += list_.torque_first[k];
-    }
-  }
-  p.contact_fx[i] = fx, p.contact_fy[i] = fy, p.contact_torque[i] = tq;
+  double fx, fy, tq;
+  gather_contacts(i, fx, fy, tq);
   const bool thrusted = !velocity_mode_ && i < intruder_count_;
   const Vec2 other(fx + (thrusted ? thrust_ : 0.0), fy);
   const Vec2 v(p.vx[i], p.vy[i]);
@@ -197,9 +204,11 @@ BodyState DemEngine::body_state(int i) const {
   b.angle = p.angle[i];
   b.velocity = Vec2(p.vx[i], p.vy[i]);
   b.omega = p.omega[i];
-  b.contact_force = Vec2(p.contact_fx[i], p.contact_fy[i]);
+  double fx, fy, tq;
+  gather_contacts(i, fx, fy, tq);
+  b.contact_force = Vec2(fx, fy);
+  b.contact_torque = tq;
   b.basal_force = Vec2(p.basal_fx[i], p.basal_fy[i]);
-  b.contact_torque = p.contact_torque[i];
   b.basal_torque = p.basal_torque[i];
   if (i < intruder_count_) b.drive_force = drive_force_[i];
   return b;
@@ -228,8 +237,9 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord>& out) const {
   c.point = Vec2(p.x[i] + arm * nx, p.y[i] + arm * ny);
   // The damping can make the applied normal force slightly attractive at the end of a fast
   // collision (LIGGGHTS without limitForce); the record keeps its repulsive part only.
-  c.normal_force = std::max(0.0, list_.fx[k] * nx + list_.fy[k] * ny);
-  c.tangential_force = -list_.fx[k] * ny + list_.fy[k] * nx;
+  const SlotForce& f = list_.force[k];
+  c.normal_force = std::max(0.0, f.fx * nx + f.fy * ny);
+  c.tangential_force = -f.fx * ny + f.fy * nx;
   out.push_back(c);
 }
 
@@ -251,35 +261,13 @@ void DemEngine::intruders(std::vector<BodyState>& out) const {
 
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
-  for (const auto* v : {&p_.x,
-                        &p_.y,
-                        &p_.vx,
-                        &p_.vy,
-                        &p_.angle,
-                        &p_.omega,
-                        &p_.fx,
-                        &p_.fy,
-                        &p_.torque,
-                        &p_.contact_fx,
-                        &p_.contact_fy,
-                        &p_.contact_torque,
-                        &p_.basal_fx,
-                        &p_.basal_fy,
-                        &p_.basal_torque,
-                        &p_.radius,
-                        &p_.height,
-                        &p_.mass,
-                        &p_.inertia,
-                        &ref_x_,
-                        &ref_y_,
-                        &list_.spring,
-                        &list_.fx,
-                        &list_.fy,
-                        &list_.torque_first,
-                        &list_.torque_second})
+  for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.angle, &p_.omega, &p_.fx, &p_.fy,
+                        &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque, &p_.radius,
+                        &p_.height, &p_.mass, &p_.inertia, &ref_x_, &ref_y_, &list_.spring})
     total += bytes(*v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
-           bytes(list_.offsets) + bytes(list_.refs) + bytes(drive_force_);
+           bytes(list_.offsets) + bytes(list_.refs) + bytes(list_.force) + bytes(list_.constants) +
+           bytes(drive_force_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 

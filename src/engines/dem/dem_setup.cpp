@@ -67,13 +67,13 @@ Particles make_particles(const Scene& scene, const Packing& packing) {
   return p;
 }
 
-void make_pair_table(const Scene& scene, PairConstants (&table)[3][3]) {
+void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       const EffectiveModuli e =
           effective_moduli(class_material(scene, a), class_material(scene, b));
       const PairCoefficients& c = scene.pairs.get(body_class(a), body_class(b));
-      table[a][b] = {e.youngs, e.shear, damping_beta(c.restitution), c.friction};
+      table[3 * a + b] = {e.youngs, e.shear, damping_beta(c.restitution), c.friction};
     }
 }
 

@@ -15,7 +15,7 @@ void check_dem_settings(const Scene& scene);
 // Masses m = rho pi r^2 h, inertia I = inertia_factor m r^2, positions from the packing.
 Particles make_particles(const Scene& scene, const Packing& packing);
 
-// table[a][b] for a, b in {grain, intruder, wall}: effective moduli, damping beta, friction.
-void make_pair_table(const Scene& scene, PairConstants (&table)[3][3]);
+// table[3 a + b] for a, b in {grain, intruder, wall}: effective moduli, damping beta, friction.
+void make_pair_table(const Scene& scene, PairConstants (&table)[9]);
 
 }  // namespace granbox::dem

@@ -22,7 +22,7 @@ struct PairConstants {
 struct KernelContext {
   const Particles* particles = nullptr;
   Box box;
-  const PairConstants (*table)[3] = nullptr;  // table[class_i][class_j]
+  const PairConstants* table = nullptr;  // table[3 * class_i + class_j]
   double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
   int threads = 1;          // OpenMP threads
 };
@@ -45,9 +45,11 @@ struct ContactForce {
 };
 
 template <class Law>
-ContactForce contact_force(const ContactKinematics& k, const PairConstants& c,
-                           double reduced_radius, double reduced_mass, double height_sum,
-                           double spring, double history_dt) {
+[[gnu::always_inline]] inline ContactForce contact_force(const ContactKinematics& k,
+                                                         const PairConstants& c,
+                                                         double reduced_radius, double reduced_mass,
+                                                         double height_sum, double spring,
+                                                         double history_dt) {
   const double root = std::sqrt(reduced_radius * k.overlap);
   const NormalSpring s = Law::evaluate({c.youngs, reduced_radius, k.overlap, root, height_sum});
   const double fn =
@@ -60,39 +62,39 @@ ContactForce contact_force(const ContactKinematics& k, const PairConstants& c,
 }
 
 inline void clear_slot(ContactList& l, int k) {
-  l.fx[k] = l.fy[k] = l.torque_first[k] = l.torque_second[k] = l.spring[k] = 0.0;
+  l.force[k] = SlotForce{};
+  l.spring[k] = 0.0;
 }
 
 inline void store_slot(ContactList& l, int k, const ContactKinematics& m, const ContactForce& f) {
-  l.fx[k] = f.normal * m.nx - f.tangential * m.ny;
-  l.fy[k] = f.normal * m.ny + f.tangential * m.nx;
-  l.torque_first[k] = -m.arm_i * f.tangential;
-  l.torque_second[k] = -m.arm_j * f.tangential;
+  SlotForce& out = l.force[k];
+  out.fx = f.normal * m.nx - f.tangential * m.ny;
+  out.fy = f.normal * m.ny + f.tangential * m.nx;
+  out.torque[0] = -m.arm_i * f.tangential;
+  out.torque[1] = -m.arm_j * f.tangential;
   l.spring[k] = f.spring;
 }
 
 template <class Law>
 void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
   const Particles& p = *ctx.particles;
+  const SlotConstants& sc = l.constants[k];
   const int i = l.first[k], j = l.second[k];
   const double dx = ctx.box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
-  const double reach = p.radius[i] + p.radius[j];
   const double d2 = dx * dx + dy * dy;
-  if (d2 >= reach * reach) return clear_slot(l, k);
+  if (d2 >= sc.reach * sc.reach) return clear_slot(l, k);
   ContactKinematics m;
-  const double d = std::sqrt(d2);
-  m.nx = dx / d, m.ny = dy / d;
-  m.overlap = reach - d;
+  const double d = std::sqrt(d2), inv_d = 1.0 / d;
+  m.nx = dx * inv_d, m.ny = dy * inv_d;
+  m.overlap = sc.reach - d;
   m.arm_i = p.radius[i] - 0.5 * m.overlap;
   m.arm_j = p.radius[j] - 0.5 * m.overlap;
   const double ux = p.vx[j] - p.vx[i], uy = p.vy[j] - p.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i - p.omega[j] * m.arm_j;
-  const double radius = p.radius[i] * p.radius[j] / reach;
-  const double mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
   const ContactForce f =
-      contact_force<Law>(m, ctx.table[p.partner_class[i]][p.partner_class[j]], radius, mass,
-                         p.height[i] + p.height[j], l.spring[k], ctx.history_dt);
+      contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
+                         sc.height_sum, l.spring[k], ctx.history_dt);
   store_slot(l, k, m, f);
 }
 
@@ -100,19 +102,20 @@ void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
 template <class Law>
 void disk_wall(const KernelContext& ctx, ContactList& l, int k) {
   const Particles& p = *ctx.particles;
+  const SlotConstants& sc = l.constants[k];
   const int i = l.first[k];
   double gap;
   ContactKinematics m;
   wall_geometry(l.second[k], ctx.box, p.x[i], p.y[i], gap, m.nx, m.ny);
-  if (gap >= p.radius[i]) return clear_slot(l, k);
-  m.overlap = p.radius[i] - gap;
+  if (gap >= sc.reach) return clear_slot(l, k);
+  m.overlap = sc.reach - gap;
   m.arm_i = p.radius[i] - 0.5 * m.overlap;
   const double ux = -p.vx[i], uy = -p.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i;
   const ContactForce f =
-      contact_force<Law>(m, ctx.table[p.partner_class[i]][wall_class], p.radius[i], p.mass[i],
-                         2.0 * p.height[i], l.spring[k], ctx.history_dt);
+      contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
+                         sc.height_sum, l.spring[k], ctx.history_dt);
   store_slot(l, k, m, f);
 }
 

@@ -8,7 +8,7 @@ namespace {
 template <class Law>
 void compute_contact_forces(const KernelContext& ctx, ContactList& list) {
   const int n = list.size();
-#pragma omp parallel for schedule(static) num_threads(ctx.threads)
+#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1)
   for (int k = 0; k < n; ++k) {
     if (list.second[k] >= 0)
       disk_disk<Law>(ctx, list, k);

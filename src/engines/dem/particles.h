@@ -17,12 +17,10 @@ struct Particles {
   std::vector<double> angle;   // rad
   std::vector<double> omega;   // angular velocity, rad/s
   // Forces of the last evaluation.
-  std::vector<double> fx, fy;  // total in-plane force, N (drives the opening half kick)
-  std::vector<double> torque;  // total torque, N m
-  std::vector<double> contact_fx, contact_fy;  // disk-disk + disk-wall resultant, N
-  std::vector<double> contact_torque;          // N m
-  std::vector<double> basal_fx, basal_fy;      // plate friction, N
-  std::vector<double> basal_torque;            // N m
+  std::vector<double> fx, fy;              // total in-plane force, N (drives the opening half kick)
+  std::vector<double> torque;              // total torque, N m
+  std::vector<double> basal_fx, basal_fy;  // plate friction, N
+  std::vector<double> basal_torque;        // N m
   // Constants.
   std::vector<double> radius;               // m
   std::vector<double> height;               // disk thickness, m
@@ -33,9 +31,8 @@ struct Particles {
 
   void resize(int n) {
     count = n;
-    for (auto* v :
-         {&x, &y, &vx, &vy, &angle, &omega, &fx, &fy, &torque, &contact_fx, &contact_fy,
-          &contact_torque, &basal_fx, &basal_fy, &basal_torque, &radius, &height, &mass, &inertia})
+    for (auto* v : {&x, &y, &vx, &vy, &angle, &omega, &fx, &fy, &torque, &basal_fx, &basal_fy,
+                    &basal_torque, &radius, &height, &mass, &inertia})
       v->assign(n, 0.0);
     partner_class.assign(n, grain_class);
     kind.assign(n, 0);
