@@ -17,7 +17,7 @@ constexpr int compression_steps = 30;          // affine steps from the spread b
 constexpr double skin_share = 0.002;           // relaxation skin / smallest radius
 constexpr double step_tolerance_share = 0.02;  // overlap allowed between steps / smallest radius
 constexpr int step_iterations = 4000;          // FIRE iterations at most per compression step
-constexpr int final_iterations = 100000;       // FIRE iterations at most in the final relaxation
+constexpr int final_iterations = 30000;        // FIRE iterations at most in the final relaxation
 constexpr int placement_attempts = 2000;       // random tries per grain
 
 // Grain kinds in a random order (Fisher-Yates driven by the packing's own stream).
