@@ -34,7 +34,8 @@ struct MeasureOptions {
   int cavity_every = 1;              // cavity every this many samples (0: never)
   FieldOptions field;                // coarse-grained fields
   int field_every = 10;              // fields every this many samples (0: never)
-  std::string field_dir;             // fields are written there as they come ("": not written)
+  std::string field_dir;             // fields are written there as they come; created if
+                                     // missing ("": not written)
   PatternThresholds pattern;         // pattern classifier thresholds
 };
 

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "measure/measures.h"
@@ -58,6 +59,7 @@ void MeasureObserver::on_sample(const Snapshot& s) {
   records_.push_back(measure_sample(s, scene_, options_, pairs_, cavity));
   if (options_.field_every > 0 && index % options_.field_every == 0 &&
       !options_.field_dir.empty()) {
+    if (records_.size() == 1) std::filesystem::create_directories(options_.field_dir);
     const CoarseField f = coarse_grain(s, scene_.cell, options_.field);
     write_field_file(f, options_.field_dir + "/" + field_file_name(s.step));
   }
