@@ -101,15 +101,24 @@ TEST(Dumps, LammpsReadDumpReadsTheParticles) {
 }
 
 TEST(Dumps, VtkReaderReadsParticlesAndContacts) {
-  if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "python3 VTK bindings not installed: apt-get install python3-vtk9";
+  // Debian's python3-vtk9, or ParaView's pvpython (the two packages conflict).
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "pvpython"})
+    if (python.empty() &&
+        std::system((std::string(candidate) +
+                     " -c 'from vtkmodules.vtkIOXML import vtkXMLPolyDataReader' > /dev/null 2>&1")
+                        .c_str()) == 0)
+      python = candidate;
+  if (python.empty())
+    GTEST_SKIP() << "no VTK reader: apt-get install python3-vtk9 (or paraview for pvpython)";
   const fs::path dir = fresh_dir("measure_vtk_test");
   VtkDumpWriter writer(dir.string());
   writer.write(small_snapshot());
   std::ofstream(dir / "read.py")
-      << "import vtk, sys\n"
+      << "import sys\n"
+         "from vtkmodules.vtkIOXML import vtkXMLPolyDataReader\n"
          "def read(p):\n"
-         "    r = vtk.vtkXMLPolyDataReader(); r.SetFileName(p); r.Update()\n"
+         "    r = vtkXMLPolyDataReader(); r.SetFileName(p); r.Update()\n"
          "    if r.GetErrorCode(): sys.exit('error')\n"
          "    return r.GetOutput()\n"
          "p = read('particles_000001234.vtp')\n"
@@ -125,7 +134,7 @@ TEST(Dumps, VtkReaderReadsParticlesAndContacts) {
          "range(4)),"
          " 'lb', [int(lb.GetValue(k)) for k in range(4)])\n"
          "print('wall_end %.6g %.6g' % c.GetPoint(7)[:2])\n";
-  const std::string out = run("cd " + dir.string() + " && /usr/bin/python3 read.py 2>&1");
+  const std::string out = run("cd " + dir.string() + " && " + python + " read.py 2>&1");
   EXPECT_NE(out.find("points 5 verts 5"), std::string::npos) << out;
   EXPECT_NE(out.find("radius_sum 0.0165"), std::string::npos) << out;
   EXPECT_NE(out.find("v4 0.004 -0.008"), std::string::npos) << out;
