@@ -1,7 +1,8 @@
 // Renderer benchmark on a synthetic dense packing (bidisperse grains relaxed to small overlaps,
 // three intruders with cavities behind them, random exponential contact forces).
 //   render_bench [--grains N] [--contacts N] [--size WxH] [--frames N] [--out DIR]
-//                [--movie out.mp4] [--example frame.png]
+//                [--movie out.mp4] [--example frame.png] [--window m] [--arrows 1]
+//                [--extras 1] [--snapshot run/snapshots/snap_X.gbs --cell 0.1x0.1]
 // Prints ms per frame for each stage and end-to-end frames/s through FrameSink.
 #include <algorithm>
 #include <chrono>
@@ -11,13 +12,16 @@
 #include <ctime>
 #include <filesystem>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "output/snapshot_io.h"
 #include "render/frame_sink.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "render/view.h"
 
 namespace {
 
@@ -45,8 +49,11 @@ struct Settings {
   std::string out = "bench_render_frames";  // PNG directory
   std::string movie;                        // optional mp4
   std::string example;                      // optional single PNG
-  double window = 0;    // > 0: follow the intruders with a window of this side, m
-  bool arrows = false;  // velocity arrows
+  double window = 0;                  // > 0: follow the intruders with a window of this side, m
+  bool arrows = false;                // velocity arrows
+  bool extras = false;                // packing-fraction heat map and an ROI outline
+  std::string snapshot;               // a run's .gbs file instead of the synthetic scene
+  double cell_x = 0.4, cell_y = 0.4;  // cell of --snapshot, m
 };
 
 // Pushes overlapping disks apart on a cell list; intruders (first bodies) stay fixed.
@@ -158,6 +165,20 @@ Snapshot synthetic_snapshot(const Settings& s, double& lx, double& ly) {
   return snap;
 }
 
+// Crude local packing fraction: disk area whose centre lies in each cell / cell area.
+ScalarGrid packing_fraction_grid(const Snapshot& snap, double lx, double ly, int n) {
+  ScalarGrid grid;
+  grid.nx = grid.ny = n;
+  grid.bounds = {0, 0, lx, ly};
+  grid.values.assign(static_cast<std::size_t>(n) * n, 0.0);
+  for (const BodyState& b : snap.bodies) {
+    const int ix = std::clamp(int(b.position.x() / lx * n), 0, n - 1);
+    const int iy = std::clamp(int(b.position.y() / ly * n), 0, n - 1);
+    grid.values[iy * n + ix] += M_PI * b.radius * b.radius / (lx * ly / (n * n));
+  }
+  return grid;
+}
+
 Settings parse(int argc, char** argv) {
   Settings s;
   for (int k = 1; k + 1 < argc; k += 2) {
@@ -178,8 +199,16 @@ Settings parse(int argc, char** argv) {
       s.window = std::stod(value);
     else if (key == "--arrows")
       s.arrows = value == "1";
+    else if (key == "--extras")
+      s.extras = value == "1";
+    else if (key == "--snapshot")
+      s.snapshot = value;
+    else if (key == "--cell")
+      std::sscanf(value.c_str(), "%lfx%lf", &s.cell_x, &s.cell_y);
     else if (key == "--size")
       std::sscanf(value.c_str(), "%dx%d", &s.width, &s.height);
+    else
+      throw std::invalid_argument("render_bench: unknown option " + key);
   }
   return s;
 }
@@ -201,7 +230,9 @@ int main(int argc, char** argv) {
   const Settings s = parse(argc, argv);
   double lx = 0, ly = 0;
   auto start = Clock::now();
-  const Snapshot snap = synthetic_snapshot(s, lx, ly);
+  const Snapshot snap =
+      s.snapshot.empty() ? synthetic_snapshot(s, lx, ly) : read_snapshot_file(s.snapshot);
+  if (!s.snapshot.empty()) lx = s.cell_x, ly = s.cell_y;
   std::printf("scene: %zu disks, %zu contacts, cell %.3f x %.3f m (built in %.0f ms)\n",
               snap.bodies.size(), snap.contacts.size(), lx, ly, ms_since(start));
   start = Clock::now();
@@ -218,6 +249,11 @@ int main(int argc, char** argv) {
   if (s.window > 0) {
     options.view = ViewMode::follow_intruders;
     options.window_size = s.window;
+  }
+  if (s.extras) {
+    options.heat_map = packing_fraction_grid(snap, lx, ly, 24);
+    const Vec2 c = intruder_centroid(snap, options);
+    options.roi = Rect{c.x() - 0.08, c.y() - 0.08, c.x() + 0.08, c.y() + 0.08};
   }
   Image image = renderer.render(snap, options);  // warm-up
   if (!s.example.empty()) write_png(image, s.example, 9);

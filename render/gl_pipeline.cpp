@@ -27,7 +27,7 @@ in vec4 vertex_colour;
 out vec4 colour;
 void main() { colour = vertex_colour; })";
 
-// A capsule (disk when a == b) drawn as a quad 1.5 px larger than the shape; the fragment
+// A capsule (disk when a == b) drawn as a quad 1 px larger than the shape; the fragment
 // shader turns the distance to the segment into coverage, which anti-aliases every edge.
 constexpr const char* capsule_vertex_shader = R"(#version 330 core
 layout(location = 0) in vec2 corner;   // (+-1, +-1)
@@ -47,7 +47,7 @@ void main() {
   float len = length(b - a);
   vec2 u = len > 0.0 ? (b - a) / len : vec2(1.0, 0.0);
   vec2 v = vec2(-u.y, u.x);
-  float pad = shape.x + 1.5 / px_per_unit;
+  float pad = shape.x + 1.0 / px_per_unit;
   point = 0.5 * (a + b) + u * corner.x * (0.5 * len + pad) + v * corner.y * pad;
   segment = ends;
   outline = shape;

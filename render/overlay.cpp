@@ -194,7 +194,8 @@ void add_overlay(const Snapshot& snapshot, const FrameOptions& options, const Vi
   add_rect(out.overlay, left, 0, static_cast<float>(options.width),
            static_cast<float>(options.height), palette::strip);
   const int bars = (options.chains ? 1 : 0) + (options.heat_map ? 1 : 0);
-  BarLayout bar{left, static_cast<float>(strip) / bars, std::max(1.0f, scale - 1)};
+  const float bar_scale = scale >= 3 ? scale - 1 : scale;  // bar text fits its column
+  BarLayout bar{left, static_cast<float>(strip) / bars, bar_scale};
   if (options.chains) {
     add_force_bar(snapshot, options, bar, static_cast<float>(options.height), out.overlay);
     bar.x += bar.width;

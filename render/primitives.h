@@ -27,7 +27,7 @@ void add_rect(std::vector<FlatVertex>& out, float x0, float y0, float x1, float 
 
 // Everything one frame draws, in drawing order.
 struct FrameGeometry {
-  std::vector<FlatVertex> plate;     // cell interior, m
+  std::vector<FlatVertex> outside;   // area beyond the walls (the frame is cleared to the plate), m
   std::vector<Capsule> disks;        // grains, then intruders
   std::vector<FlatVertex> heat_map;  // translucent grid cells, m
   std::vector<Capsule> chains;       // dissipative first, load-bearing on top

@@ -33,7 +33,7 @@ ClipTransform pixels_to_clip(const View& v) {
 FrameGeometry build_geometry(const Snapshot& snapshot, const FrameOptions& options,
                              const View& view) {
   FrameGeometry g;
-  add_plate_and_heat_map(options, g);
+  add_outside_and_heat_map(options, g);
   add_disks(snapshot, view, g);
   if (options.chains) add_chains(snapshot, options, view, g);
   if (options.velocity_arrows) add_velocity_arrows(snapshot, options, view, g);
@@ -72,8 +72,8 @@ void Renderer::render_into(const Snapshot& snapshot, const FrameOptions& options
   context_->make_current();
   const ClipTransform world = world_to_clip(view);
   const float px_per_m = static_cast<float>(view.px_per_m);
-  pipeline_->begin(options.width, options.height, palette::outside);
-  pipeline_->draw_triangles(g.plate, world);
+  pipeline_->begin(options.width, options.height, palette::plate);
+  pipeline_->draw_triangles(g.outside, world);
   pipeline_->draw_capsules(g.disks, world, px_per_m);
   pipeline_->draw_triangles(g.heat_map, world);
   pipeline_->draw_capsules(g.chains, world, px_per_m);

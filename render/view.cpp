@@ -10,7 +10,7 @@ int colour_bar_strip_px(const FrameOptions& options) {
   if (!options.colour_bar) return 0;
   const int bars = (options.chains ? 1 : 0) + (options.heat_map ? 1 : 0);
   if (bars == 0) return 0;
-  const int per_bar = std::max(110, options.width / 10);
+  const int per_bar = std::max(160, options.width / 9);
   return std::min(bars * per_bar, options.width / 3);
 }
 

@@ -163,9 +163,15 @@ void add_outlines(const FrameOptions& options, const View& view, FrameGeometry& 
   if (options.roi) add_rect_outline(*options.roi, 1.5 / view.px_per_m, palette::roi, out.strokes);
 }
 
-void add_plate_and_heat_map(const FrameOptions& options, FrameGeometry& out) {
-  add_rect(out.plate, 0.0f, 0.0f, static_cast<float>(options.cell_length_x),
-           static_cast<float>(options.cell_length_y), palette::plate);
+void add_outside_and_heat_map(const FrameOptions& options, FrameGeometry& out) {
+  // The frame is cleared to the plate colour; only the area beyond the walls is painted.
+  const float lx = static_cast<float>(options.cell_length_x);
+  const float ly = static_cast<float>(options.cell_length_y);
+  const float far = 4 * (lx + ly) + 1.0f;  // m, beyond any view
+  add_rect(out.outside, -far, -far, far, 0.0f, palette::outside);
+  add_rect(out.outside, -far, ly, far, far, palette::outside);
+  add_rect(out.outside, -far, 0.0f, 0.0f, ly, palette::outside);
+  add_rect(out.outside, lx, 0.0f, far, ly, palette::outside);
   if (!options.heat_map) return;
   const ScalarGrid& grid = *options.heat_map;
   if (grid.nx <= 0 || grid.ny <= 0 || grid.values.size() != std::size_t(grid.nx) * grid.ny) return;

@@ -30,6 +30,6 @@ void add_chains(const Snapshot& snapshot, const FrameOptions& options, const Vie
 void add_velocity_arrows(const Snapshot& snapshot, const FrameOptions& options, const View& view,
                          FrameGeometry& out);
 void add_outlines(const FrameOptions& options, const View& view, FrameGeometry& out);
-void add_plate_and_heat_map(const FrameOptions& options, FrameGeometry& out);
+void add_outside_and_heat_map(const FrameOptions& options, FrameGeometry& out);
 
 }  // namespace granbox::render
