@@ -13,6 +13,7 @@ option(GRANBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(GRANBOX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANBOX_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(GRANBOX_BUILD_RENDER "Build the OSMesa renderer" ON)
+option(GRANBOX_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 # Warnings on; no fused multiply-add contraction so that builds agree bit for bit.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
@@ -39,6 +40,10 @@ if(GRANBOX_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(GRANBOX_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(GRANBOX_BUILD_BENCH)
