@@ -114,6 +114,7 @@ void FrameSink::run_worker() {
   for (;;) {
     Image image;
     int index = 0;
+    bool failed = false;
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
@@ -121,10 +122,11 @@ void FrameSink::run_worker() {
       image = std::move(queue_.front());
       queue_.pop_front();
       index = submitted_++;
+      failed = static_cast<bool>(error_);
     }
     changed_.notify_all();
     try {
-      if (!error_) write_frame(image, index);
+      if (!failed) write_frame(image, index);
     } catch (...) {
       std::lock_guard lock(mutex_);
       error_ = std::current_exception();

@@ -92,3 +92,33 @@ TEST(Palette, ForceMapBrightensMonotonicallyAndSplitsAtTheMean) {
 
 }  // namespace
 }  // namespace granbox::render
+
+namespace granbox::render {
+namespace {
+
+TEST(ChainGeometry, WallContactsEndAtTheContactPointAndLoadBearingIsDrawnLast) {
+  Snapshot s;
+  s.bodies = {testing::body(0, BodyKind::small_grain, 0.002, 0.010, 0.020),
+              testing::body(1, BodyKind::small_grain, 0.002, 0.014, 0.020),
+              testing::body(2, BodyKind::small_grain, 0.002, 0.090, 0.020)};
+  s.contacts = {contact(0, 1, {0.012, 0.020}, 6.0),  // load-bearing (mean 3 N)
+                contact(0, wall_left, {0.008, 0.020}, 1.0),
+                contact(1, 2, {0.052, 0.020}, 2.0)};  // centres 76 mm apart: drawn in halves
+  FrameOptions options;
+  options.cell_length_x = options.cell_length_y = 0.1;
+  const View view = make_view(s, options);
+  FrameGeometry g;
+  add_chains(s, options, view, g);
+  ASSERT_EQ(g.chains.size(), 4u);
+  EXPECT_FLOAT_EQ(g.chains[0].ax, 0.010f);  // wall contact: centre -> contact point
+  EXPECT_FLOAT_EQ(g.chains[0].bx, 0.008f);
+  EXPECT_FLOAT_EQ(g.chains[1].bx, 0.052f);  // far pair: each centre -> contact point
+  EXPECT_FLOAT_EQ(g.chains[2].ax, 0.090f);
+  EXPECT_FLOAT_EQ(g.chains[2].bx, 0.052f);
+  EXPECT_FLOAT_EQ(g.chains[3].ax, 0.010f);  // the load-bearing contact comes last
+  EXPECT_FLOAT_EQ(g.chains[3].bx, 0.014f);
+  EXPECT_GT(g.chains[3].radius, g.chains[0].radius);
+}
+
+}  // namespace
+}  // namespace granbox::render
