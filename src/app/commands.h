@@ -23,6 +23,7 @@ struct RunArgs {
 
 int check_command(const SceneArgs& args);
 int run_command(const RunArgs& args);
+int analyze_command(const std::string& run_dir, const std::string& out_dir, bool force);
 int prepare_command(const SceneArgs& args, const std::string& packing_path, bool force);
 
 // Reads the scene with its overrides; InputError propagates.

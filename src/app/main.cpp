@@ -42,6 +42,14 @@ int main(int argc, char** argv) {
   prepare->add_option("-o,--output", packing_path, "packing file to write")->required();
   prepare->add_flag("--force", prepare_force, "overwrite an existing packing file");
 
+  std::string analyze_dir, analyze_out;
+  bool analyze_force = false;
+  CLI::App* analyze =
+      app.add_subcommand("analyze", "recompute every measure from a run's saved snapshots");
+  analyze->add_option("run_dir", analyze_dir, "run directory")->required();
+  analyze->add_option("-o,--output", analyze_out, "output directory (default RUN_DIR/analysis)");
+  analyze->add_flag("--force", analyze_force, "replace an earlier analysis");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +58,7 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args);
   if (*run) return granbox::run_command(run_args);
+  if (*analyze) return granbox::analyze_command(analyze_dir, analyze_out, analyze_force);
   if (*prepare) return granbox::prepare_command(prepare_args, packing_path, prepare_force);
   return 2;
 }

@@ -69,6 +69,9 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
     else
       checkpoint_note_ = "the " + std::string(engine_->name()) + " engine cannot checkpoint";
   }
+  MeasureOptions measure_options = default_measure_options(scene_);
+  measure_options.field_dir = out_dir_ + "/fields";
+  measures_ = std::make_unique<MeasureObserver>(scene_, measure_options);
   const std::size_t n = static_cast<std::size_t>(packing_.intruder_count);
   state_.drag_sum.assign(n, 0.0);
   state_.drag_series.assign(n, {});
@@ -91,6 +94,12 @@ void RunLoop::resume_from_checkpoint() {
     if (std::stoll(name.substr(5, 9)) > state_.step) std::filesystem::remove(f);
   }
   std::filesystem::remove(out_dir_ + "/summary.json");
+  // The measures before the checkpoint are rebuilt from the snapshot files saved so far.
+  for (const std::string& f : list_snapshot_files(out_dir_)) measures_->on_sample(read_snapshot_file(f));
+  if (contacts_every_ != sample_every_)
+    measures_note_ =
+        "resumed run: measures before the resume come from the saved snapshots "
+        "(output.contacts_interval), after it from every sample";
   resumed_ = true;
 }
 
@@ -129,6 +138,7 @@ void RunLoop::sample(bool write_contacts) {
   }
   state_.drag_steps = 0;
   intruder_csv_->flush();
+  measures_->on_sample(snapshot_);
   if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
     throw std::runtime_error("runaway: " + *problem);
 }
@@ -240,6 +250,7 @@ RunOutcome RunLoop::run() {
     }
   }
   write_summary(outcome);
+  if (!quiet_) std::fprintf(stderr, "%s", measures_->summary_text().c_str());
   if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
   return outcome;
 }
@@ -291,6 +302,12 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   const BlockingResult g = blocking_standard_error(group);
   s["drag_mean_over_intruders_N"] = g.mean;
   s["drag_mean_over_intruders_stderr_N"] = g.standard_error;
+  if (!measures_note_.empty()) s["measures_note"] = measures_note_;
+  try {
+    measures_->finish(s, out_dir_);
+  } catch (const std::exception& e) {
+    s["measures_error"] = e.what();  // the summary itself must still be written
+  }
   write_file_atomic(out_dir_ + "/summary.json", s.dump(2) + "\n");
 }
 

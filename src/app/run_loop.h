@@ -11,6 +11,7 @@
 #include "core/packing.h"
 #include "core/scene.h"
 #include "engines/engine.h"
+#include "measure/measures.h"
 #include "output/run_output.h"
 
 namespace granbox {
@@ -62,6 +63,8 @@ class RunLoop {
   double last_progress_ = 0.0;         // wall time of the last progress line, s
   std::int64_t first_step_ = 0;        // engine steps when this process started stepping
   std::string checkpoint_note_;        // why checkpoints are not written, if they are not
+  std::unique_ptr<MeasureObserver> measures_;  // every measurement, fed at each sample
+  std::string measures_note_;          // how the measures were assembled, if not plainly
 };
 
 }  // namespace granbox
