@@ -33,23 +33,31 @@ Capsule disk(const BodyState& body, double px_per_m) {
   return c;
 }
 
+// Whether a disk of `radius` m at `centre` touches the image (a cheap cull for zoomed views).
+bool in_view(const View& view, const Vec2& centre, double radius) {
+  const double x = view.to_px_x(centre.x()), y = view.to_px_y(centre.y());
+  const double r = radius * view.px_per_m + 2;
+  return x + r >= 0 && x - r <= view.width && y + r >= 0 && y - r <= view.height;
+}
+
 // Segment(s) of one contact: centre to centre, or centre to contact point for a wall (and for
 // a pair whose centres are far apart, as across a periodic boundary).
-void contact_segments(const Snapshot& snapshot, const ContactRecord& contact, double half_width,
-                      Rgba colour, std::vector<Capsule>& out) {
+void contact_segments(const Snapshot& snapshot, const ContactRecord& contact, const View& view,
+                      double half_width, Rgba colour, std::vector<Capsule>& out) {
   const int n = static_cast<int>(snapshot.bodies.size());
   if (contact.i < 0 || contact.i >= n || contact.j >= n) return;
+  auto add = [&](const Vec2& a, const Vec2& b) {
+    if (in_view(view, 0.5 * (a + b), 0.5 * (b - a).norm() + half_width))
+      out.push_back(stroke(a, b, half_width, colour));
+  };
   const BodyState& a = snapshot.bodies[contact.i];
-  if (is_wall(contact.j)) {
-    out.push_back(stroke(a.position, contact.point, half_width, colour));
-    return;
-  }
+  if (is_wall(contact.j)) return add(a.position, contact.point);
   const BodyState& b = snapshot.bodies[contact.j];
   if ((b.position - a.position).norm() <= 2.0 * (a.radius + b.radius)) {
-    out.push_back(stroke(a.position, b.position, half_width, colour));
+    add(a.position, b.position);
   } else {
-    out.push_back(stroke(a.position, contact.point, half_width, colour));
-    out.push_back(stroke(b.position, contact.point, half_width, colour));
+    add(a.position, contact.point);
+    add(b.position, contact.point);
   }
 }
 
@@ -101,10 +109,10 @@ double mean_grain_radius(const Snapshot& snapshot) {
 
 void add_disks(const Snapshot& snapshot, const View& view, FrameGeometry& out) {
   out.disks.reserve(out.disks.size() + snapshot.bodies.size());
-  for (const BodyState& b : snapshot.bodies)
-    if (b.kind != BodyKind::intruder) out.disks.push_back(disk(b, view.px_per_m));
-  for (const BodyState& b : snapshot.bodies)
-    if (b.kind == BodyKind::intruder) out.disks.push_back(disk(b, view.px_per_m));
+  for (bool intruders : {false, true})
+    for (const BodyState& b : snapshot.bodies)
+      if ((b.kind == BodyKind::intruder) == intruders && in_view(view, b.position, b.radius))
+        out.disks.push_back(disk(b, view.px_per_m));
 }
 
 void add_chains(const Snapshot& snapshot, const FrameOptions& options, const View& view,
@@ -125,7 +133,7 @@ void add_chains(const Snapshot& snapshot, const FrameOptions& options, const Vie
       const double ratio = mean > 0 ? contact_force_magnitude(contacts[k]) / mean : 0.0;
       const ChainStyle style = chain_style(ratio, flags[k], options.force_ratio_max);
       const double half_width = std::max(style.half_width * radius, min_half_width);
-      contact_segments(snapshot, contacts[k], half_width, style.colour, out.chains);
+      contact_segments(snapshot, contacts[k], view, half_width, style.colour, out.chains);
     }
   }
 }
