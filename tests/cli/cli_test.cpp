@@ -56,7 +56,8 @@ Result granbox(const std::string& args) {
 }
 
 // A fast variant of the small scene for tests.
-const std::string kShortRun = kScenes + "/small.toml --set run.duration=0.2 --quiet";
+const std::string kShortRun =
+    kScenes + "/small.toml --set run.duration=0.3 --set run.drag_skip=0.1 --quiet";
 
 }  // namespace
 
