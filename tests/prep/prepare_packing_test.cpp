@@ -81,6 +81,21 @@ TEST(PreparePacking, CountSplitAndPeriodicCell) {
   }
 }
 
+TEST(PreparePacking, PeriodicSeamThroughIntruder) {
+  Scene s = test::small_cell_scene();
+  s.cell.periodic_x = true;
+  s.intruders.start = Vec2(0.003, 0.05);  // the disk straddles x = 0 (allowed when periodic)
+  ASSERT_NO_THROW(validate_packing_request(s));
+  s.cell.periodic_x = false;
+  EXPECT_THROW(validate_packing_request(s), InputError);
+  s.cell.periodic_x = true;
+  const Packing p = prepare_packing(s);
+  const test::Geometry g = test::measure_geometry(p);
+  EXPECT_LT(g.worst_pair, 0.01);
+  EXPECT_LT(g.worst_intruder, 0.01);
+  EXPECT_LE(g.worst_wall, 0.0);
+}
+
 TEST(PreparePacking, GrainCountIsHonoured) {
   Scene s = test::small_cell_scene();
   s.grains.packing_fraction.reset();
