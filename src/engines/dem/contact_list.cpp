@@ -94,17 +94,23 @@ SlotConstants slot_constants(const Particles& p, int i, int j) {
 }
 
 void build_refs(int body_count, ContactList& list) {
-  list.offsets.assign(body_count + 1, 0);
+  std::vector<int> as_first(body_count, 0), as_second(body_count, 0);
   for (int k = 0; k < list.size(); ++k) {
-    ++list.offsets[list.first[k] + 1];
-    if (list.second[k] >= 0) ++list.offsets[list.second[k] + 1];
+    ++as_first[list.first[k]];
+    if (list.second[k] >= 0) ++as_second[list.second[k]];
   }
-  for (int b = 0; b < body_count; ++b) list.offsets[b + 1] += list.offsets[b];
+  list.offsets.assign(body_count + 1, 0);
+  list.middle.assign(body_count, 0);
+  for (int b = 0; b < body_count; ++b) {
+    list.middle[b] = list.offsets[b] + as_first[b];
+    list.offsets[b + 1] = list.middle[b] + as_second[b];
+  }
   list.refs.resize(list.offsets.back());
-  std::vector<int> fill(list.offsets.begin(), list.offsets.end() - 1);
+  std::vector<int> fill_first(list.offsets.begin(), list.offsets.end() - 1);
+  std::vector<int> fill_second(list.middle);
   for (int k = 0; k < list.size(); ++k) {
-    list.refs[fill[list.first[k]]++] = 2 * k;
-    if (list.second[k] >= 0) list.refs[fill[list.second[k]]++] = 2 * k + 1;
+    list.refs[fill_first[list.first[k]]++] = k;
+    if (list.second[k] >= 0) list.refs[fill_second[list.second[k]]++] = k;
   }
 }
 

@@ -32,8 +32,11 @@ struct ContactList {
   std::vector<double> spring;            // tangential history s along t, m
   std::vector<SlotForce> force;          // per slot
   std::vector<SlotConstants> constants;  // per slot
-  std::vector<int> offsets;              // body p's slots: refs[offsets[p] .. offsets[p+1])
-  std::vector<int> refs;                 // 2 * slot + (1 if p is the slot's second, 0 if first)
+  // Body p's slots: refs[offsets[p] .. middle[p]) where p is first (it receives -force),
+  // refs[middle[p] .. offsets[p+1]) where p is second (+force); each in slot order.
+  std::vector<int> offsets;
+  std::vector<int> middle;
+  std::vector<int> refs;  // slot indices
 
   int size() const { return static_cast<int>(first.size()); }
 };

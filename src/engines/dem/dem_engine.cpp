@@ -33,21 +33,26 @@ class DemEngine final : public Engine {
   void snapshot(Snapshot& out, bool with_contacts) const override;
   void intruders(std::vector<BodyState>& out) const override;
   DemEngineInfo info() const;
+  // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
   void set_velocity(int body, const Vec2& velocity, double omega) {
-    p_.vx.at(body) = velocity.x(), p_.vy.at(body) = velocity.y(), p_.omega.at(body) = omega;
+    const double half = 0.5 * dt_;
+    p_.vx.at(body) = velocity.x() + half * p_.fx[body] * p_.inv_mass[body];
+    p_.vy.at(body) = velocity.y() + half * p_.fy[body] * p_.inv_mass[body];
+    p_.omega.at(body) = omega + half * p_.torque[body] * p_.inv_inertia[body];
   }
 
  private:
   bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
-  double kick_and_drift();  // returns the largest squared displacement since the last rebuild
+  double drift();  // returns the largest squared displacement since the last rebuild
   void rebuild();
-  void evaluate_forces(double history_dt, bool closing_kick);
+  void evaluate_forces(double history_dt, double kick);
   void gather_contacts(int i, double& fx, double& fy, double& torque) const;
-  void gather_body(int i, bool closing_kick);
+  void update_body(int i, double kick);
   BodyState body_state(int i) const;
   void append_contact(int k, std::vector<ContactRecord>& out) const;
 
   double dt_ = 0.0;
+  double inverse_dt_ = 0.0;  // 1/s
   double skin_ = 0.0;
   int threads_ = 1;
   int intruder_count_ = 0;
@@ -78,6 +83,7 @@ DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
     throw InputError(scene.source_path, 0, "run.dem.normal_law",
                      "unknown normal law '" + scene.run.dem.normal_law + "'");
   dt_ = scene.run.dem.dt;
+  inverse_dt_ = 1.0 / dt_;
   skin_ = scene.run.dem.skin;
   threads_ = scene.run.threads;
   intruder_count_ = packing.intruder_count;
@@ -97,25 +103,20 @@ DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
   for (int i = 0; i < intruder_count_; ++i)
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
   rebuild();
-  evaluate_forces(0.0, false);
+  evaluate_forces(0.0, 0.5 * dt_);  // F_0, and the opening half kick to v_{1/2}
 }
 
-// Opening half kick and drift of velocity Verlet (v_{n+1/2}, x_{n+1}).
-double DemEngine::kick_and_drift() {
+// Velocity Verlet with the closing half kick of a step and the opening half kick of the next
+// merged into one kick of dt (update_body): between steps vx, vy, omega hold the half-step
+// values v_{n+1/2} and fx, fy, torque the forces F_n; the reported velocity is
+// v_n = v_{n+1/2} - (dt/2) F_n / m. Drift: x_{n+1} = x_n + dt v_{n+1/2}.
+double DemEngine::drift() {
   Particles& p = p_;
-  const double half = 0.5 * dt_;
   double max_move2 = 0.0;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
     reduction(max                                                                 \
               : max_move2)
   for (int i = 0; i < p.count; ++i) {
-    if (imposed(i)) {
-      p.vx[i] = imposed_velocity_, p.vy[i] = 0.0;
-    } else {
-      p.vx[i] += half * p.fx[i] / p.mass[i];
-      p.vy[i] += half * p.fy[i] / p.mass[i];
-    }
-    if (!(imposed(i) && fix_rotation_)) p.omega[i] += half * p.torque[i] / p.inertia[i];
     p.x[i] += dt_ * p.vx[i];
     p.y[i] += dt_ * p.vy[i];
     p.angle[i] += dt_ * p.omega[i];
@@ -134,62 +135,68 @@ void DemEngine::rebuild() {
 }
 
 void DemEngine::step() {
-  const double max_move2 = kick_and_drift();
+  const double max_move2 = drift();
   if (max_move2 > 0.25 * skin_ * skin_) rebuild();
-  evaluate_forces(dt_, true);
+  evaluate_forces(dt_, dt_);
   time_ += dt_;
   ++steps_;
 }
 
-void DemEngine::evaluate_forces(double history_dt, bool closing_kick) {
+// Contact forces at x_{n+1} with the half-step velocities, then every body's resultant and
+// its kick by `kick` (dt inside a step, dt/2 at the start).
+void DemEngine::evaluate_forces(double history_dt, double kick) {
   KernelContext ctx{&p_, box_, table_, history_dt, threads_};
   law_->compute_forces(ctx, list_);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (int i = 0; i < p_.count; ++i) gather_body(i, closing_kick);
+  for (int i = 0; i < p_.count; ++i) update_body(i, kick);
 }
 
 // Sums body i's contact slots in list order (the same order whoever calls it).
-void DemEngine::gather_contacts(int i, double& fx, double& fy, double& tq) const {
-  fx = fy = tq = 0.0;
+inline void DemEngine::gather_contacts(int i, double& fx_out, double& fy_out,
+                                       double& tq_out) const {
+  double fx = 0.0, fy = 0.0, tq = 0.0;  // locals: no store per term through the references
   const SlotForce* slots = list_.force.data();
-  for (int r = list_.offsets[i]; r < list_.offsets[i + 1]; ++r) {
-    const int side = list_.refs[r] & 1;  // 1: i is the slot's second body
-    const SlotForce& f = slots[list_.refs[r] >> 1];
-    const double sign = 2.0 * side - 1.0;
-    fx += sign * f.fx, fy += sign * f.fy, tq += f.torque[side];
+  const int* refs = list_.refs.data();
+  const int begin = list_.offsets[i], middle = list_.middle[i], end = list_.offsets[i + 1];
+  for (int r = begin; r < middle; ++r) {
+    const SlotForce& f = slots[refs[r]];
+    fx -= f.fx, fy -= f.fy, tq += f.torque[0];
   }
+  for (int r = middle; r < end; ++r) {
+    const SlotForce& f = slots[refs[r]];
+    fx += f.fx, fy += f.fy, tq += f.torque[1];
+  }
+  fx_out = fx, fy_out = fy, tq_out = tq;
 }
 
-// Sums body i's contact slots in list order, adds basal friction and driving, and (inside a
-// step) applies the closing half kick.
-void DemEngine::gather_body(int i, bool closing_kick) {
+// Sums body i's contact slots, adds basal friction and driving, and kicks the velocity.
+void DemEngine::update_body(int i, double kick) {
   Particles& p = p_;
   double fx, fy, tq;
   gather_contacts(i, fx, fy, tq);
-  const bool thrusted = !velocity_mode_ && i < intruder_count_;
-  const Vec2 other(fx + (thrusted ? thrust_ : 0.0), fy);
-  const Vec2 v(p.vx[i], p.vy[i]);
+  const bool intruder = i < intruder_count_;
+  if (intruder && !velocity_mode_) fx += thrust_;
+  const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i], r = p.radius[i];
   const BasalFriction& mu = basal_[p.partner_class[i]];
-  const BasalLimits force_limits =
-      basal_limits(mu, p.mass[i], p.radius[i], gravity_, v.norm(), threshold_speed_);
-  const BasalLimits torque_limits = basal_limits(
-      mu, p.mass[i], p.radius[i], gravity_, std::fabs(p.omega[i]) * p.radius[i], threshold_speed_);
-  const Vec2 basal = basal_friction_force(v, other, p.mass[i], dt_, force_limits);
+  const Vec2 basal = basal_friction_force(
+      Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_,
+      basal_limits(mu, m, r, gravity_, std::sqrt(vx * vx + vy * vy), threshold_speed_));
   const double basal_torque =
-      basal_friction_torque(p.omega[i], tq, p.inertia[i], dt_, torque_limits);
+      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_,
+                            basal_limits(mu, m, r, gravity_, std::fabs(w) * r, threshold_speed_));
   p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = basal_torque;
-  p.fx[i] = other.x() + basal.x();
-  p.fy[i] = other.y() + basal.y();
-  p.torque[i] = tq + basal_torque;
-  if (i < intruder_count_)
-    drive_force_[i] = thrusted ? Vec2(thrust_, 0.0) : Vec2(-p.fx[i], -p.fy[i]);
-  if (!closing_kick) return;
-  const double half = 0.5 * dt_;
-  if (!imposed(i)) {
-    p.vx[i] += half * p.fx[i] / p.mass[i];
-    p.vy[i] += half * p.fy[i] / p.mass[i];
+  fx += basal.x(), fy += basal.y(), tq += basal_torque;
+  p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
+  if (intruder) {
+    drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+    if (velocity_mode_) {
+      if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
+      return;
+    }
   }
-  if (!(imposed(i) && fix_rotation_)) p.omega[i] += half * p.torque[i] / p.inertia[i];
+  p.vx[i] += kick * fx * p.inv_mass[i];
+  p.vy[i] += kick * fy * p.inv_mass[i];
+  p.omega[i] += kick * tq * p.inv_inertia[i];
 }
 
 BodyState DemEngine::body_state(int i) const {
@@ -202,8 +209,11 @@ BodyState DemEngine::body_state(int i) const {
   b.inertia = p.inertia[i];
   b.position = Vec2(p.x[i], p.y[i]);
   b.angle = p.angle[i];
-  b.velocity = Vec2(p.vx[i], p.vy[i]);
-  b.omega = p.omega[i];
+  const double back = imposed(i) ? 0.0 : 0.5 * dt_;  // v_n = v_{n+1/2} - (dt/2) F_n / m
+  b.velocity =
+      Vec2(p.vx[i] - back * p.fx[i] * p.inv_mass[i], p.vy[i] - back * p.fy[i] * p.inv_mass[i]);
+  const double spin_back = imposed(i) && fix_rotation_ ? 0.0 : 0.5 * dt_;
+  b.omega = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
   double fx, fy, tq;
   gather_contacts(i, fx, fy, tq);
   b.contact_force = Vec2(fx, fy);
@@ -266,8 +276,8 @@ DemEngineInfo DemEngine::info() const {
                         &p_.height, &p_.mass, &p_.inertia, &ref_x_, &ref_y_, &list_.spring})
     total += bytes(*v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
-           bytes(list_.offsets) + bytes(list_.refs) + bytes(list_.force) + bytes(list_.constants) +
-           bytes(drive_force_);
+           bytes(list_.offsets) + bytes(list_.middle) + bytes(list_.refs) + bytes(list_.force) +
+           bytes(list_.constants) + bytes(drive_force_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 

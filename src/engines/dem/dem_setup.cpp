@@ -61,6 +61,8 @@ Particles make_particles(const Scene& scene, const Packing& packing) {
     p.height[i] = intruder ? scene.intruders.height : scene.grains.height;
     p.mass[i] = disk_mass(m.density, d.radius, p.height[i]);
     p.inertia[i] = scene.run.dem.inertia_factor * p.mass[i] * d.radius * d.radius;
+    p.inv_mass[i] = 1.0 / p.mass[i];
+    p.inv_inertia[i] = 1.0 / p.inertia[i];
     p.partner_class[i] = intruder ? intruder_class : grain_class;
     p.kind[i] = static_cast<std::uint8_t>(d.kind);
   }

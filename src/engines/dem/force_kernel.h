@@ -76,7 +76,7 @@ inline void store_slot(ContactList& l, int k, const ContactKinematics& m, const 
 }
 
 template <class Law>
-void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
+[[gnu::always_inline]] inline void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
   const Particles& p = *ctx.particles;
   const SlotConstants& sc = l.constants[k];
   const int i = l.first[k], j = l.second[k];
@@ -100,7 +100,7 @@ void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
 
 // A wall is a fixed plane: R* = r_i, m* = m_i, H = 2 h_i (mirror-image disk).
 template <class Law>
-void disk_wall(const KernelContext& ctx, ContactList& l, int k) {
+[[gnu::always_inline]] inline void disk_wall(const KernelContext& ctx, ContactList& l, int k) {
   const Particles& p = *ctx.particles;
   const SlotConstants& sc = l.constants[k];
   const int i = l.first[k];

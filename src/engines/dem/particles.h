@@ -26,13 +26,15 @@ struct Particles {
   std::vector<double> height;               // disk thickness, m
   std::vector<double> mass;                 // kg
   std::vector<double> inertia;              // kg m^2
+  std::vector<double> inv_mass;             // 1 / mass, 1/kg
+  std::vector<double> inv_inertia;          // 1 / inertia, 1/(kg m^2)
   std::vector<std::uint8_t> partner_class;  // PartnerClass of the disk
   std::vector<std::uint8_t> kind;           // BodyKind of the disk (small/large grain, intruder)
 
   void resize(int n) {
     count = n;
     for (auto* v : {&x, &y, &vx, &vy, &angle, &omega, &fx, &fy, &torque, &basal_fx, &basal_fy,
-                    &basal_torque, &radius, &height, &mass, &inertia})
+                    &basal_torque, &radius, &height, &mass, &inertia, &inv_mass, &inv_inertia})
       v->assign(n, 0.0);
     partner_class.assign(n, grain_class);
     kind.assign(n, 0);

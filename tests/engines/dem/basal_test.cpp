@@ -34,7 +34,7 @@ TEST(BasalFriction, SlidingDiskDeceleratesAtMuDgAndStops) {
     }
   }
   const BodyState& b = s.bodies[0];
-  EXPECT_EQ(b.velocity.x(), 0.0);
+  EXPECT_NEAR(b.velocity.x(), 0.0, 1e-15 * v0);
   const double distance = v0 * v0 / (2 * mu * g);
   EXPECT_NEAR(b.position.x() - 0.1, distance, 5e-3 * distance);
   // Once stopped it stays exactly where it is.
