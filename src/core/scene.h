@@ -123,6 +123,13 @@ struct OutputSpec {
   double frames_interval = 0.0;    // s; 0: no frames
   int frame_width = 1280;          // px
   int frame_height = 1280;         // px
+  bool frame_follow = false;       // frames show a window following the intruders (else the cell)
+  double frame_window = 0.15;      // side of the followed window, m
+  bool frame_chains = true;        // draw force chains
+  bool frame_velocity = false;     // draw grain velocity arrows
+  bool frame_packing_map = false;  // draw the local packing-fraction heat map
+  bool frame_roi = false;          // outline the fixed region of interest
+  bool movie = false;              // also encode RUN_DIR/frames.mp4 (needs ffmpeg)
   double checkpoint_interval = 10.0;  // simulated time between checkpoints, s; 0: only on
                                       // SIGINT/SIGTERM
 };

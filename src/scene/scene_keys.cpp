@@ -47,7 +47,8 @@ const std::vector<TableSchema>& scene_schema() {
       {"prep", {"initial_spread", "relax_time", "packing_file"}, {}},
       {"output",
        {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",
-        "checkpoint_interval"},
+        "frame_follow", "frame_window", "frame_chains", "frame_velocity", "frame_packing_map",
+        "frame_roi", "movie", "checkpoint_interval"},
        {}},
   };
   return schema;

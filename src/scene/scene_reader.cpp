@@ -232,6 +232,13 @@ void read_output(const Section& s, OutputSpec& o) {
   s.number("frames_interval", o.frames_interval, non_negative());
   s.integer("frame_width", o.frame_width, 1, kMaxFrameSide);
   s.integer("frame_height", o.frame_height, 1, kMaxFrameSide);
+  s.boolean("frame_follow", o.frame_follow);
+  s.number("frame_window", o.frame_window, positive());
+  s.boolean("frame_chains", o.frame_chains);
+  s.boolean("frame_velocity", o.frame_velocity);
+  s.boolean("frame_packing_map", o.frame_packing_map);
+  s.boolean("frame_roi", o.frame_roi);
+  s.boolean("movie", o.movie);
   s.number("checkpoint_interval", o.checkpoint_interval, non_negative());
 }
 

@@ -208,6 +208,13 @@ void write_prep_output(TomlWriter& w, const PrepSpec& p, const OutputSpec& o) {
   w.number("frames_interval", o.frames_interval, "s; 0: no frames");
   w.integer("frame_width", o.frame_width, "px");
   w.integer("frame_height", o.frame_height, "px");
+  w.boolean("frame_follow", o.frame_follow, "window following the intruders (else whole cell)");
+  w.number("frame_window", o.frame_window, "side of the followed window, m");
+  w.boolean("frame_chains", o.frame_chains, "force chains");
+  w.boolean("frame_velocity", o.frame_velocity, "grain velocity arrows");
+  w.boolean("frame_packing_map", o.frame_packing_map, "local packing-fraction heat map");
+  w.boolean("frame_roi", o.frame_roi, "outline of the fixed region of interest");
+  w.boolean("movie", o.movie, "also RUN_DIR/frames.mp4 (ffmpeg)");
   w.number("checkpoint_interval", o.checkpoint_interval, "s; 0: only on SIGINT/SIGTERM");
 }
 

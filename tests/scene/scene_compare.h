@@ -96,6 +96,13 @@ inline void expect_same_io(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.output.frames_interval, b.output.frames_interval);
   EXPECT_EQ(a.output.frame_width, b.output.frame_width);
   EXPECT_EQ(a.output.frame_height, b.output.frame_height);
+  EXPECT_EQ(a.output.frame_follow, b.output.frame_follow);
+  EXPECT_EQ(a.output.frame_window, b.output.frame_window);
+  EXPECT_EQ(a.output.frame_chains, b.output.frame_chains);
+  EXPECT_EQ(a.output.frame_velocity, b.output.frame_velocity);
+  EXPECT_EQ(a.output.frame_packing_map, b.output.frame_packing_map);
+  EXPECT_EQ(a.output.frame_roi, b.output.frame_roi);
+  EXPECT_EQ(a.output.movie, b.output.movie);
   EXPECT_EQ(a.output.checkpoint_interval, b.output.checkpoint_interval);
 }
 

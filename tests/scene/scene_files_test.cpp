@@ -135,6 +135,13 @@ Scene everything_changed() {
   s.output.frames_interval = 0.04;
   s.output.frame_width = 640;
   s.output.frame_height = 480;
+  s.output.frame_follow = true;
+  s.output.frame_window = 0.1;
+  s.output.frame_chains = false;
+  s.output.frame_velocity = true;
+  s.output.frame_packing_map = true;
+  s.output.frame_roi = true;
+  s.output.movie = true;
   s.output.checkpoint_interval = 2.5;
   return s;
 }
