@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 
 #include "core/packing.h"
 #include "core/scene.h"
 #include "core/snapshot.h"
 #include "engines/dem/dem_engine.h"
+#include "peers/lattice_packing.h"
 
 namespace {
 
@@ -26,46 +26,6 @@ double cpu_seconds() {
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
          1e-6 * u.ru_stime.tv_usec;
-}
-
-Packing lattice(const Scene& s, double spacing, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Packing p;
-  p.length_x = s.cell.length_x, p.length_y = s.cell.length_y, p.intruder_count = 1;
-  const Vec2 intruder = s.intruders.start;
-  const double ri = 0.5 * s.intruders.diameter;
-  p.disks.push_back({intruder, ri, BodyKind::intruder});
-  const double row = spacing * std::sqrt(3.0) / 2;
-  for (int j = 0; (j + 1) * row <= s.cell.length_y; ++j)
-    for (int i = 0; (i + 1) * spacing <= s.cell.length_x; ++i) {
-      const Vec2 c((i + 0.5 + 0.5 * (j % 2)) * spacing + 0.2e-3 * (u(rng) - 0.5),
-                   (j + 0.5) * row + 0.2e-3 * (u(rng) - 0.5) + 0.25 * spacing);
-      if (c.x() > s.cell.length_x - 0.5 * spacing || c.y() > s.cell.length_y - 0.5 * spacing)
-        continue;
-      if ((c - intruder).norm() < ri + 0.5 * spacing) continue;
-      const bool large = u(rng) < 0.39;
-      p.disks.push_back(
-          {c, large ? 0.0025 : 0.002, large ? BodyKind::large_grain : BodyKind::small_grain});
-    }
-  return p;
-}
-
-// Lets the lattice's overlaps relax with strongly damped contacts (e = 0.05), so that the
-// timed run starts from a quiet packing like a prepared one.
-Packing relaxed(const Scene& scene, Packing packing, int steps, int threads) {
-  Scene damped = scene;
-  damped.pairs.grain_grain.restitution = damped.pairs.grain_wall.restitution = 0.05;
-  damped.pairs.grain_intruder.restitution = 0.05;
-  damped.driving.velocity = 0.0;
-  damped.run.threads = threads;
-  auto engine = make_dem_engine(damped, packing);
-  for (int n = 0; n < steps; ++n) engine->step();
-  Snapshot s;
-  engine->snapshot(s, false);
-  for (std::size_t i = 0; i < packing.disks.size(); ++i)
-    packing.disks[i].position = s.bodies[i].position;
-  return packing;
 }
 
 struct Timing {
@@ -104,7 +64,8 @@ int main(int argc, char** argv) {
   scene.run.engine = "dem";
   scene.cell = {cell, cell, false};
   scene.intruders.start = Vec2(cell / 4, cell / 2);
-  const Packing packing = relaxed(scene, lattice(scene, 4.78e-3, 1), 3000, which == 1 ? 1 : 2);
+  const Packing packing =
+      dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000, which == 1 ? 1 : 2);
   const double n = packing.disks.size();
   std::printf("dem_bench: %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d warm-up\n", n,
               packing.packing_fraction(), scene.run.dem.dt, steps, warmup);

@@ -33,6 +33,7 @@ class DemEngine final : public Engine {
   void snapshot(Snapshot& out, bool with_contacts) const override;
   void intruders(std::vector<BodyState>& out) const override;
   DemEngineInfo info() const;
+  void set_basal_torque(bool enabled) { basal_torque_ = enabled; }
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
   void set_velocity(int body, const Vec2& velocity, double omega) {
     const double half = 0.5 * dt_;
@@ -60,6 +61,7 @@ class DemEngine final : public Engine {
   double imposed_velocity_ = 0.0;  // m/s
   double thrust_ = 0.0;            // N
   bool fix_rotation_ = true;
+  bool basal_torque_ = true;      // false: no plate torque (peer comparisons only)
   BasalFriction basal_[2];        // per PartnerClass (grain, intruder)
   double gravity_ = 0.0;          // m/s^2
   double threshold_speed_ = 0.0;  // m/s
@@ -184,8 +186,9 @@ void DemEngine::update_body(int i, double kick) {
   const double basal_torque =
       basal_friction_torque(w, tq, p.inertia[i], inverse_dt_,
                             basal_limits(mu, m, r, gravity_, std::fabs(w) * r, threshold_speed_));
-  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = basal_torque;
-  fx += basal.x(), fy += basal.y(), tq += basal_torque;
+  const double plate_torque = basal_torque_ ? basal_torque : 0.0;
+  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
+  fx += basal.x(), fy += basal.y(), tq += plate_torque;
   p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
   if (intruder) {
     drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
@@ -302,6 +305,16 @@ void set_dem_body_velocity(Engine& engine, int body, const Vec2& velocity, doubl
   auto* dem_engine = dynamic_cast<dem::DemEngine*>(&engine);
   if (!dem_engine) throw std::invalid_argument("not a dem engine");
   dem_engine->set_velocity(body, velocity, omega);
+}
+
+}  // namespace granbox
+
+namespace granbox {
+
+void set_dem_basal_torque(Engine& engine, bool enabled) {
+  auto* dem_engine = dynamic_cast<dem::DemEngine*>(&engine);
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
+  dem_engine->set_basal_torque(enabled);
 }
 
 }  // namespace granbox

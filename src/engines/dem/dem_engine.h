@@ -28,4 +28,8 @@ DemEngineInfo dem_engine_info(const Engine& engine);
 // and tools give initial motion this way. Throws std::invalid_argument if not a dem engine.
 void set_dem_body_velocity(Engine& engine, int body, const Vec2& velocity, double omega);
 
+// Turns the basal torque off (true by default), for peer comparisons only: LIGGGHTS and LAMMPS
+// scripts cannot apply a per-particle torque, so bench/peers runs both sides without it.
+void set_dem_basal_torque(Engine& engine, bool enabled);
+
 }  // namespace granbox
