@@ -10,7 +10,8 @@
 //    mu_s m g; capped or not, it opposes the free velocity, so it never reverses it.
 //  - sliding: mu_d m g opposing the velocity, but never more than what stops the velocity's
 //    component along itself within dt (no reversal, no energy injected).
-// The torque follows the same rule with I, omega and the torque limit mu m g 2r/3.
+// The torque follows the same rule with I, omega and the torque limit mu m g 2r/3. The caller
+// picks one regime for both from the slip speed |v| + |omega| r.
 #include <algorithm>
 #include <cmath>
 

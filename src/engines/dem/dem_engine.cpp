@@ -180,12 +180,13 @@ void DemEngine::update_body(int i, double kick) {
   if (intruder && !velocity_mode_) fx += thrust_;
   const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i], r = p.radius[i];
   const BasalFriction& mu = basal_[p.partner_class[i]];
-  const Vec2 basal = basal_friction_force(
-      Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_,
-      basal_limits(mu, m, r, gravity_, std::sqrt(vx * vx + vy * vy), threshold_speed_));
-  const double basal_torque =
-      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_,
-                            basal_limits(mu, m, r, gravity_, std::fabs(w) * r, threshold_speed_));
+  // One regime for force and torque, chosen by the slip speed |v| + |omega| r (the fastest
+  // point of the face relative to the plate), as the box2d engine does.
+  const double speed = std::sqrt(vx * vx + vy * vy);
+  const BasalLimits limits =
+      basal_limits(mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
+  const Vec2 basal = basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits);
+  const double basal_torque = basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
   const double plate_torque = basal_torque_ ? basal_torque : 0.0;
   p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
   fx += basal.x(), fy += basal.y(), tq += plate_torque;
