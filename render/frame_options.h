@@ -2,6 +2,7 @@
 // What one frame shows and how large it is. Lengths in metres, sizes in pixels.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace granbox::render {
@@ -49,5 +50,8 @@ struct FrameOptions {
   std::optional<std::vector<bool>> load_bearing;  // per contact; unset: |f| > mean |f|
   double force_ratio_max = 4.0;  // |f| / mean |f| at the top of the force colour bar, -
 };
+
+// "1920x1080" -> {1920, 1080}; throws std::invalid_argument naming the text otherwise.
+std::pair<int, int> parse_frame_size(const std::string& text);
 
 }  // namespace granbox::render

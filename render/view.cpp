@@ -1,6 +1,7 @@
 #include "render/view.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,16 @@ int colour_bar_strip_px(const FrameOptions& options) {
   if (bars == 0) return 0;
   const int per_bar = std::max(160, options.width / 9);
   return std::min(bars * per_bar, options.width / 3);
+}
+
+std::pair<int, int> parse_frame_size(const std::string& text) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || x != 'x' ||
+      width < 16 || height < 16 || width > 16384 || height > 16384)
+    throw std::invalid_argument("frame size '" + text +
+                                "' is not WIDTHxHEIGHT in px, each 16-16384 (e.g. 1920x1080)");
+  return {width, height};
 }
 
 Vec2 intruder_centroid(const Snapshot& snapshot, const FrameOptions& options) {

@@ -132,6 +132,28 @@ TEST(FrameSink, MoviePipeCarriesRawRgbFrames) {
   EXPECT_FALSE(fs::exists(dir / "frames" / "frame_000000.png"));
 }
 
+// ffmpeg exiting early must surface as an exception, not kill the process with SIGPIPE.
+TEST(FrameSink, FfmpegDyingIsAnErrorNotACrash) {
+  const fs::path dir = fresh_directory("dying_ffmpeg");
+  fs::create_directories(dir / "bin");
+  const fs::path fake = dir / "bin" / "ffmpeg";
+  std::ofstream(fake) << "#!/bin/sh\nexit 3\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  ScopedPath path((dir / "bin").string() + ":/usr/bin:/bin");
+  std::string what;
+  try {
+    FrameSink sink({.directory = dir / "frames",
+                    .png = false,
+                    .movie = dir / "out.mp4",
+                    .warn = [](const std::string&) {}});
+    for (int k = 0; k < 6; ++k) sink.submit(filled(200, 200, static_cast<std::uint8_t>(k)));
+    sink.finish();
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("ffmpeg"), std::string::npos) << "got: '" << what << "'";
+}
+
 TEST(FrameSink, RealFfmpegWritesAnMp4) {
   if (find_executable("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
   const fs::path dir = fresh_directory("mp4");

@@ -62,6 +62,13 @@ TEST(View, WholeCellIsCentredAndFitsTheHeight) {
   EXPECT_LT(view.to_px_y(0.06), 100.0);  // y up in the cell, down in the image
 }
 
+TEST(View, FrameSizeText) {
+  EXPECT_EQ(parse_frame_size("1920x1080"), (std::pair<int, int>{1920, 1080}));
+  EXPECT_EQ(parse_frame_size("64x48"), (std::pair<int, int>{64, 48}));
+  for (const char* bad : {"1920", "1920x", "x1080", "1920X1080", "1920x1080p", "8x8", "-5x100"})
+    EXPECT_THROW(parse_frame_size(bad), std::invalid_argument) << bad;
+}
+
 TEST(Labels, ScaleBarLengthsAreRound) {
   EXPECT_DOUBLE_EQ(nice_length(0.08), 0.05);
   EXPECT_DOUBLE_EQ(nice_length(0.013), 0.01);
