@@ -2,7 +2,8 @@
 // intruder driven at V = 2.7 mm/s, writes it as a LIGGGHTS data file, and runs the dem engine
 // for the same 0.2 s with the peer's conventions (sphere inertia I = 0.4 m r^2, no basal
 // torque), writing the intruder's drive force every 100 steps.
-//   dem_peer OUT_DIR [duration_s=0.2]
+//   dem_peer OUT_DIR [duration_s=0.2] [cell_m=0.1]
+// (duration 0 writes the packing only, e.g. the 0.4 m cell for the LIGGGHTS throughput run.)
 // Writes OUT_DIR/packing.data (LIGGGHTS read_data) and OUT_DIR/granbox_drag.csv.
 #include <cstdio>
 #include <cstdlib>
@@ -16,11 +17,11 @@ namespace {
 
 using namespace granbox;
 
-Scene peer_scene() {
+Scene peer_scene(double cell) {
   Scene s;
   s.run.engine = "dem";
-  s.cell = {0.1, 0.1, false};
-  s.intruders.start = Vec2(0.025, 0.05);
+  s.cell = {cell, cell, false};
+  s.intruders.start = Vec2(cell / 4, cell / 2);
   s.driving = {DrivingMode::velocity, 2.7e-3, 0.8, true};
   s.run.dem.inertia_factor = 0.4;  // LIGGGHTS integrates spheres
   return s;
@@ -53,19 +54,21 @@ int main(int argc, char** argv) {
   }
   const std::string out = argv[1];
   const double duration = argc > 2 ? std::atof(argv[2]) : 0.2;
-  const Scene scene = peer_scene();
-  const Packing packing = dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000, 1);
+  const Scene scene = peer_scene(argc > 3 ? std::atof(argv[3]) : 0.1);
+  const Packing packing =
+      dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000, 1);
   write_liggghts_data(scene, packing, out + "/packing.data");
   std::printf("dem_peer: %zu disks, phi = %.3f\n", packing.disks.size(),
               packing.packing_fraction());
+  if (duration <= 0) return 0;
   auto engine = make_dem_engine(scene, packing);
   set_dem_basal_torque(*engine, false);
   FILE* csv = std::fopen((out + "/granbox_drag.csv").c_str(), "w");
   std::fprintf(csv, "step,t_s,contact_fx_N,contact_fy_N,drive_fx_N\n");
   std::vector<BodyState> b;
   const auto steps = static_cast<long>(duration / engine->dt() + 0.5);
-  for (long n = 1; n <= steps; ++n) {
-    engine->step();
+  for (long n = 0; n <= steps; ++n) {
+    if (n > 0) engine->step();
     if (n % 100) continue;
     engine->intruders(b);
     std::fprintf(csv, "%ld,%.9g,%.9g,%.9g,%.9g\n", n, engine->time(), b[0].contact_force.x(),

@@ -12,6 +12,6 @@ here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work"
 "$build/bench/dem_peer" "$work" "$duration"
 steps=$(python3 -c "print(round($duration / 3.2e-6))")
-sed "s/^run .*/run             $steps/" "$here/in.intruder_drag.liggghts" > "$work/in.liggghts"
-(cd "$work" && liggghts -in in.liggghts -log liggghts.log > liggghts.out)
+cp "$here/in.intruder_drag.liggghts" "$work/in.liggghts"
+(cd "$work" && liggghts -in in.liggghts -var steps "$steps" -log liggghts.log > liggghts.out)
 python3 "$here/compare_drag.py" "$work/granbox_drag.csv" "$work/liggghts.log"
