@@ -107,6 +107,7 @@ json MeasureObserver::summary_json() const {
   m["cavity"] = cavity;
   json traj = pattern_json(pattern());
   traj["roles"] = roles_;
+  m["pattern"] = traj["pattern"];  // the group pattern, also under trajectories
   m["trajectories"] = traj;
   return m;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// LAMMPS/LIGGGHTS-style text dumps that OVITO (and LAMMPS read_dump) open:
+// LAMMPS/LIGGGHTS-style text dumps in the layout OVITO's LAMMPS readers parse (LAMMPS
+// read_dump reads the particle dump back; tests/measure/dumps_test.cpp):
 //   particles: `dump custom` frames with columns
 //     id type x y z vx vy vz omegaz fx fy fz radius
 //     (id = body id + 1; type 1 small grain, 2 large grain, 3 intruder; z = 0; f = contact +

@@ -69,6 +69,7 @@ TEST(Observer, AveragesDragOverTheWindowAndWritesTables) {
   EXPECT_EQ(m["drag"]["mean_over_intruders"]["samples"].get<int>(), 35);
   EXPECT_DOUBLE_EQ(m["network"]["cell"]["Z"]["mean"].get<double>(), 400.0 / 102.0);
   EXPECT_EQ(m["trajectories"]["pattern"], "separation_kept");
+  EXPECT_EQ(m["pattern"], "separation_kept");
   EXPECT_NEAR(m["trajectories"]["pairs"][0]["final_dy_m"].get<double>(), 0.04, 1e-12);
   EXPECT_TRUE(m["cavity"].contains("upper"));
 
