@@ -1,9 +1,14 @@
 # granbox_app: the commands and the run loop, as a library so tests can link them.
 add_library(granbox_app STATIC scene_commands.cpp run_command.cpp run_loop.cpp runaway.cpp
-  checkpoint.cpp analyze_command.cpp)
+  checkpoint.cpp analyze_command.cpp frames.cpp)
 target_include_directories(granbox_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granbox_app PUBLIC granbox_scene granbox_prep granbox_engines granbox_measure
   granbox_output nlohmann_json::nlohmann_json Threads::Threads)
+
+if(GRANBOX_BUILD_RENDER)
+  target_link_libraries(granbox_app PUBLIC granbox_render)
+  target_compile_definitions(granbox_app PRIVATE GRANBOX_HAVE_RENDER)
+endif()
 
 add_executable(granbox main.cpp)
 target_link_libraries(granbox PRIVATE granbox_app CLI11::CLI11)

@@ -72,6 +72,15 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   MeasureOptions measure_options = default_measure_options(scene_);
   measure_options.field_dir = out_dir_ + "/fields";
   measures_ = std::make_unique<MeasureObserver>(scene_, measure_options);
+  if (scene_.output.frames_interval > 0) {
+    // Frames are optional: without a renderer the run goes on and says why in the summary.
+    try {
+      frames_ = std::make_unique<FrameRecorder>(scene_, frame_settings_from_scene(scene_, out_dir_));
+    } catch (const std::exception& e) {
+      frames_note_ = std::string("frames disabled: ") + e.what();
+      std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
+    }
+  }
   const std::size_t n = static_cast<std::size_t>(packing_.intruder_count);
   state_.drag_sum.assign(n, 0.0);
   state_.drag_series.assign(n, {});
@@ -100,6 +109,10 @@ void RunLoop::resume_from_checkpoint() {
     measures_note_ =
         "resumed run: measures before the resume come from the saved snapshots "
         "(output.contacts_interval), after it from every sample";
+  if (frames_) {
+    frames_.reset();
+    frames_note_ = "frames are not continued after --resume; draw them with granbox render";
+  }
   resumed_ = true;
 }
 
@@ -139,6 +152,7 @@ void RunLoop::sample(bool write_contacts) {
   state_.drag_steps = 0;
   intruder_csv_->flush();
   measures_->on_sample(snapshot_);
+  record_frame();
   if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
     throw std::runtime_error("runaway: " + *problem);
 }
@@ -161,6 +175,28 @@ std::string RunLoop::check_end_conditions() {
     }
   }
   return "";
+}
+
+void RunLoop::record_frame() {
+  if (!frames_) return;
+  try {
+    frames_->on_sample(snapshot_);
+  } catch (const std::exception& e) {
+    frames_note_ = std::string("frames stopped at t = ") + std::to_string(snapshot_.time) +
+                   " s: " + e.what();
+    std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
+    frames_.reset();
+  }
+}
+
+void RunLoop::finish_frames() {
+  if (!frames_) return;
+  try {
+    frames_->finish();
+  } catch (const std::exception& e) {
+    frames_note_ = std::string("frame writing failed: ") + e.what();
+    std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
+  }
 }
 
 void RunLoop::write_checkpoint() {
@@ -249,6 +285,7 @@ RunOutcome RunLoop::run() {
       // Already failing; the summary below still records the first error.
     }
   }
+  finish_frames();
   write_summary(outcome);
   if (!quiet_) std::fprintf(stderr, "%s", measures_->summary_text().c_str());
   if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
@@ -303,6 +340,8 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["drag_mean_over_intruders_N"] = g.mean;
   s["drag_mean_over_intruders_stderr_N"] = g.standard_error;
   if (!measures_note_.empty()) s["measures_note"] = measures_note_;
+  s["frames_written"] = frames_ ? frames_->frames() : 0;
+  if (!frames_note_.empty()) s["frames_note"] = frames_note_;
   try {
     measures_->finish(s, out_dir_);
   } catch (const std::exception& e) {

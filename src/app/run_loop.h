@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/checkpoint.h"
+#include "app/frames.h"
 #include "app/runaway.h"
 #include "core/packing.h"
 #include "core/scene.h"
@@ -65,6 +66,10 @@ class RunLoop {
   std::string checkpoint_note_;        // why checkpoints are not written, if they are not
   std::unique_ptr<MeasureObserver> measures_;  // every measurement, fed at each sample
   std::string measures_note_;          // how the measures were assembled, if not plainly
+  std::unique_ptr<FrameRecorder> frames_;  // movie frames (null: none asked for, or disabled)
+  std::string frames_note_;            // why frames stopped or never started, if they did
+  void record_frame();
+  void finish_frames();
 };
 
 }  // namespace granbox

@@ -1,0 +1,114 @@
+#include "app/frames.h"
+
+#include <stdexcept>
+
+#ifdef GRANBOX_HAVE_RENDER
+#include "measure/fields.h"
+#include "render/frame_options.h"
+#include "render/frame_schedule.h"
+#include "render/frame_sink.h"
+#include "render/renderer.h"
+#endif
+
+namespace granbox {
+
+FrameSettings frame_settings_from_scene(const Scene& scene, const std::string& run_dir) {
+  FrameSettings f;
+  f.every = scene.output.frames_interval;
+  f.width = scene.output.frame_width;
+  f.height = scene.output.frame_height;
+  f.directory = run_dir + "/frames";
+  if (scene.output.movie) f.movie = run_dir + "/frames.mp4";
+  return f;
+}
+
+#ifdef GRANBOX_HAVE_RENDER
+
+namespace {
+
+render::FrameOptions frame_options(const Scene& scene, const FrameSettings& settings) {
+  render::FrameOptions o;
+  o.width = settings.width;
+  o.height = settings.height;
+  o.cell_length_x = scene.cell.length_x;
+  o.cell_length_y = scene.cell.length_y;
+  o.view = scene.output.frame_follow ? render::ViewMode::follow_intruders
+                                     : render::ViewMode::whole_cell;
+  o.window_size = scene.output.frame_window;
+  o.chains = scene.output.frame_chains;
+  o.velocity_arrows = scene.output.frame_velocity;
+  if (scene.output.frame_roi) {
+    // The fixed region of interest of the measurements: 0.16 m square at the cell centre.
+    const double cx = 0.5 * scene.cell.length_x, cy = 0.5 * scene.cell.length_y, h = 0.08;
+    o.roi = render::Rect{cx - h, cy - h, cx + h, cy + h};
+  }
+  return o;
+}
+
+render::ScalarGrid packing_grid(const Snapshot& snapshot, const Scene& scene) {
+  const CoarseField field = coarse_grain(snapshot, scene.cell);
+  render::ScalarGrid grid;
+  grid.nx = field.nx;
+  grid.ny = field.ny;
+  grid.values.assign(field.packing.begin(), field.packing.end());
+  grid.bounds = {field.x0 - 0.5 * field.hx, field.y0 - 0.5 * field.hy,
+                 field.x0 + (field.nx - 0.5) * field.hx, field.y0 + (field.ny - 0.5) * field.hy};
+  return grid;
+}
+
+}  // namespace
+
+struct FrameRecorder::Impl {
+  Impl(const Scene& s, const FrameSettings& settings)
+      : scene(s),
+        options(frame_options(s, settings)),
+        schedule(settings.every),
+        sink([&] {
+          render::FrameSinkOptions o;
+          o.directory = settings.directory;
+          o.movie = settings.movie;
+          o.movie_fps = 10.0;
+          return o;
+        }()) {}
+  const Scene& scene;
+  render::FrameOptions options;
+  render::FrameSchedule schedule;
+  render::Renderer renderer;
+  render::FrameSink sink;
+  int frames = 0;
+};
+
+FrameRecorder::FrameRecorder(const Scene& scene, const FrameSettings& settings)
+    : impl_(std::make_unique<Impl>(scene, settings)) {}
+
+FrameRecorder::~FrameRecorder() = default;
+
+void FrameRecorder::on_sample(const Snapshot& snapshot) {
+  if (!impl_->schedule.due(snapshot.time)) return;
+  if (impl_->scene.output.frame_packing_map)
+    impl_->options.heat_map = packing_grid(snapshot, impl_->scene);
+  impl_->sink.submit(impl_->renderer.render(snapshot, impl_->options));
+  ++impl_->frames;
+}
+
+void FrameRecorder::finish() { impl_->sink.finish(); }
+
+int FrameRecorder::frames() const { return impl_->frames; }
+
+#else  // built without render/
+
+struct FrameRecorder::Impl {};
+
+FrameRecorder::FrameRecorder(const Scene&, const FrameSettings&) {
+  throw std::runtime_error(
+      "this granbox was built without the renderer (GRANBOX_BUILD_RENDER=OFF); "
+      "rebuild with it to write frames");
+}
+FrameRecorder::~FrameRecorder() = default;
+void FrameRecorder::on_sample(const Snapshot&) {}
+void FrameRecorder::finish() {}
+int FrameRecorder::frames() const { return 0; }
+
+#endif
+
+}  // namespace granbox

@@ -1,0 +1,40 @@
+#pragma once
+// Movie frames of a run or of saved snapshots: which samples become frames, what they show
+// (from the scene's [output] frame keys), rendering (render/) and writing off-thread.
+#include <memory>
+#include <string>
+
+#include "core/scene.h"
+#include "core/snapshot.h"
+
+namespace granbox {
+
+struct FrameSettings {
+  double every = 0.5;         // simulated time between frames, s
+  int width = 1280;           // px
+  int height = 1280;          // px
+  std::string directory;      // PNG frames go here
+  std::string movie;          // "" or an .mp4 path (needs ffmpeg)
+};
+
+// Settings from the scene's [output] keys, frames under run_dir/frames.
+FrameSettings frame_settings_from_scene(const Scene& scene, const std::string& run_dir);
+
+class FrameRecorder {
+ public:
+  // Throws std::runtime_error (with what to do) when no renderer is available (built without
+  // render/, no OSMesa context) or the directory cannot be written.
+  FrameRecorder(const Scene& scene, const FrameSettings& settings);
+  ~FrameRecorder();
+  // Renders the snapshot when a frame is due at its time.
+  void on_sample(const Snapshot& snapshot);
+  // Writes what is queued, closes the movie; rethrows a writer error.
+  void finish();
+  int frames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace granbox
