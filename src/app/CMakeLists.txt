@@ -1,6 +1,7 @@
 # granbox_app: the commands and the run loop, as a library so tests can link them.
 add_library(granbox_app STATIC scene_commands.cpp run_command.cpp run_loop.cpp runaway.cpp
-  checkpoint.cpp analyze_command.cpp frames.cpp)
+  checkpoint.cpp analyze_command.cpp frames.cpp
+  render_command.cpp)
 target_include_directories(granbox_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granbox_app PUBLIC granbox_scene granbox_prep granbox_engines granbox_measure
   granbox_output nlohmann_json::nlohmann_json Threads::Threads)

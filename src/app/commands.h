@@ -21,8 +21,19 @@ struct RunArgs {
   std::string resume;   // --resume RUN_DIR: continue that run from its checkpoint
 };
 
+struct RenderArgs {
+  std::string run_dir;  // the run whose snapshots are drawn
+  std::string out_dir;  // -o DIR; default RUN_DIR/render
+  double every = 0;     // --every s; 0: the scene's frames_interval (or its sample interval)
+  std::string size;     // --size WIDTHxHEIGHT, px
+  std::string movie;    // --movie out.mp4 (ffmpeg)
+  bool follow = false;  // --follow: window following the intruders
+  bool force = false;   // replace earlier frames
+};
+
 int check_command(const SceneArgs& args);
 int run_command(const RunArgs& args);
+int render_command(const RenderArgs& args);
 int analyze_command(const std::string& run_dir, const std::string& out_dir, bool force);
 int prepare_command(const SceneArgs& args, const std::string& packing_path, bool force);
 

@@ -50,6 +50,16 @@ int main(int argc, char** argv) {
   analyze->add_option("-o,--output", analyze_out, "output directory (default RUN_DIR/analysis)");
   analyze->add_flag("--force", analyze_force, "replace an earlier analysis");
 
+  granbox::RenderArgs render_args;
+  CLI::App* render = app.add_subcommand("render", "draw movie frames from a run's snapshots");
+  render->add_option("run_dir", render_args.run_dir, "run directory")->required();
+  render->add_option("-o,--output", render_args.out_dir, "frame directory (default RUN_DIR/render)");
+  render->add_option("--every", render_args.every, "simulated seconds between frames");
+  render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
+  render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");
+  render->add_flag("--follow", render_args.follow, "a window that follows the intruders");
+  render->add_flag("--force", render_args.force, "replace earlier frames");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -58,6 +68,7 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args);
   if (*run) return granbox::run_command(run_args);
+  if (*render) return granbox::render_command(render_args);
   if (*analyze) return granbox::analyze_command(analyze_dir, analyze_out, analyze_force);
   if (*prepare) return granbox::prepare_command(prepare_args, packing_path, prepare_force);
   return 2;
