@@ -165,3 +165,40 @@ TEST(Cli, SigtermStopsCleanlyWithOutputsFlushed) {
   EXPECT_EQ(csv.back(), '\n') << "last CSV row complete";
   fs::remove_all(dir);
 }
+
+namespace {
+int count_files(const fs::path& dir, const std::string& ext) {
+  int n = 0;
+  if (!fs::is_directory(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ext;
+  return n;
+}
+}  // namespace
+
+TEST(Cli, RunWritesFramesAtTheFrameIntervalAndAnalyzeAndRenderReadTheSnapshots) {
+  const fs::path dir = temp_dir("frames");
+  const fs::path out = dir / "run";
+  // 0.3 s at one frame per 0.1 s: frames at 0, 0.1, 0.2, 0.3 s.
+  Result r = granbox("run " + kShortRun + " --set output.frames_interval=0.1 " +
+                     "--set output.frame_width=200 --set output.frame_height=160 -o " +
+                     out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_files(out / "frames", ".png"), 4);
+  for (const char* f : {"network.csv", "chains.csv", "trajectories.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+
+  r = granbox("analyze " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto run_summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  const auto analysis = nlohmann::json::parse(slurp(out / "analysis" / "summary.json"));
+  EXPECT_TRUE(analysis.contains("measures"));
+  // Every sample was saved (contacts_interval = sample interval), so the offline analysis
+  // reproduces the run's own contact-network averages.
+  EXPECT_EQ(analysis["measures"]["network"].dump(), run_summary["measures"]["network"].dump());
+
+  r = granbox("render " + out.string() + " --every 0.15 --size 120x100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_files(out / "render", ".png"), 3);  // 0, 0.15, 0.3 s
+  EXPECT_EQ(granbox("render " + out.string() + " --size 12by10 --force").exit_code, 2);
+  fs::remove_all(dir);
+}
