@@ -102,7 +102,7 @@ int main() {
   const double cavity =
       median_ms(reps, [&] { sink += intruder_cavities(s, scene.cell, o.cavity)[0].cavity_area; });
   const double sample =
-      median_ms(reps, [&] { sink += measure_sample(s, scene, o, pairs, true).drag.size(); });
+      median_ms(reps, [&] { sink += measure_sample(s, scene, o, pairs, true, true).drag.size(); });
   const double field =
       median_ms(reps, [&] { sink += coarse_grain(s, scene.cell, o.field).packing[0]; });
   const double lammps = median_ms(5, [&] {

@@ -58,10 +58,11 @@ struct SampleRecord {
   std::vector<IntruderCavity> cavities;  // per intruder
 };
 
-// Computes one sample's measures (no fields).
+// Computes one sample's measures (no fields). with_contacts: the snapshot's contact list is
+// valid (the engine was asked for contacts), even if empty.
 SampleRecord measure_sample(const Snapshot& snapshot, const Scene& scene,
                             const MeasureOptions& options, const std::vector<IntruderPair>& pairs,
-                            bool with_cavity);
+                            bool with_cavity, bool with_contacts);
 
 // Accumulates the measures during a run (or over saved snapshots).
 class MeasureObserver {
@@ -69,8 +70,11 @@ class MeasureObserver {
   explicit MeasureObserver(const Scene& scene);
   MeasureObserver(const Scene& scene, MeasureOptions options);
 
-  // Call at every sample, in time order.
-  void on_sample(const Snapshot& snapshot);
+  // Call at every sample, in time order. with_contacts: the engine was asked for contacts at
+  // this sample (an empty list then means no contact); the one-argument form takes an empty
+  // list to mean "no contact data".
+  void on_sample(const Snapshot& snapshot, bool with_contacts);
+  void on_sample(const Snapshot& snapshot) { on_sample(snapshot, !snapshot.contacts.empty()); }
   // Writes drag.csv, network.csv, chains.csv, trajectories.csv, cavity.csv into out_dir
   // (which must exist) and adds summary["measures"] (every time average and the pattern).
   void finish(nlohmann::json& summary, const std::string& out_dir) const;

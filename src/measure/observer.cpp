@@ -17,7 +17,8 @@ MeasureOptions default_measure_options(const Scene& scene) {
 }
 
 SampleRecord measure_sample(const Snapshot& s, const Scene& scene, const MeasureOptions& o,
-                            const std::vector<IntruderPair>& pairs, bool with_cavity) {
+                            const std::vector<IntruderPair>& pairs, bool with_cavity,
+                            bool with_contacts) {
   SampleRecord r;
   r.time = s.time;
   r.step = s.step;
@@ -28,7 +29,7 @@ SampleRecord measure_sample(const Snapshot& s, const Scene& scene, const Measure
     r.velocities.push_back(b.velocity);
   }
   for (const IntruderPair& p : pairs) r.pairs.push_back(pair_separation(s, p));
-  r.has_contacts = !s.contacts.empty();
+  r.has_contacts = with_contacts;
   if (r.has_contacts) {
     const ContactGraph graph = build_contact_graph(s, o.network);
     r.network[0] = network_stats(s, graph, Region::cell());
@@ -49,14 +50,14 @@ MeasureObserver::MeasureObserver(const Scene& scene)
 MeasureObserver::MeasureObserver(const Scene& scene, MeasureOptions options)
     : scene_(scene), options_(std::move(options)) {}
 
-void MeasureObserver::on_sample(const Snapshot& s) {
+void MeasureObserver::on_sample(const Snapshot& s, bool with_contacts) {
   if (records_.empty()) {
     roles_ = intruder_roles(scene_.intruders.arrangement, s);
     pairs_ = intruder_pairs(roles_);
   }
   const long index = static_cast<long>(records_.size());
   const bool cavity = options_.cavity_every > 0 && index % options_.cavity_every == 0;
-  records_.push_back(measure_sample(s, scene_, options_, pairs_, cavity));
+  records_.push_back(measure_sample(s, scene_, options_, pairs_, cavity, with_contacts));
   if (options_.field_every > 0 && index % options_.field_every == 0 &&
       !options_.field_dir.empty()) {
     if (records_.size() == 1) std::filesystem::create_directories(options_.field_dir);

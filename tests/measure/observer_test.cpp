@@ -82,6 +82,21 @@ TEST(Observer, AveragesDragOverTheWindowAndWritesTables) {
   EXPECT_NE(observer.summary_text().find("separation_kept"), std::string::npos);
 }
 
+TEST(Observer, EmptyContactListsCountOnlyWhenContactsWereAskedFor) {
+  MeasureObserver asked(duo_scene()), not_asked(duo_scene());
+  for (int k = 0; k < 8; ++k) {
+    Snapshot s = sample(k);
+    s.contacts.clear();
+    asked.on_sample(s, true);
+    not_asked.on_sample(s);
+  }
+  EXPECT_EQ(asked.tables()[1].rows.size(), 8u);
+  EXPECT_DOUBLE_EQ(asked.summary_json()["network"]["cell"]["Z"]["mean"].get<double>(), 0.0);
+  EXPECT_EQ(asked.summary_json()["network"]["cell"]["N"]["mean"].get<double>(), 0.0);
+  EXPECT_TRUE(not_asked.tables()[1].rows.empty());
+  EXPECT_TRUE(not_asked.summary_json()["network"].empty());
+}
+
 TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
   const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_analyze_test";
   fs::remove_all(dir);
