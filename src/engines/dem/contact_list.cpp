@@ -168,11 +168,15 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
   }
   const std::size_t n = next.first.size();
   next.force.assign(n, SlotForce{});
-  next.constants.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    next.constants[k] = slot_constants(p, next.first[k], next.second[k]);
-  build_refs(p.count, next);
+  finish_contact_list(p, next);
   list = std::move(next);
+}
+
+void finish_contact_list(const Particles& p, ContactList& list) {
+  list.constants.resize(list.first.size());
+  for (int k = 0; k < list.size(); ++k)
+    list.constants[k] = slot_constants(p, list.first[k], list.second[k]);
+  build_refs(p.count, list);
 }
 
 }  // namespace granbox::dem

@@ -54,4 +54,8 @@ void wall_geometry(int wall, const Box& box, double x, double y, double& gap, do
 void rebuild_contact_list(const Particles& particles, int intruder_count, const Box& box,
                           double skin, ContactList& list);
 
+// Fills the slot constants and the gather indices of a list whose first, second, spring and
+// force are set (a restored checkpoint).
+void finish_contact_list(const Particles& particles, ContactList& list);
+
 }  // namespace granbox::dem

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/rayleigh.h"
 #include "engines/dem/basal_force.h"
+#include "engines/dem/checkpoint_io.h"
 #include "engines/dem/contact_list.h"
 #include "engines/dem/dem_setup.h"
 #include "engines/dem/law_registry.h"
@@ -32,6 +33,9 @@ class DemEngine final : public Engine {
   void step() override;
   void snapshot(Snapshot& out, bool with_contacts) const override;
   void intruders(std::vector<BodyState>& out) const override;
+  bool supports_checkpoints() const override { return true; }
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes) override;
   DemEngineInfo info() const;
   void set_basal_torque(bool enabled) { basal_torque_ = enabled; }
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
@@ -271,6 +275,38 @@ void DemEngine::snapshot(Snapshot& out, bool with_contacts) const {
 void DemEngine::intruders(std::vector<BodyState>& out) const {
   out.resize(intruder_count_);
   for (int i = 0; i < intruder_count_; ++i) out[i] = body_state(i);
+}
+
+// Everything that evolves: a restored engine continues bit for bit as the saved one would.
+std::vector<std::vector<double>*> dynamic_arrays(Particles& p) {
+  return {&p.x,  &p.y,  &p.vx,     &p.vy,       &p.angle,    &p.omega,
+          &p.fx, &p.fy, &p.torque, &p.basal_fx, &p.basal_fy, &p.basal_torque};
+}
+
+constexpr char kStateMagic[] = "granbox-dem-state-1";
+
+std::string DemEngine::save_state() const {
+  StateWriter w;
+  for (char c : std::string(kStateMagic)) w.value(c);
+  w.value(p_.count), w.value(time_), w.value(steps_), w.value(rebuilds_);
+  for (const auto* v : dynamic_arrays(const_cast<Particles&>(p_))) w.vector(*v);
+  w.vector(ref_x_), w.vector(ref_y_), w.vector(drive_force_);
+  w.vector(list_.first), w.vector(list_.second), w.vector(list_.spring), w.vector(list_.force);
+  return w.take();
+}
+
+void DemEngine::restore_state(const std::string& bytes) {
+  StateReader r(bytes);
+  for (char c : std::string(kStateMagic))
+    if (r.value<char>() != c) throw std::runtime_error("not a dem engine state");
+  if (r.value<int>() != p_.count)
+    throw std::runtime_error("dem checkpoint: packing has a different number of disks");
+  time_ = r.value<double>(), steps_ = r.value<std::int64_t>(), rebuilds_ = r.value<std::int64_t>();
+  for (auto* v : dynamic_arrays(p_)) r.vector(*v);
+  r.vector(ref_x_), r.vector(ref_y_), r.vector(drive_force_);
+  r.vector(list_.first), r.vector(list_.second), r.vector(list_.spring), r.vector(list_.force);
+  if (!r.done()) throw std::runtime_error("dem checkpoint: trailing bytes");
+  finish_contact_list(p_, list_);
 }
 
 DemEngineInfo DemEngine::info() const {

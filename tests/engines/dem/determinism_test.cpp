@@ -52,3 +52,32 @@ TEST(Determinism, SameAnswerForOneAndTwoThreadsPeriodic) {
 
 }  // namespace
 }  // namespace granbox
+
+namespace granbox {
+namespace {
+
+TEST(Checkpoint, RestoredEngineContinuesBitForBit) {
+  Scene scene = dem_test::free_scene(0.05, 0.05, 3.2e-6);
+  scene.basal.gravity = 9.81;
+  scene.driving = {DrivingMode::velocity, 0.2, 0.8, true};
+  scene.run.dem.skin = 0.0002;
+  const Packing packing = dem_test::lattice_packing(scene, 0.0046, 4, {Vec2(0.012, 0.025)});
+  auto engine = make_dem_engine(scene, packing);
+  ASSERT_TRUE(engine->supports_checkpoints());
+  for (int n = 0; n < 300; ++n) engine->step();
+  const std::string state = engine->save_state();
+  for (int n = 0; n < 300; ++n) engine->step();
+  Snapshot a, b;
+  engine->snapshot(a, false);
+  auto restored = make_dem_engine(scene, packing);
+  restored->restore_state(state);
+  EXPECT_EQ(restored->steps(), 300);
+  for (int n = 0; n < 300; ++n) restored->step();
+  restored->snapshot(b, false);
+  EXPECT_EQ(hash_state(a), hash_state(b));
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_THROW(restored->restore_state("garbage"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace granbox
