@@ -18,8 +18,8 @@ add_library(granbox_render STATIC
   frame_sink.cpp
   frame_schedule.cpp)
 target_include_directories(granbox_render PUBLIC ${PROJECT_SOURCE_DIR})
-# stb is used header-only (implementations compiled static inside our own files), so only its
-# include directory is taken from pkg-config, not libstb.so.
+# stb_easy_font is header-only (static functions), so only stb's include directory is taken
+# from pkg-config, not libstb.so. PNG files are written with zlib directly (render/png.cpp).
 target_include_directories(granbox_render PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(granbox_render
   PUBLIC granbox_core Threads::Threads

@@ -4,50 +4,64 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
-namespace {
-
-thread_local int zlib_level_for_stb = 1;
-
-// STBIW_ZLIB_COMPRESS hook: one zlib deflate; the result is freed by stb with free().
-unsigned char* zlib_compress_for_stb(unsigned char* data, int length, int* out_length, int) {
-  uLongf capacity = compressBound(static_cast<uLong>(length));
-  auto* out = static_cast<unsigned char*>(std::malloc(capacity));
-  if (!out) return nullptr;
-  if (compress2(out, &capacity, data, static_cast<uLong>(length), zlib_level_for_stb) != Z_OK) {
-    std::free(out);
-    return nullptr;
-  }
-  *out_length = static_cast<int>(capacity);
-  return out;
-}
-
-}  // namespace
-
-#define STBIW_ZLIB_COMPRESS zlib_compress_for_stb
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#include <stb_image_write.h>
-#pragma GCC diagnostic pop
-
 namespace granbox::render {
 namespace {
 
-// Rendered frames are mostly flat colour: with no row filter, zlib's LZ77 finds the repeats
-// directly; this measured both faster and smaller than stb's per-row filter search.
-[[maybe_unused]] const bool png_filter_fixed = (stbi_write_force_png_filter = 0, true);
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(v >> 24),
+                                 static_cast<std::uint8_t>(v >> 16),
+                                 static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+  out.insert(out.end(), bytes, bytes + 4);
+}
 
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
+// Closes a chunk whose 4-byte length and type start at `start`: fills in the length and
+// appends the CRC of type + data.
+void end_chunk(std::vector<std::uint8_t>& out, std::size_t start) {
+  const std::size_t data_length = out.size() - start - 8;
+  for (int k = 0; k < 4; ++k)
+    out[start + k] = static_cast<std::uint8_t>(data_length >> (24 - 8 * k));
+  const uLong crc = crc32(0L, out.data() + start + 4, static_cast<uInt>(data_length + 4));
+  put_u32(out, static_cast<std::uint32_t>(crc));
+}
+
+std::size_t begin_chunk(std::vector<std::uint8_t>& out, const char type[4]) {
+  const std::size_t start = out.size();
+  put_u32(out, 0);
+  out.insert(out.end(), type, type + 4);
+  return start;
+}
+
+// Appends the zlib stream of the image rows, each preceded by filter type 0 (none). Rendered
+// frames are mostly flat colour, so LZ77 finds the repeats without a row filter; this measured
+// both faster and smaller than per-row filter selection (bench/RESULTS.md, "renderer").
+void append_image_data(std::vector<std::uint8_t>& out, const Image& image, int level) {
+  z_stream z{};
+  if (deflateInit2(&z, level, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("encode_png: zlib initialisation failed");
+  const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
+  const std::size_t start = out.size();
+  out.resize(start + deflateBound(&z, static_cast<uLong>((row_bytes + 1) * image.height)));
+  z.next_out = out.data() + start;
+  z.avail_out = static_cast<uInt>(out.size() - start);
+  std::uint8_t filter_none = 0;
+  int status = Z_OK;
+  for (int y = 0; y < image.height && status == Z_OK; ++y) {
+    z.next_in = &filter_none;
+    z.avail_in = 1;
+    status = deflate(&z, Z_NO_FLUSH);
+    z.next_in = const_cast<std::uint8_t*>(image.rgb.data() + y * row_bytes);
+    z.avail_in = static_cast<uInt>(row_bytes);
+    if (status == Z_OK) status = deflate(&z, Z_NO_FLUSH);
+  }
+  if (status == Z_OK) status = deflate(&z, Z_FINISH);
+  const std::size_t produced = z.total_out;
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) throw std::runtime_error("encode_png: zlib compression failed");
+  out.resize(start + produced);
 }
 
 }  // namespace
@@ -56,12 +70,18 @@ std::vector<std::uint8_t> encode_png(const Image& image, int zlib_level) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != std::size_t(image.width) * image.height * 3)
     throw std::invalid_argument("encode_png: image has no pixels or a wrong buffer size");
-  zlib_level_for_stb = zlib_level;
-  std::vector<std::uint8_t> out;
-  out.reserve(image.rgb.size() / 8);
-  if (!stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data(),
-                              image.width * 3))
-    throw std::runtime_error("encode_png: PNG encoding failed");
+  if (zlib_level < 1 || zlib_level > 9)
+    throw std::invalid_argument("encode_png: zlib level must be 1-9");
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::size_t chunk = begin_chunk(out, "IHDR");
+  put_u32(out, static_cast<std::uint32_t>(image.width));
+  put_u32(out, static_cast<std::uint32_t>(image.height));
+  out.insert(out.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, no filter set, no interlace
+  end_chunk(out, chunk);
+  chunk = begin_chunk(out, "IDAT");
+  append_image_data(out, image, zlib_level);
+  end_chunk(out, chunk);
+  end_chunk(out, begin_chunk(out, "IEND"));
   return out;
 }
 

@@ -40,6 +40,18 @@ bool in_view(const View& view, const Vec2& centre, double radius) {
   return x + r >= 0 && x - r <= view.width && y + r >= 0 && y - r <= view.height;
 }
 
+// Orders capsules by the 32 px screen band of their first end, then along x: spatially
+// coherent disks cost llvmpipe about 10% less draw time than randomly ordered ones (measured
+// with bench/render_bench), and grains do not overlap, so their drawing order does not show.
+void sort_by_tile(std::vector<Capsule>::iterator first, std::vector<Capsule>::iterator last,
+                  const View& view) {
+  auto key = [&](const Capsule& c) {
+    const double band = std::floor(view.to_px_y(c.ay) / 32.0);
+    return std::pair<double, double>(band, view.to_px_x(c.ax));
+  };
+  std::sort(first, last, [&](const Capsule& a, const Capsule& b) { return key(a) < key(b); });
+}
+
 // Segment(s) of one contact: centre to centre, or centre to contact point for a wall (and for
 // a pair whose centres are far apart, as across a periodic boundary).
 void contact_segments(const Snapshot& snapshot, const ContactRecord& contact, const View& view,
@@ -109,10 +121,13 @@ double mean_grain_radius(const Snapshot& snapshot) {
 
 void add_disks(const Snapshot& snapshot, const View& view, FrameGeometry& out) {
   out.disks.reserve(out.disks.size() + snapshot.bodies.size());
-  for (bool intruders : {false, true})
+  for (bool intruders : {false, true}) {
+    const std::size_t first = out.disks.size();
     for (const BodyState& b : snapshot.bodies)
       if ((b.kind == BodyKind::intruder) == intruders && in_view(view, b.position, b.radius))
         out.disks.push_back(disk(b, view.px_per_m));
+    sort_by_tile(out.disks.begin() + first, out.disks.end(), view);
+  }
 }
 
 void add_chains(const Snapshot& snapshot, const FrameOptions& options, const View& view,
