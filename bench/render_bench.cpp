@@ -2,7 +2,8 @@
 // three intruders with cavities behind them, random exponential contact forces).
 //   render_bench [--grains N] [--contacts N] [--size WxH] [--frames N] [--out DIR]
 //                [--movie out.mp4] [--example frame.png] [--window m] [--arrows 1]
-//                [--extras 1] [--snapshot run/snapshots/snap_X.gbs --cell 0.1x0.1]
+//                [--extras 1] [--snapshot run/snapshots/snap_X.gbs --cell 0.1x0.1
+//                [--fake-contacts 1]]
 // Prints ms per frame for each stage and end-to-end frames/s through FrameSink.
 #include <algorithm>
 #include <chrono>
@@ -53,6 +54,7 @@ struct Settings {
   bool arrows = false;                // velocity arrows
   bool extras = false;                // packing-fraction heat map and an ROI outline
   std::string snapshot;               // a run's .gbs file instead of the synthetic scene
+  bool fake_contacts = false;         // --snapshot: replace its contacts by --contacts ones
   double cell_x = 0.4, cell_y = 0.4;  // cell of --snapshot, m
 };
 
@@ -201,6 +203,8 @@ Settings parse(int argc, char** argv) {
       s.arrows = value == "1";
     else if (key == "--extras")
       s.extras = value == "1";
+    else if (key == "--fake-contacts")
+      s.fake_contacts = value == "1";
     else if (key == "--snapshot")
       s.snapshot = value;
     else if (key == "--cell")
@@ -230,9 +234,14 @@ int main(int argc, char** argv) {
   const Settings s = parse(argc, argv);
   double lx = 0, ly = 0;
   auto start = Clock::now();
-  const Snapshot snap =
+  Snapshot snap =
       s.snapshot.empty() ? synthetic_snapshot(s, lx, ly) : read_snapshot_file(s.snapshot);
   if (!s.snapshot.empty()) lx = s.cell_x, ly = s.cell_y;
+  if (!s.snapshot.empty() && s.fake_contacts) {  // the run's packing, a full chain network
+    std::mt19937_64 rng(7);
+    snap.contacts.clear();
+    add_contacts(snap, lx, ly, s.contacts, rng);
+  }
   std::printf("scene: %zu disks, %zu contacts, cell %.3f x %.3f m (built in %.0f ms)\n",
               snap.bodies.size(), snap.contacts.size(), lx, ly, ms_since(start));
   start = Clock::now();
