@@ -144,7 +144,9 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
   double grain_radius = 0.0;
   for (int i = intruder_count; i < p.count; ++i) grain_radius = std::max(grain_radius, p.radius[i]);
   const CellGrid grid =
-      make_grid(p, intruder_count, box, std::max(2.0 * grain_radius + skin, 1e-12));
+      make_grid(p, intruder_count, box,
+                std::max(2.0 * grain_radius + skin,
+                         std::max(box.length_x, box.length_y) / 4096.0));  // bounded cell count
   const std::vector<int> walls = box_walls(box);
 
   ContactList next;
