@@ -27,10 +27,11 @@ in vec4 vertex_colour;
 out vec4 colour;
 void main() { colour = vertex_colour; })";
 
-// A capsule (disk when a == b) drawn as a quad 1 px larger than the shape; the fragment
-// shader turns the distance to the segment into coverage, which anti-aliases every edge.
+// A capsule (disk when a == b) inside a box 1 px larger than the shape, covered by one
+// triangle; the fragment shader turns the distance to the segment into coverage, which
+// anti-aliases every edge.
 constexpr const char* capsule_vertex_shader = R"(#version 330 core
-layout(location = 0) in vec2 corner;   // (+-1, +-1)
+layout(location = 0) in vec2 corner;   // triangle corner in box units
 layout(location = 1) in vec4 ends;     // a.xy, b.xy
 layout(location = 2) in vec2 shape;    // radius, outline width in px
 layout(location = 3) in vec4 fill;
@@ -147,7 +148,10 @@ GlPipeline::GlPipeline() {
   glGenBuffers(1, &corner_buffer_);
   glGenBuffers(1, &instance_buffer_);
   glBindVertexArray(capsule_vao_);
-  const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  // One triangle enclosing the capsule's box [-1, 1] x [-1, 1] (twice its area): llvmpipe's
+  // cost here is per triangle, not per pixel, so this beats a two-triangle quad by ~30%
+  // (bench/RESULTS.md, "renderer").
+  const float corners[] = {-2, -1, 2, -1, 0, 3};
   glBindBuffer(GL_ARRAY_BUFFER, corner_buffer_);
   glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
   float_attribute(0, 2, 2 * sizeof(float), 0, false);
@@ -217,7 +221,7 @@ void GlPipeline::draw_capsules(const std::vector<Capsule>& capsules, const ClipT
   glBindVertexArray(capsule_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
   glBufferData(GL_ARRAY_BUFFER, capsules.size() * sizeof(Capsule), capsules.data(), GL_STREAM_DRAW);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(capsules.size()));
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, static_cast<GLsizei>(capsules.size()));
 }
 
 void GlPipeline::finish() { glFinish(); }
