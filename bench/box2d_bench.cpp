@@ -3,7 +3,9 @@
 // simulated seconds per wall second, mean drag on intruder 0 over the timed steps, and the
 // share of Box2D's phases; then the medians.
 //   box2d_bench [--scene PATH] [--steps N] [--warmup N] [--repeats R] [--packing FILE]
-//               [--set key=value]... [--sleep 0|1]
+//               [--set key=value]... [--sleep 0|1] [--blocks B]
+// --blocks B: also print ms/step, awake bodies and mean drag for each of B equal blocks of
+// the timed steps (how the cost grows as the disturbed region grows).
 // --packing FILE: load the packing from FILE, or prepare it once and save it there.
 #include <algorithm>
 #include <chrono>
@@ -27,6 +29,7 @@ struct Options {
   int warmup = 200;     // untimed steps first (contacts form, warm starting settles)
   int repeats = 3;
   std::vector<std::string> overrides;
+  int blocks = 1;  // the timed steps split into this many blocks, each reported
   int sleep = -1;  // -1: the scene's run.box2d.allow_sleeping; 0 / 1: off / on
 };
 
@@ -48,6 +51,8 @@ Options parse(int argc, char** argv) {
       o.overrides.push_back(value);
     else if (key == "--sleep")
       o.sleep = std::atoi(value.c_str());
+    else if (key == "--blocks")
+      o.blocks = std::max(1, std::atoi(value.c_str()));
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       std::exit(2);
@@ -78,15 +83,35 @@ RunResult run_once(const granbox::Scene& scene, const granbox::Packing& packing,
   for (int k = 0; k < o.warmup; ++k) engine->step();
   const granbox::Box2dProfile p0 = engine->profile();
   std::vector<granbox::BodyState> intruders;
-  double drag = 0;
+  const bool thrust = scene.driving.mode == granbox::DrivingMode::thrust;
+  double drag = 0, block_drag = 0;
+  const int block = std::max(1, o.steps / o.blocks);
   const std::clock_t cpu0 = std::clock();
   const auto t0 = std::chrono::steady_clock::now();
+  std::clock_t block_cpu = cpu0;
   for (int k = 0; k < o.steps; ++k) {
     engine->step();
     engine->intruders(intruders);
     const granbox::BodyState& b = intruders.at(0);
+    // The medium's force on the intruder: contacts + plate. Velocity drive: its component
+    // against the motion; thrust: its magnitude, F_D = |F - F_T|.
     const granbox::Vec2 medium = b.contact_force + b.basal_force;
-    drag += medium.norm();
+    const double d = thrust ? medium.norm() : -medium.x();
+    drag += d;
+    block_drag += d;
+    if (o.blocks > 1 && (k + 1) % block == 0) {
+      const std::clock_t now = std::clock();
+      const granbox::Box2dWorldStats st = engine->world_stats();
+      std::printf(
+          "    t = %.3f s: %.3f CPU ms/step, awake %d, touching %d, mean drag %.5f N, "
+          "intruder speed %.4f m/s, near-cap steps %lld\n",
+          engine->time(), 1e3 * (now - block_cpu) / CLOCKS_PER_SEC / block, st.awake_bodies,
+          st.touching_contacts, block_drag / block, b.velocity.norm(),
+          static_cast<long long>(engine->cap_counters().near_cap_steps));
+      std::fflush(stdout);
+      block_cpu = now;
+      block_drag = 0;
+    }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;

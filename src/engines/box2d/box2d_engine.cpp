@@ -1,5 +1,7 @@
 #include "engines/box2d/box2d_engine.h"
 
+#include <malloc.h>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -19,6 +21,20 @@ namespace {
 double basal_slip_speed(const b2Body& body, double radius) {
   const double speed = body.GetLinearVelocity().Length() / b2units::velocity;
   return speed + std::abs(body.GetAngularVelocity()) * radius;
+}
+
+// Box2D allocates its island and contact-solver arrays with malloc on every step once they
+// outgrow its 100 KB stack allocator (any cell of thousands of grains). With glibc's default
+// thresholds each step maps fresh pages and trims them again: page faults took ~40 % of a
+// step in the single-intruder cell. Keeping freed memory in the process removes that (same
+// results, bench/RESULTS.md). Process-wide, but only an allocator policy; set once.
+void keep_freed_memory() {
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // glibc's maximum: blocks below 32 MB from the heap
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);  // do not give the heap top back below 512 MB
+    return true;
+  }();
+  (void)done;
 }
 
 void validate(const Scene& scene, const Packing& packing) {
@@ -185,6 +201,7 @@ void Box2dWorldEngine::set_external_force(int body, const Vec2& force) {
 
 std::unique_ptr<Box2dEngine> make_box2d(const Scene& scene, const Packing& packing) {
   validate(scene, packing);
+  keep_freed_memory();
   return std::make_unique<Box2dWorldEngine>(scene, packing);
 }
 
