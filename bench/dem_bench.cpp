@@ -2,6 +2,7 @@
 // 0.4 m x 0.4 m cell at phi ~ 0.76 with basal friction and one intruder driven at V, for 1 and
 // 2 threads in one run, plus the engine's memory per particle.
 //   dem_bench [steps=3000] [warmup=1000] [cell_m=0.4] [threads=12: 1 and 2; or 1; or 2]
+//             [rounds=1]
 // The packing is a jittered bidisperse triangular lattice built here (4 and 5 mm grains,
 // N_large / N_small ~ 0.64); the warm-up lets its initial overlaps relax before timing.
 #include <sys/resource.h>
@@ -64,26 +65,33 @@ int main(int argc, char** argv) {
   scene.run.engine = "dem";
   scene.cell = {cell, cell, false};
   scene.intruders.start = Vec2(cell / 4, cell / 2);
-  const Packing packing =
-      dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000, which == 1 ? 1 : 2);
+  const Packing packing = dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1),
+                                             3000, which == 1 ? 1 : 2);
   const double n = packing.disks.size();
   std::printf("dem_bench: %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d warm-up\n", n,
               packing.packing_fraction(), scene.run.dem.dt, steps, warmup);
   std::printf(
       "| threads | wall s | CPU s | particle-steps / wall s | particle-steps / CPU s | "
       "rebuilds | memory B/particle |\n|---|---|---|---|---|---|---|\n");
-  Timing one;
-  for (int threads : {1, 2}) {
-    if (which != 12 && which != threads) continue;
-    const Timing t = time_run(scene, packing, threads, warmup, steps);
-    if (threads == 1) one = t;
-    std::printf("| %d | %.2f | %.2f | %.3g | %.3g | %lld | %.0f |\n", threads, t.wall, t.cpu,
-                n * steps / t.wall, n * steps / t.cpu, static_cast<long long>(t.rebuilds),
-                t.memory_per_particle);
-    if (threads == which || threads == 2)
-      std::printf("Verlet-list slots per disk: %.2f\n", t.slots_per_particle);
-    if (threads == 2 && which == 12)
-      std::printf("speed-up on 2 threads (wall): %.2fx\n", one.wall / t.wall);
-  }
+  // Rounds alternate 1 and 2 threads; the best round of each is reported (on a shared
+  // machine the best round is the one least disturbed by other processes).
+  const int rounds = argc > 5 ? std::atoi(argv[5]) : 1;
+  Timing best[3];
+  for (int round = 0; round < rounds; ++round)
+    for (int threads : {1, 2}) {
+      if (which != 12 && which != threads) continue;
+      const Timing t = time_run(scene, packing, threads, warmup, steps);
+      std::printf("| %d | %.2f | %.2f | %.3g | %.3g | %lld | %.0f |\n", threads, t.wall, t.cpu,
+                  n * steps / t.wall, n * steps / t.cpu, static_cast<long long>(t.rebuilds),
+                  t.memory_per_particle);
+      if (round == 0 && (threads == which || threads == 2))
+        std::printf("Verlet-list slots per disk: %.2f\n", t.slots_per_particle);
+      if (best[threads].wall == 0 || t.wall < best[threads].wall) best[threads] = t;
+    }
+  if (which == 12)
+    std::printf(
+        "best of %d rounds: 1 thread %.3g particle-steps/CPU s; speed-up on 2 threads "
+        "(wall, best vs best): %.2fx\n",
+        rounds, n * steps / best[1].cpu, best[1].wall / best[2].wall);
   return 0;
 }
