@@ -4,5 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+bash scripts/install-test-tools.sh
 bash scripts/build.sh release
 ctest --preset release -j "${GRANBOX_JOBS:-$(nproc)}"

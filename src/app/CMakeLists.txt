@@ -4,7 +4,7 @@ add_library(granbox_app STATIC scene_commands.cpp run_command.cpp run_loop.cpp r
   render_command.cpp)
 target_include_directories(granbox_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granbox_app PUBLIC granbox_scene granbox_prep granbox_engines granbox_measure
-  granbox_output nlohmann_json::nlohmann_json Threads::Threads)
+  granbox_output granbox_dumps nlohmann_json::nlohmann_json Threads::Threads)
 
 if(GRANBOX_BUILD_RENDER)
   target_link_libraries(granbox_app PUBLIC granbox_render)

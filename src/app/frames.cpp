@@ -38,9 +38,10 @@ render::FrameOptions frame_options(const Scene& scene, const FrameSettings& sett
   o.chains = scene.output.frame_chains;
   o.velocity_arrows = scene.output.frame_velocity;
   if (scene.output.frame_roi) {
-    // The fixed region of interest of the measurements: 0.16 m square at the cell centre.
-    const double cx = 0.5 * scene.cell.length_x, cy = 0.5 * scene.cell.length_y, h = 0.08;
-    o.roi = render::Rect{cx - h, cy - h, cx + h, cy + h};
+    // The fixed region of interest of the measurements.
+    const Vec2 c = scene.measure.roi_centre;
+    const double h = 0.5 * scene.measure.roi_side;
+    o.roi = render::Rect{c.x() - h, c.y() - h, c.x() + h, c.y() + h};
   }
   return o;
 }

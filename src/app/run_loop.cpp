@@ -72,6 +72,13 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   MeasureOptions measure_options = default_measure_options(scene_);
   measure_options.field_dir = out_dir_ + "/fields";
   measures_ = std::make_unique<MeasureObserver>(scene_, measure_options);
+  if (scene_.output.dump_interval > 0) {
+    dumps_every_ = sample_every_ * steps_for(scene_.output.dump_interval, sample_dt);
+    std::filesystem::create_directories(out_dir_ + "/dumps/vtk");
+    if (scene_.output.dump_lammps)
+      lammps_dump_ = std::make_unique<LammpsDumpWriter>(out_dir_ + "/dumps", scene_.cell);
+    if (scene_.output.dump_vtk) vtk_dump_ = std::make_unique<VtkDumpWriter>(out_dir_ + "/dumps/vtk");
+  }
   if (scene_.output.frames_interval > 0) {
     // Frames are optional: without a renderer the run goes on and says why in the summary.
     try {
@@ -104,7 +111,15 @@ void RunLoop::resume_from_checkpoint() {
   }
   std::filesystem::remove(out_dir_ + "/summary.json");
   // The measures before the checkpoint are rebuilt from the snapshot files saved so far.
-  for (const std::string& f : list_snapshot_files(out_dir_)) measures_->on_sample(read_snapshot_file(f));
+  for (const std::string& f : list_snapshot_files(out_dir_))
+    measures_->on_sample(read_snapshot_file(f), true);
+  if (dumps_every_ > 0) {
+    // Dump files are appended frame by frame and cannot be cut back to the checkpoint.
+    lammps_dump_.reset();
+    vtk_dump_.reset();
+    measures_note_ += std::string(measures_note_.empty() ? "" : "; ") +
+                      "viewer dumps are not continued after --resume";
+  }
   if (contacts_every_ != sample_every_)
     measures_note_ =
         "resumed run: measures before the resume come from the saved snapshots "
@@ -151,8 +166,12 @@ void RunLoop::sample(bool write_contacts) {
   }
   state_.drag_steps = 0;
   intruder_csv_->flush();
-  measures_->on_sample(snapshot_);
+  measures_->on_sample(snapshot_, true);
   record_frame();
+  if (dumps_every_ > 0 && engine_->steps() % dumps_every_ == 0) {
+    if (lammps_dump_) lammps_dump_->write(snapshot_);
+    if (vtk_dump_) vtk_dump_->write(snapshot_);
+  }
   if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
     throw std::runtime_error("runaway: " + *problem);
 }

@@ -13,7 +13,9 @@
 #include "core/scene.h"
 #include "engines/engine.h"
 #include "measure/measures.h"
+#include "output/lammps_dump.h"
 #include "output/run_output.h"
+#include "output/vtk_dump.h"
 
 namespace granbox {
 
@@ -68,6 +70,9 @@ class RunLoop {
   std::string measures_note_;          // how the measures were assembled, if not plainly
   std::unique_ptr<FrameRecorder> frames_;  // movie frames (null: none asked for, or disabled)
   std::string frames_note_;            // why frames stopped or never started, if they did
+  std::int64_t dumps_every_ = 0;       // steps between viewer dumps (0: none)
+  std::unique_ptr<LammpsDumpWriter> lammps_dump_;
+  std::unique_ptr<VtkDumpWriter> vtk_dump_;
   void record_frame();
   void finish_frames();
 };

@@ -117,6 +117,12 @@ struct PrepSpec {
   std::string packing_file;      // load a saved packing instead of generating (empty: generate)
 };
 
+struct MeasureSpec {
+  Vec2 roi_centre{0.2, 0.2};  // centre of the fixed square region of interest, m; the reader
+                              // resolves the default to the cell centre
+  double roi_side = 0.16;     // side of the fixed region of interest, m (the paper's 160 mm)
+};
+
 struct OutputSpec {
   bool contacts = true;            // write contact snapshots at the sample interval
   double contacts_interval = 0.0;  // s; 0 means the run's sample interval
@@ -130,6 +136,10 @@ struct OutputSpec {
   bool frame_packing_map = false;  // draw the local packing-fraction heat map
   bool frame_roi = false;          // outline the fixed region of interest
   bool movie = false;              // also encode RUN_DIR/frames.mp4 (needs ffmpeg)
+  double dump_interval = 0.0;      // s between viewer dumps (LAMMPS dump custom/local for
+                                   // OVITO, VTK .vtp for ParaView); 0: none
+  bool dump_lammps = true;         // write RUN_DIR/dumps/particles.dump, contacts.dump
+  bool dump_vtk = false;           // write RUN_DIR/dumps/vtk/*.vtp + a .pvd collection
   double checkpoint_interval = 10.0;  // simulated time between checkpoints, s; 0: only on
                                       // SIGINT/SIGTERM
 };
@@ -146,6 +156,7 @@ struct Scene {
   Material wall_material{"glass", 0.64e11, 0.23, 2500.0};
   RunSpec run;
   PrepSpec prep;
+  MeasureSpec measure;
   OutputSpec output;
 };
 

@@ -10,7 +10,8 @@ namespace granbox {
 MeasureOptions default_measure_options(const Scene& scene) {
   MeasureOptions o;
   o.t_skip = scene.run.drag_skip;
-  o.roi_centre = Vec2(0.5 * scene.cell.length_x, 0.5 * scene.cell.length_y);
+  o.roi_centre = scene.measure.roi_centre;
+  o.roi_side = scene.measure.roi_side;
   o.moving_roi_dy = scene.intruders.dy;
   o.intruder_diameter = scene.intruders.diameter;
   return o;

@@ -11,7 +11,7 @@ const std::vector<TableSchema>& scene_schema() {
       {"",
        {"name"},
        {"cell", "grains", "intruders", "driving", "materials", "pairs", "basal", "run", "prep",
-        "output"}},
+        "measure", "output"}},
       {"cell", {"Lx", "Ly", "periodic_x", "wall_material"}, {}},
       {"grains",
        {"small_diameter", "large_diameter", "height", "material", "split", "large_fraction",
@@ -48,8 +48,9 @@ const std::vector<TableSchema>& scene_schema() {
       {"output",
        {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",
         "frame_follow", "frame_window", "frame_chains", "frame_velocity", "frame_packing_map",
-        "frame_roi", "movie", "checkpoint_interval"},
+        "frame_roi", "movie", "dump_interval", "dump_lammps", "dump_vtk", "checkpoint_interval"},
        {}},
+      {"measure", {"roi_centre", "roi_side"}, {}},
   };
   return schema;
 }

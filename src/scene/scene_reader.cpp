@@ -239,7 +239,16 @@ void read_output(const Section& s, OutputSpec& o) {
   s.boolean("frame_packing_map", o.frame_packing_map);
   s.boolean("frame_roi", o.frame_roi);
   s.boolean("movie", o.movie);
+  s.number("dump_interval", o.dump_interval, non_negative());
+  s.boolean("dump_lammps", o.dump_lammps);
+  s.boolean("dump_vtk", o.dump_vtk);
   s.number("checkpoint_interval", o.checkpoint_interval, non_negative());
+}
+
+void read_measure(const Section& s, const CellSpec& cell, MeasureSpec& m) {
+  if (!s.point("roi_centre", m.roi_centre))
+    m.roi_centre = Vec2(cell.length_x / 2.0, cell.length_y / 2.0);
+  s.number("roi_side", m.roi_side, positive());
 }
 
 void read_name(const Section& root, std::string& name) {
@@ -264,6 +273,7 @@ Scene scene_from_table(const toml::table& root, const Locator& locator,
   read_run(doc.sub("run"), scene.run);
   check_dem_step(doc.sub("run"), scene);
   read_prep(doc.sub("prep"), base_directory, scene.prep);
+  read_measure(doc.sub("measure"), scene.cell, scene.measure);
   read_output(doc.sub("output"), scene.output);
   return scene;
 }

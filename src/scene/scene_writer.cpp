@@ -215,6 +215,9 @@ void write_prep_output(TomlWriter& w, const PrepSpec& p, const OutputSpec& o) {
   w.boolean("frame_packing_map", o.frame_packing_map, "local packing-fraction heat map");
   w.boolean("frame_roi", o.frame_roi, "outline of the fixed region of interest");
   w.boolean("movie", o.movie, "also RUN_DIR/frames.mp4 (ffmpeg)");
+  w.number("dump_interval", o.dump_interval, "s between viewer dumps; 0: none");
+  w.boolean("dump_lammps", o.dump_lammps, "LAMMPS dump custom + dump local (OVITO)");
+  w.boolean("dump_vtk", o.dump_vtk, "VTK .vtp + .pvd (ParaView)");
   w.number("checkpoint_interval", o.checkpoint_interval, "s; 0: only on SIGINT/SIGTERM");
 }
 
@@ -233,6 +236,9 @@ std::string write_scene_toml(const Scene& s) {
   write_pairs(w, s.pairs);
   write_basal(w, s.basal);
   write_run(w, s.run);
+  w.table("measure");
+  w.line("roi_centre", point(s.measure.roi_centre), "centre of the fixed region of interest, m");
+  w.number("roi_side", s.measure.roi_side, "side of the fixed region of interest, m");
   write_prep_output(w, s.prep, s.output);
   return w.str();
 }

@@ -103,6 +103,11 @@ inline void expect_same_io(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.output.frame_packing_map, b.output.frame_packing_map);
   EXPECT_EQ(a.output.frame_roi, b.output.frame_roi);
   EXPECT_EQ(a.output.movie, b.output.movie);
+  EXPECT_EQ(a.output.dump_interval, b.output.dump_interval);
+  EXPECT_EQ(a.output.dump_lammps, b.output.dump_lammps);
+  EXPECT_EQ(a.output.dump_vtk, b.output.dump_vtk);
+  EXPECT_EQ(a.measure.roi_centre, b.measure.roi_centre);
+  EXPECT_EQ(a.measure.roi_side, b.measure.roi_side);
   EXPECT_EQ(a.output.checkpoint_interval, b.output.checkpoint_interval);
 }
 

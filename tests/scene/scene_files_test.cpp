@@ -142,6 +142,11 @@ Scene everything_changed() {
   s.output.frame_packing_map = true;
   s.output.frame_roi = true;
   s.output.movie = true;
+  s.output.dump_interval = 0.5;
+  s.output.dump_lammps = false;
+  s.output.dump_vtk = true;
+  s.measure.roi_centre = {0.11, 0.13};
+  s.measure.roi_side = 0.05;
   s.output.checkpoint_interval = 2.5;
   return s;
 }
