@@ -175,6 +175,15 @@ inline void DemEngine::gather_contacts(int i, double& fx_out, double& fy_out,
   fx_out = fx, fy_out = fy, tq_out = tq;
 }
 
+// Plate friction on a disk whose velocity is imposed: the drive keeps the velocity, so there is
+// nothing to stop within a step. Sliding: the full mu_d N against v; static (V below v'): the
+// plate holds against the in-plane force up to mu_s N.
+Vec2 imposed_basal_force(const Vec2& velocity, const Vec2& other_force, const BasalLimits& limits) {
+  if (limits.sliding && velocity.squaredNorm() > 0.0)
+    return -limits.max_force * velocity.normalized();
+  return basal_friction_force(Vec2(0.0, 0.0), other_force, 1.0, 0.0, limits);
+}
+
 // Sums body i's contact slots, adds basal friction and driving, and kicks the velocity.
 void DemEngine::update_body(int i, double kick) {
   Particles& p = p_;
@@ -189,7 +198,9 @@ void DemEngine::update_body(int i, double kick) {
   const double speed = std::sqrt(vx * vx + vy * vy);
   const BasalLimits limits =
       basal_limits(mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
-  const Vec2 basal = basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits);
+  const Vec2 basal = imposed(i)
+                         ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
+                         : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits);
   const double basal_torque = basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
   const double plate_torque = basal_torque_ ? basal_torque : 0.0;
   p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;

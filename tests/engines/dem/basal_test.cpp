@@ -104,5 +104,24 @@ TEST(BasalFriction, BreaksAwayAboveMuSmgThenSlidesAtMuD) {
   EXPECT_NEAR(b[0].basal_force.x(), -0.4 * m * g, 1e-12);
 }
 
+TEST(BasalFriction, ImposedVelocityIntruderFeelsMuDmgAndDriveBalancesIt) {
+  Scene scene = plate_scene();
+  scene.driving = {DrivingMode::velocity, 2.7e-3, 0.8, true};
+  const Packing packing = dem_test::packing_of(
+      scene, {dem_test::intruder(0.4 - 0.012 + 1e-6, 0.2), dem_test::grain(0.4 - 0.002, 0.2)}, 1);
+  auto engine = make_dem_engine(scene, packing);
+  std::vector<BodyState> b;
+  for (int n = 0; n < 2000; ++n) engine->step();
+  engine->intruders(b);
+  const double mu_d_n = scene.basal.intruder.dynamic_coefficient * b[0].mass * scene.basal.gravity;
+  EXPECT_EQ(b[0].velocity.x(), 2.7e-3);
+  EXPECT_EQ(b[0].velocity.y(), 0.0);
+  EXPECT_EQ(b[0].omega, 0.0);
+  EXPECT_DOUBLE_EQ(b[0].basal_force.x(), -mu_d_n);
+  EXPECT_LT(b[0].contact_force.x(), 0.0);  // the grain ahead, held by the wall, resists
+  EXPECT_DOUBLE_EQ(b[0].drive_force.x(), -(b[0].contact_force.x() + b[0].basal_force.x()));
+  EXPECT_NEAR(b[0].position.x(), 0.4 - 0.012 + 1e-6 + 2.7e-3 * engine->time(), 1e-12);
+}
+
 }  // namespace
 }  // namespace granbox
