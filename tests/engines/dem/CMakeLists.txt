@@ -6,3 +6,9 @@ granbox_add_test(NAME dem_engine_test
 target_include_directories(dem_engine_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dem_engine_test PRIVATE
   GRANBOX_DEM_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden_forces.yaml")
+
+granbox_add_test(NAME dem_engine_long_test
+  SOURCES long_determinism_test.cpp
+  LIBS granbox_dem granbox_engines granbox_core
+  LABELS long)
+target_include_directories(dem_engine_long_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
