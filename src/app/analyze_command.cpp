@@ -21,9 +21,11 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
     scene = read_scene_file(run_dir + "/scene.toml");
     files = list_snapshot_files(run_dir);
     if (files.empty())
-      throw InputError(run_dir, 0, "", "no snapshot files under snapshots/ (was output.contacts off?)");
+      throw InputError(run_dir, 0, "",
+                       "no snapshot files under snapshots/ (was output.contacts off?)");
     if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !force)
-      throw InputError(out_dir, 0, "", "analysis directory is not empty; pass --force to replace it");
+      throw InputError(out_dir, 0, "",
+                       "analysis directory is not empty; pass --force to replace it");
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

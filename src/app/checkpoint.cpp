@@ -46,7 +46,8 @@ class Reader {
     need(n);
     std::string s = bytes_.substr(pos_, n);
     pos_ += n;
-    if (pos_ != bytes_.size()) throw std::runtime_error("checkpoint '" + source_ + "' has trailing bytes");
+    if (pos_ != bytes_.size())
+      throw std::runtime_error("checkpoint '" + source_ + "' has trailing bytes");
     return s;
   }
   void magic() {

@@ -10,15 +10,15 @@
 namespace granbox {
 
 struct RunLoopState {
-  std::int64_t step = 0;                          // engine steps at the checkpoint
-  double time = 0.0;                              // simulated time at the checkpoint, s
-  double wall_time = 0.0;                         // wall time spent before, s
-  std::int64_t intruder_csv_bytes = 0;            // valid length of intruders.csv, bytes
-  std::vector<double> drag_sum;                   // per intruder, since the last sample, N
-  std::int64_t drag_steps = 0;                    // steps in drag_sum
-  std::vector<std::vector<double>> drag_series;   // per intruder, interval means, N
-  double stalled_since = -1.0;                    // s
-  std::int32_t snapshots_written = 0;             // snapshot files so far
+  std::int64_t step = 0;                         // engine steps at the checkpoint
+  double time = 0.0;                             // simulated time at the checkpoint, s
+  double wall_time = 0.0;                        // wall time spent before, s
+  std::int64_t intruder_csv_bytes = 0;           // valid length of intruders.csv, bytes
+  std::vector<double> drag_sum;                  // per intruder, since the last sample, N
+  std::int64_t drag_steps = 0;                   // steps in drag_sum
+  std::vector<std::vector<double>> drag_series;  // per intruder, interval means, N
+  double stalled_since = -1.0;                   // s
+  std::int32_t snapshots_written = 0;            // snapshot files so far
 };
 
 std::string encode_checkpoint(const RunLoopState& loop, const std::string& engine_state);

@@ -32,8 +32,8 @@ render::FrameOptions frame_options(const Scene& scene, const FrameSettings& sett
   o.height = settings.height;
   o.cell_length_x = scene.cell.length_x;
   o.cell_length_y = scene.cell.length_y;
-  o.view = scene.output.frame_follow ? render::ViewMode::follow_intruders
-                                     : render::ViewMode::whole_cell;
+  o.view =
+      scene.output.frame_follow ? render::ViewMode::follow_intruders : render::ViewMode::whole_cell;
   o.window_size = scene.output.frame_window;
   o.chains = scene.output.frame_chains;
   o.velocity_arrows = scene.output.frame_velocity;
@@ -61,10 +61,7 @@ render::ScalarGrid packing_grid(const Snapshot& snapshot, const Scene& scene) {
 
 struct FrameRecorder::Impl {
   Impl(const Scene& s, const FrameSettings& settings)
-      : scene(s),
-        options(frame_options(s, settings)),
-        schedule(settings.every),
-        sink([&] {
+      : scene(s), options(frame_options(s, settings)), schedule(settings.every), sink([&] {
           render::FrameSinkOptions o;
           o.directory = settings.directory;
           o.movie = settings.movie;

@@ -10,11 +10,11 @@
 namespace granbox {
 
 struct FrameSettings {
-  double every = 0.5;         // simulated time between frames, s
-  int width = 1280;           // px
-  int height = 1280;          // px
-  std::string directory;      // PNG frames go here
-  std::string movie;          // "" or an .mp4 path (needs ffmpeg)
+  double every = 0.5;     // simulated time between frames, s
+  int width = 1280;       // px
+  int height = 1280;      // px
+  std::string directory;  // PNG frames go here
+  std::string movie;      // "" or an .mp4 path (needs ffmpeg)
 };
 
 // Settings from the scene's [output] keys, frames under run_dir/frames.

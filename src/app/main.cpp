@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
   granbox::RenderArgs render_args;
   CLI::App* render = app.add_subcommand("render", "draw movie frames from a run's snapshots");
   render->add_option("run_dir", render_args.run_dir, "run directory")->required();
-  render->add_option("-o,--output", render_args.out_dir, "frame directory (default RUN_DIR/render)");
+  render->add_option("-o,--output", render_args.out_dir,
+                     "frame directory (default RUN_DIR/render)");
   render->add_option("--every", render_args.every, "simulated seconds between frames");
   render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
   render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");

@@ -17,7 +17,8 @@ int render_command(const RenderArgs& args) {
   std::vector<std::string> files;
   FrameSettings settings;
   try {
-    if (!fs::is_directory(args.run_dir)) throw InputError(args.run_dir, 0, "", "no such run directory");
+    if (!fs::is_directory(args.run_dir))
+      throw InputError(args.run_dir, 0, "", "no such run directory");
     scene = read_scene_file(args.run_dir + "/scene.toml");
     files = list_snapshot_files(args.run_dir);
     if (files.empty()) throw InputError(args.run_dir, 0, "", "no snapshot files under snapshots/");

@@ -44,14 +44,17 @@ std::string read_file(const std::string& path) {
 }
 
 const std::vector<std::string> kIntruderColumns = {
-    "t_s",  "id",   "x_m",        "y_m",    "vx_m_s",     "vy_m_s", "omega_rad_s",
-    "Fx_N", "Fy_N", "Fdrive_x_N", "drag_N", "drag_mean_N"};
+    "t_s",         "id",   "x_m",  "y_m",        "vx_m_s", "vy_m_s",
+    "omega_rad_s", "Fx_N", "Fy_N", "Fdrive_x_N", "drag_N", "drag_mean_N"};
 
 }  // namespace
 
 RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir, bool quiet,
                  const std::atomic<int>* signal)
-    : scene_(scene), packing_(packing), out_dir_(std::move(out_dir)), quiet_(quiet),
+    : scene_(scene),
+      packing_(packing),
+      out_dir_(std::move(out_dir)),
+      quiet_(quiet),
       signal_(signal) {
   engine_ = make_engine(scene_, packing_);
   runaway_limits_ = runaway_limits(scene_);
@@ -77,12 +80,14 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
     std::filesystem::create_directories(out_dir_ + "/dumps/vtk");
     if (scene_.output.dump_lammps)
       lammps_dump_ = std::make_unique<LammpsDumpWriter>(out_dir_ + "/dumps", scene_.cell);
-    if (scene_.output.dump_vtk) vtk_dump_ = std::make_unique<VtkDumpWriter>(out_dir_ + "/dumps/vtk");
+    if (scene_.output.dump_vtk)
+      vtk_dump_ = std::make_unique<VtkDumpWriter>(out_dir_ + "/dumps/vtk");
   }
   if (scene_.output.frames_interval > 0) {
     // Frames are optional: without a renderer the run goes on and says why in the summary.
     try {
-      frames_ = std::make_unique<FrameRecorder>(scene_, frame_settings_from_scene(scene_, out_dir_));
+      frames_ =
+          std::make_unique<FrameRecorder>(scene_, frame_settings_from_scene(scene_, out_dir_));
     } catch (const std::exception& e) {
       frames_note_ = std::string("frames disabled: ") + e.what();
       std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
@@ -144,8 +149,7 @@ void RunLoop::sample(bool write_contacts) {
   const double t = engine_->time();
   engine_->snapshot(snapshot_, true);
   if (write_contacts) {
-    write_snapshot_file(snapshot_,
-                        out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
+    write_snapshot_file(snapshot_, out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
     ++state_.snapshots_written;
   }
   engine_->intruders(intruders_);
@@ -185,7 +189,8 @@ std::string RunLoop::check_end_conditions() {
   }
   if (run.stop_when_stalled && engine_->time() >= run.drag_skip) {
     bool all_slow = true;
-    for (const BodyState& b : intruders_) all_slow = all_slow && b.velocity.norm() < run.stall_speed;
+    for (const BodyState& b : intruders_)
+      all_slow = all_slow && b.velocity.norm() < run.stall_speed;
     if (!all_slow) {
       state_.stalled_since = -1.0;
     } else {
@@ -201,8 +206,8 @@ void RunLoop::record_frame() {
   try {
     frames_->on_sample(snapshot_);
   } catch (const std::exception& e) {
-    frames_note_ = std::string("frames stopped at t = ") + std::to_string(snapshot_.time) +
-                   " s: " + e.what();
+    frames_note_ =
+        std::string("frames stopped at t = ") + std::to_string(snapshot_.time) + " s: " + e.what();
     std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
     frames_.reset();
   }
@@ -281,11 +286,11 @@ RunOutcome RunLoop::run() {
       write_checkpoint();
       outcome.status = "interrupted";
       outcome.exit_code = 128 + sig;
-      outcome.message = "interrupted by signal " + std::to_string(sig) + " at t = " +
-                        std::to_string(engine_->time()) + " s; outputs in " + out_dir_ +
-                        (engine_->supports_checkpoints()
-                             ? "; continue with: granbox run --resume " + out_dir_
-                             : "");
+      outcome.message =
+          "interrupted by signal " + std::to_string(sig) +
+          " at t = " + std::to_string(engine_->time()) + " s; outputs in " + out_dir_ +
+          (engine_->supports_checkpoints() ? "; continue with: granbox run --resume " + out_dir_
+                                           : "");
     } else {
       outcome.status = "completed";
       outcome.message = "completed (" + reason + ") at t = " + std::to_string(engine_->time()) +

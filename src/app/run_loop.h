@@ -20,10 +20,10 @@
 namespace granbox {
 
 struct RunOutcome {
-  int exit_code = 0;     // 0 completed, 1 failed, 128+signal interrupted
-  std::string status;    // "completed", "interrupted", "failed"
-  std::string reason;    // why it ended: "duration", "far_wall", "stalled", "signal", error text
-  std::string message;   // one human-readable line
+  int exit_code = 0;    // 0 completed, 1 failed, 128+signal interrupted
+  std::string status;   // "completed", "interrupted", "failed"
+  std::string reason;   // why it ended: "duration", "far_wall", "stalled", "signal", error text
+  std::string message;  // one human-readable line
 };
 
 class RunLoop {
@@ -61,16 +61,16 @@ class RunLoop {
   std::vector<BodyState> intruders_;   // scratch, refreshed every step
   Snapshot snapshot_;                  // the latest sample
   RunawayLimits runaway_limits_;
-  RunLoopState state_;                 // everything a checkpoint must carry besides the engine
-  double wall_start_ = 0.0;            // s
-  double last_progress_ = 0.0;         // wall time of the last progress line, s
-  std::int64_t first_step_ = 0;        // engine steps when this process started stepping
-  std::string checkpoint_note_;        // why checkpoints are not written, if they are not
+  RunLoopState state_;           // everything a checkpoint must carry besides the engine
+  double wall_start_ = 0.0;      // s
+  double last_progress_ = 0.0;   // wall time of the last progress line, s
+  std::int64_t first_step_ = 0;  // engine steps when this process started stepping
+  std::string checkpoint_note_;  // why checkpoints are not written, if they are not
   std::unique_ptr<MeasureObserver> measures_;  // every measurement, fed at each sample
-  std::string measures_note_;          // how the measures were assembled, if not plainly
-  std::unique_ptr<FrameRecorder> frames_;  // movie frames (null: none asked for, or disabled)
-  std::string frames_note_;            // why frames stopped or never started, if they did
-  std::int64_t dumps_every_ = 0;       // steps between viewer dumps (0: none)
+  std::string measures_note_;                  // how the measures were assembled, if not plainly
+  std::unique_ptr<FrameRecorder> frames_;      // movie frames (null: none asked for, or disabled)
+  std::string frames_note_;                    // why frames stopped or never started, if they did
+  std::int64_t dumps_every_ = 0;               // steps between viewer dumps (0: none)
   std::unique_ptr<LammpsDumpWriter> lammps_dump_;
   std::unique_ptr<VtkDumpWriter> vtk_dump_;
   void record_frame();

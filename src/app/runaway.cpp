@@ -8,9 +8,12 @@ namespace {
 
 const char* kind_name(BodyKind k) {
   switch (k) {
-    case BodyKind::small_grain: return "small grain";
-    case BodyKind::large_grain: return "large grain";
-    case BodyKind::intruder: return "intruder";
+    case BodyKind::small_grain:
+      return "small grain";
+    case BodyKind::large_grain:
+      return "large grain";
+    case BodyKind::intruder:
+      return "intruder";
   }
   return "body";
 }
@@ -52,7 +55,8 @@ std::optional<std::string> find_runaway(const Snapshot& s, const Scene& scene,
       return o.str();
     }
     const double m = limits.outside_margin;
-    const bool outside_x = !scene.cell.periodic_x && (b.position.x() < -m || b.position.x() > lx + m);
+    const bool outside_x =
+        !scene.cell.periodic_x && (b.position.x() < -m || b.position.x() > lx + m);
     if (outside_x || b.position.y() < -m || b.position.y() > ly + m) {
       std::ostringstream o;
       o << where(s, b) << " left the cell: centre (" << b.position.x() << ", " << b.position.y()

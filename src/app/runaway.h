@@ -10,9 +10,9 @@
 namespace granbox {
 
 struct RunawayLimits {
-  double max_speed = 0.0;         // m/s: the grain material's elastic wave speed sqrt(E/rho)
-  double max_overlap_ratio = 0.1; // overlap / smaller radius of the pair, non-dimensional
-  double outside_margin = 0.0;    // how far a centre may leave the cell, m (one grain diameter)
+  double max_speed = 0.0;          // m/s: the grain material's elastic wave speed sqrt(E/rho)
+  double max_overlap_ratio = 0.1;  // overlap / smaller radius of the pair, non-dimensional
+  double outside_margin = 0.0;     // how far a centre may leave the cell, m (one grain diameter)
 };
 
 RunawayLimits runaway_limits(const Scene& scene);

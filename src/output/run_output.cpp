@@ -17,16 +17,16 @@ void prepare_run_directory(const std::string& dir, bool force) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec))
-      throw std::invalid_argument("output path '" + dir + "' exists and is not a directory");
+      throw std::invalid_argument(dir + ": output path exists and is not a directory");
     if (!fs::is_empty(dir, ec)) {
       if (!force)
-        throw std::invalid_argument("output directory '" + dir +
-                                    "' is not empty; choose another with -o or pass --force "
-                                    "to replace an earlier run there");
+        throw std::invalid_argument(dir +
+                                    ": output directory is not empty; choose another with -o "
+                                    "or pass --force to replace an earlier run there");
       if (!fs::exists(fs::path(dir) / "scene.toml"))
-        throw std::invalid_argument("output directory '" + dir +
-                                    "' is not empty and holds no earlier granbox run "
-                                    "(no scene.toml); --force only replaces granbox runs");
+        throw std::invalid_argument(dir +
+                                    ": output directory is not empty and holds no earlier "
+                                    "granbox run (no scene.toml); --force only replaces runs");
       for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
     }
   }

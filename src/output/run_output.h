@@ -37,8 +37,8 @@ class CsvWriter {
   std::string path_;
   int fd_ = -1;
   std::size_t columns_ = 0;
-  std::string pending_;        // complete rows not yet written
-  long long committed_ = 0;    // bytes of the file known to end on a row boundary
+  std::string pending_;      // complete rows not yet written
+  long long committed_ = 0;  // bytes of the file known to end on a row boundary
 };
 
 }  // namespace granbox

@@ -44,8 +44,8 @@ fs::path temp_dir(const std::string& name) {
 // Runs granbox with args (shell-quoted by the caller where needed), capturing both streams.
 Result granbox(const std::string& args) {
   const fs::path dir = temp_dir("io");
-  const std::string cmd = kGranbox + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
+  const std::string cmd =
+      kGranbox + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -179,9 +179,9 @@ TEST(Cli, RunWritesFramesAtTheFrameIntervalAndAnalyzeAndRenderReadTheSnapshots) 
   const fs::path dir = temp_dir("frames");
   const fs::path out = dir / "run";
   // 0.3 s at one frame per 0.1 s: frames at 0, 0.1, 0.2, 0.3 s.
-  Result r = granbox("run " + kShortRun + " --set output.frames_interval=0.1 " +
-                     "--set output.frame_width=200 --set output.frame_height=160 -o " +
-                     out.string());
+  Result r =
+      granbox("run " + kShortRun + " --set output.frames_interval=0.1 " +
+              "--set output.frame_width=200 --set output.frame_height=160 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_files(out / "frames", ".png"), 4);
   for (const char* f : {"network.csv", "chains.csv", "trajectories.csv"})

@@ -32,9 +32,9 @@ std::uint64_t hash_state(const Snapshot& s) {
 }
 
 std::uint64_t run_and_hash(const std::string& engine, int threads, int steps) {
-  Scene scene = read_scene_file(std::string(GRANBOX_SOURCE_DIR) + "/scenes/small.toml",
-                                {"run.engine=\"" + engine + "\"",
-                                 "run.threads=" + std::to_string(threads)});
+  Scene scene =
+      read_scene_file(std::string(GRANBOX_SOURCE_DIR) + "/scenes/small.toml",
+                      {"run.engine=\"" + engine + "\"", "run.threads=" + std::to_string(threads)});
   const Packing packing = prepare_packing(scene);
   auto e = make_engine(scene, packing);
   for (int k = 0; k < steps; ++k) e->step();

@@ -1,3 +1,5 @@
+#include "output/snapshot_io.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,7 +7,6 @@
 #include <sstream>
 
 #include "output/atomic_file.h"
-#include "output/snapshot_io.h"
 
 using namespace granbox;
 

@@ -1,0 +1,105 @@
+// The bad-input catalogue: one case per class of bad input, each through the real command
+// line. Every one must give exit code 2, exactly one "error: FILE[:LINE]: [key 'K': ]what"
+// line on stderr, and leave the output directory uncreated.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox";
+
+struct Case {
+  const char* name;        // test name
+  const char* scene;       // scene text ("" = use `args` alone)
+  const char* extra_args;  // after the scene path
+  const char* message;     // regex the one error line must match (after "error: ")
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class BadInput : public testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsWithCode2AndOneClearLineBeforeAnyWork) {
+  const Case& c = GetParam();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("granbox_bad_" + std::string(c.name) + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.toml";
+  std::ofstream(scene) << c.scene;
+  std::ofstream(dir / "garbage.packing") << "granbox-packing 1 0.1 0.1 0 1 1 2\nnot a disk line\n";
+  fs::create_directories(dir / "occupied");
+  std::ofstream(dir / "occupied" / "notes.txt") << "someone's data";
+  std::string args = c.extra_args;
+  for (std::string::size_type p; (p = args.find("DIR")) != std::string::npos;)
+    args.replace(p, 3, dir.string());
+  const fs::path out = dir / "run";
+  if (args.find("-o ") == std::string::npos) args += " -o " + out.string();
+  const std::string cmd = "cd " + dir.string() + " && " + kGranbox + " run " + scene.string() +
+                          " " + args + " 2>" + (dir / "err").string() + " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(dir / "err");
+  const std::string err = slurp(dir / "err");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  const std::regex shape("error: [^:\n]+(:[0-9]+)?: (key '[a-z_.A-Z0-9]+': )?.+\n");
+  EXPECT_TRUE(std::regex_match(err, shape)) << err;
+  EXPECT_TRUE(std::regex_search(err, std::regex(c.message))) << err;
+  EXPECT_FALSE(fs::exists(out)) << "bad input must not create the output directory";
+  fs::remove_all(dir);
+}
+
+const Case kCases[] = {
+    {"syntax", "[grains\npacking_fraction = 0.7\n", "", "scene.toml:1: malformed TOML"},
+    {"unknown_key", "[grains]\npacking_fracton = 0.7\n", "",
+     "scene.toml:2: key 'grains.packing_fracton'.*did you mean 'packing_fraction'"},
+    {"wrong_type", "[cell]\nLx = \"wide\"\n", "", "scene.toml:2: key 'cell.Lx': expected a number"},
+    {"range", "[pairs.grain_grain]\nrestitution = 1.5\n", "",
+     "scene.toml:2: key 'pairs.grain_grain.restitution': must be in \\(0, 1\\]"},
+    {"negative_size", "[grains]\nsmall_diameter = -0.004\n", "",
+     "scene.toml:2: key 'grains.small_diameter'"},
+    {"zero_dt", "[run.box2d]\ndt = 0.0\n", "", "scene.toml:2: key 'run.box2d.dt'"},
+    {"geometry", "[intruders]\nstart = [0.005, 0.2]\n", "", "key 'intruders.start'"},
+    {"overlapping_intruders", "[intruders]\narrangement = \"type_IV\"\ndy = 0.01\n", "",
+     "key 'intruders.dy'"},
+    {"impossible_packing", "[grains]\npacking_fraction = 0.87\n", "",
+     "key 'grains.packing_fraction'"},
+    {"unstable_dt", "[run]\nengine = \"dem\"\n[run.dem]\ndt = 1e-4\n", "",
+     "scene.toml:4: key 'run.dem.dt'.*Rayleigh time"},
+    {"unknown_engine", "[run]\nengine = \"bullet\"\n", "",
+     "scene.toml:2: key 'run.engine'.*box2d.*dem"},
+    {"bad_override", "", "--set grains.packing_fraction=high", "--set"},
+    {"missing_packing_file", "[prep]\npacking_file = \"nowhere.packing\"\n", "",
+     "key 'prep.packing_file'"},
+    {"unreadable_packing_file",
+     "[cell]\nLx = 0.1\nLy = 0.1\n[prep]\npacking_file = \"garbage.packing\"\n", "",
+     "garbage.packing:1: not a packing file"},
+    {"output_dir_conflict", "", "-o DIR/occupied", "not empty"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(kCases),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(BadInputCatalogue, MissingSceneFile) {
+  const std::string cmd =
+      kGranbox + " run /no/such/scene.toml -o /tmp/granbox_never 2>&1 >/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_FALSE(fs::exists("/tmp/granbox_never"));
+}
+
+}  // namespace
