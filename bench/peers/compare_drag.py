@@ -55,7 +55,8 @@ def main():
     granbox = read_granbox(sys.argv[1])
     liggghts = read_liggghts(sys.argv[2])
     basal = float(sys.argv[3]) if len(sys.argv) > 3 else 0.7 * 7800 * math.pi * 0.008**2 * 0.0036 * 9.81
-    steps = sorted(set(granbox) & set(liggghts))
+    # LIGGGHTS prints zero forces at step 0 (before its first force evaluation): skip it.
+    steps = sorted(s for s in set(granbox) & set(liggghts) if s > 0)
     if not steps:
         sys.exit("no common samples")
     g_contact = [granbox[s][1] for s in steps]
