@@ -17,6 +17,11 @@ option(GRANBOX_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" O
 
 # Warnings on; no fused multiply-add contraction so that builds agree bit for bit.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(GRANBOX_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets reach (clang only).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GRANBOX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
