@@ -202,3 +202,50 @@ TEST(Cli, RunWritesFramesAtTheFrameIntervalAndAnalyzeAndRenderReadTheSnapshots) 
   EXPECT_EQ(granbox("render " + out.string() + " --size 12by10 --force").exit_code, 2);
   fs::remove_all(dir);
 }
+
+TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
+  const fs::path dir = temp_dir("resume");
+  const std::string scene = kScenes + "/small.toml";
+  const std::string common = "--engine dem --set run.duration=0.25 --set run.drag_skip=0.05 "
+                             "--set run.sample_interval=0.005 --set output.frames_interval=0 "
+                             "--set output.contacts_interval=0.05 --quiet";
+  ASSERT_EQ(granbox("run " + scene + " " + common + " -o " + (dir / "whole").string()).exit_code,
+            0);
+
+  const fs::path cut = dir / "cut";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = kGranbox + " run " + scene + " " + common + " -o " + cut.string();
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Stop it somewhere in the middle: after a few samples have been written.
+  std::error_code ec;
+  for (int k = 0; k < 600; ++k) {
+    const auto size = fs::file_size(cut / "intruders.csv", ec);
+    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 1500) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(cut / "DONE"));
+
+  EXPECT_EQ(granbox("run --resume " + cut.string() + " --set run.seed=2").exit_code, 2)
+      << "a resume takes the run as it was";
+  const Result r = granbox("run --resume " + cut.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(cut / "DONE"));
+  EXPECT_EQ(slurp(dir / "whole" / "intruders.csv"), slurp(cut / "intruders.csv"));
+  const auto a = nlohmann::json::parse(slurp(dir / "whole" / "summary.json"));
+  const auto b = nlohmann::json::parse(slurp(cut / "summary.json"));
+  EXPECT_EQ(a["intruder"].dump(), b["intruder"].dump());
+  EXPECT_EQ(b["resumed"], true);
+  EXPECT_EQ(granbox("run --resume " + cut.string()).exit_code, 2) << "already completed";
+  fs::remove_all(dir);
+}
