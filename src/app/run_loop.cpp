@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/rayleigh.h"
 #include "measure/drag.h"
 #include "measure/statistics.h"
 #include "output/atomic_file.h"
@@ -327,6 +328,7 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["end_reason"] = outcome.reason;
   s["resumed"] = resumed_;
   s["dt_s"] = engine_->dt();
+  s["rayleigh_time_s"] = scene_rayleigh_time(scene_);
   s["steps"] = engine_->steps();
   s["simulated_time_s"] = engine_->time();
   s["wall_time_s"] = wall_time();

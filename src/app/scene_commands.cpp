@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/rayleigh.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 
@@ -23,7 +24,11 @@ int check_command(const SceneArgs& args) {
     const Scene scene = load_scene(args);
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     std::cout << write_scene_toml(scene);
-    std::cerr << args.scene_path << ": ok\n";
+    const double rayleigh = scene_rayleigh_time(scene);
+    std::fprintf(stderr,
+                 "%s: ok; Rayleigh time %.4g s, dem dt = %.3g s (%.1f%% of it), box2d dt = %.3g s\n",
+                 args.scene_path.c_str(), rayleigh, scene.run.dem.dt,
+                 100.0 * scene.run.dem.dt / rayleigh, scene.run.box2d.dt);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
