@@ -141,3 +141,17 @@ TEST(CsvWriter, ContinuesFromARecordedRowBoundary) {
   EXPECT_EQ(text.str(), "t_s,x_m\n0,1.5\n0.1,9.5\n");
   std::filesystem::remove(path);
 }
+
+TEST(CsvWriter, FullDiskIsReportedNamingTheFile) {
+  // /dev/full answers every write with ENOSPC, as a full disk does.
+  try {
+    CsvWriter w("/dev/full", {"t_s"});
+    w.row({1.0});
+    w.flush();
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/dev/full"), std::string::npos) << what;
+    EXPECT_NE(what.find("No space left"), std::string::npos) << what;
+  }
+}
