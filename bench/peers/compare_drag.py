@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Compares the intruder drag of granbox dem and LIGGGHTS over the peer run.
+"""Compares the intruder drag of granbox dem with its peers (LIGGGHTS, LAMMPS) over the peer run.
 
-usage: compare_drag.py granbox_drag.csv liggghts.log [intruder_basal_N]
+usage: compare_drag.py granbox_drag.csv [NAME=]PEER.log [[NAME=]PEER.log ...] [--basal N]
+  e.g. compare_drag.py granbox_drag.csv LIGGGHTS=liggghts.log LAMMPS=lammps.log
+A log without NAME= is called after its file name. Both peers print "Step Time v_ifx v_ify"
+thermo rows every 100 steps, fx = contact + basal x-force on the intruder.
 Drag = force the drive supplies along x = -(contact + basal) x-force on the intruder. The
 grains' part (contact x-force) is reported apart, since the basal part is the same constant
-mu_d m g in both. Prints means over the whole run and over 0.1 s windows, and the correlation
-of the two contact-force series (sampled every 100 steps in both)."""
+mu_d m g in all codes. Prints means over the run (0-0.2 s for the standard run) and over 0.1 s
+windows, the relative difference of every pair of codes, and the correlation of every pair of
+contact-force series (sampled every 100 steps)."""
+import itertools
 import math
+import os
 import sys
 
 
@@ -15,12 +21,13 @@ def read_granbox(path):
     with open(path) as f:
         next(f)
         for line in f:
-            step, t, cfx, cfy, dfx = line.strip().split(",")
+            step, t, cfx, _cfy, dfx = line.strip().split(",")
             rows[int(step)] = (float(t), float(cfx), float(dfx))
     return rows
 
 
-def read_liggghts(path):
+def read_thermo(path):
+    """Step -> (time, fx) from a LIGGGHTS or LAMMPS log with 'Step Time v_ifx v_ify' rows."""
     rows, inside = {}, False
     with open(path) as f:
         for line in f:
@@ -51,37 +58,62 @@ def correlation(a, b):
     return cov / math.sqrt(va * vb) if va > 0 and vb > 0 else float("nan")
 
 
+def parse_args(argv):
+    basal = 0.7 * 7800 * math.pi * 0.008**2 * 0.0036 * 9.81  # intruder mu_d m g, N
+    peers, rest = [], list(argv)
+    if "--basal" in rest:
+        k = rest.index("--basal")
+        basal = float(rest[k + 1])
+        del rest[k:k + 2]
+    if len(rest) < 2:
+        sys.exit(__doc__)
+    for arg in rest[1:]:
+        name, _, path = arg.rpartition("=")
+        peers.append((name or os.path.splitext(os.path.basename(path))[0], path))
+    return rest[0], peers, basal
+
+
 def main():
-    granbox = read_granbox(sys.argv[1])
-    liggghts = read_liggghts(sys.argv[2])
-    basal = float(sys.argv[3]) if len(sys.argv) > 3 else 0.7 * 7800 * math.pi * 0.008**2 * 0.0036 * 9.81
-    # LIGGGHTS prints zero forces at step 0 (before its first force evaluation): skip it.
-    steps = sorted(s for s in set(granbox) & set(liggghts) if s > 0)
+    granbox_path, peer_paths, basal = parse_args(sys.argv[1:])
+    granbox = read_granbox(granbox_path)
+    peers = [(name, read_thermo(path)) for name, path in peer_paths]
+    # The peers print zero forces at step 0 (before their first force evaluation): skip it.
+    steps = set(granbox)
+    for _, rows in peers:
+        steps &= set(rows)
+    steps = sorted(s for s in steps if s > 0)
     if not steps:
         sys.exit("no common samples")
-    g_contact = [granbox[s][1] for s in steps]
-    l_contact = [liggghts[s][1] + basal for s in steps]  # fx = contact - mu_d m g
-    g_drag = [granbox[s][2] for s in steps]
-    l_drag = [-liggghts[s][1] for s in steps]
-    t_end = granbox[steps[-1]][0]
-    print(f"samples: {len(steps)} (every 100 steps), t = {granbox[steps[0]][0]:.4f} .. {t_end:.4f} s")
-    print(f"intruder basal friction mu_d m g = {basal:.6g} N (both)")
-    print("| quantity | granbox dem | LIGGGHTS | relative difference |")
-    print("|---|---|---|---|")
-    for name, a, b in (("mean drag (drive x-force), N", g_drag, l_drag),
-                       ("mean grain contact x-force, N", g_contact, l_contact)):
-        ma, mb = mean(a), mean(b)
-        print(f"| {name} | {ma:.6g} | {mb:.6g} | {abs(ma - mb) / abs(mb):.2%} |")
-    windows = [(0.0, 0.1), (0.1, 0.2)]
-    for lo, hi in windows:
-        idx = [k for k, s in enumerate(steps) if lo < granbox[s][0] <= hi]
-        if not idx:
-            continue
-        ma = mean([g_contact[k] for k in idx])
-        mb = mean([l_contact[k] for k in idx])
-        print(f"| contact x-force, {lo:.1f}-{hi:.1f} s, N | {ma:.6g} | {mb:.6g} | "
-              f"{abs(ma - mb) / abs(mb):.2%} |")
-    print(f"correlation of the contact x-force series: {correlation(g_contact, l_contact):.3f}")
+    names = ["granbox dem"] + [name for name, _ in peers]
+    contact = {"granbox dem": [granbox[s][1] for s in steps]}
+    drag = {"granbox dem": [granbox[s][2] for s in steps]}
+    for name, rows in peers:
+        contact[name] = [rows[s][1] + basal for s in steps]  # fx = contact - mu_d m g
+        drag[name] = [-rows[s][1] for s in steps]
+    times = [granbox[s][0] for s in steps]
+    print(f"samples: {len(steps)} (every 100 steps), t = {times[0]:.4f} .. {times[-1]:.4f} s")
+    print(f"intruder basal friction mu_d m g = {basal:.6g} N (all codes)")
+    pairs = list(itertools.combinations(names, 2))
+    print("| quantity | " + " | ".join(names) + " | " +
+          " | ".join(f"{a} vs {b}" for a, b in pairs) + " |")
+    print("|---" * (1 + len(names) + len(pairs)) + "|")
+
+    def row(label, series, idx):
+        means = {n: mean([series[n][k] for k in idx]) for n in names}
+        diffs = [abs(means[a] - means[b]) / abs(means[b]) for a, b in pairs]
+        print(f"| {label} | " + " | ".join(f"{means[n]:.6g}" for n in names) + " | " +
+              " | ".join(f"{d:.2%}" for d in diffs) + " |")
+
+    every = range(len(steps))
+    row(f"mean drag (drive x-force), 0-{times[-1]:.1f} s, N", drag, every)
+    row(f"mean grain contact x-force, 0-{times[-1]:.1f} s, N", contact, every)
+    for lo, hi in ((0.0, 0.1), (0.1, 0.2)):
+        idx = [k for k, t in enumerate(times) if lo < t <= hi]
+        if idx:
+            row(f"contact x-force, {lo:.1f}-{hi:.1f} s, N", contact, idx)
+    for a, b in pairs:
+        print(f"correlation of the contact x-force series, {a} vs {b}: "
+              f"{correlation(contact[a], contact[b]):.3f}")
 
 
 if __name__ == "__main__":
