@@ -12,4 +12,8 @@ if(GRANBOX_BUILD_RENDER)
 endif()
 
 add_executable(granbox main.cpp)
+if(GRANBOX_BUILD_RENDER)
+  # OSMesa's own allocations live until exit; the hook keeps LeakSanitizer on our code.
+  target_sources(granbox PRIVATE ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp)
+endif()
 target_link_libraries(granbox PRIVATE granbox_app CLI11::CLI11)
