@@ -113,7 +113,6 @@ struct RunSpec {
 
 struct PrepSpec {
   double initial_spread = 1.3;   // grains first placed over a box this many times the cell side
-  double relax_time = 0.2;       // relaxation after compression, s (of preparation dynamics)
   std::string packing_file;      // load a saved packing instead of generating (empty: generate)
 };
 

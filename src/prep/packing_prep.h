@@ -39,7 +39,7 @@ void validate_packing_request(const Scene& scene);
 // relaxation no disk overlaps another or a wall (all true overlaps <= 0). Validates first;
 // throws InputError also when the grains jam before filling the cell (phi too near 0.84).
 // progress (may be empty) receives a non-decreasing fraction in [0, 1], ending at 1.
-// prep.relax_time is not used: the relaxation runs until the overlaps are gone.
+// The final relaxation runs until no overlap is left (there is no relaxation-time key).
 Packing prepare_packing(const Scene& scene, const std::function<void(double)>& progress = {});
 
 // Saves / loads a packing file (text: a header line "granbox-packing 1 Lx Ly periodic_x seed

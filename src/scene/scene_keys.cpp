@@ -44,7 +44,7 @@ const std::vector<TableSchema>& scene_schema() {
         "warm_starting", "allow_sleeping"},
        {}},
       {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
-      {"prep", {"initial_spread", "relax_time", "packing_file"}, {}},
+      {"prep", {"initial_spread", "packing_file"}, {}},
       {"output",
        {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",
         "frame_follow", "frame_window", "frame_chains", "frame_velocity", "frame_packing_map",

@@ -222,7 +222,6 @@ void read_packing_file(const Section& s, const std::string& base_directory, std:
 
 void read_prep(const Section& s, const std::string& base_directory, PrepSpec& p) {
   s.number("initial_spread", p.initial_spread, interval(1.0, true, INFINITY, true));
-  s.number("relax_time", p.relax_time, non_negative());
   read_packing_file(s, base_directory, p.packing_file);
 }
 

@@ -200,7 +200,6 @@ void write_run(TomlWriter& w, const RunSpec& r) {
 void write_prep_output(TomlWriter& w, const PrepSpec& p, const OutputSpec& o) {
   w.table("prep");
   w.number("initial_spread", p.initial_spread, "placement box / cell side");
-  w.number("relax_time", p.relax_time, "s");
   w.string("packing_file", p.packing_file, "\"\": generate");
   w.table("output");
   w.boolean("contacts", o.contacts, "write contact snapshots");

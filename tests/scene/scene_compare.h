@@ -89,7 +89,6 @@ inline void expect_same_run(const RunSpec& a, const RunSpec& b) {
 
 inline void expect_same_io(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.prep.initial_spread, b.prep.initial_spread);
-  EXPECT_EQ(a.prep.relax_time, b.prep.relax_time);
   EXPECT_EQ(a.prep.packing_file, b.prep.packing_file);
   EXPECT_EQ(a.output.contacts, b.output.contacts);
   EXPECT_EQ(a.output.contacts_interval, b.output.contacts_interval);

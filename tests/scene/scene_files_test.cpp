@@ -129,7 +129,7 @@ Scene everything_changed() {
   s.run.box2d.warm_starting = false;
   s.run.box2d.allow_sleeping = false;
   s.run.dem = {1e-7, "hertz_disk", 1e-4, 0.4};
-  s.prep = {1.5, 0.05, ""};
+  s.prep = {1.5, ""};
   s.output.contacts = false;
   s.output.contacts_interval = 0.02;
   s.output.frames_interval = 0.04;
