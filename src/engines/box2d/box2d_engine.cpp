@@ -91,10 +91,14 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
 }
 
 void Box2dWorldEngine::step() {
+  if (readout_restored_) listener_.set_warm_start(&warm_start_);
+  readout_restored_ = false;
   record_start_transforms();
   apply_forces();
   world_->Step(static_cast<float>(settings_.dt), settings_.velocity_iterations,
                settings_.position_iterations);
+  listener_.set_warm_start(nullptr);
+  warm_start_.clear();
   ++steps_;
   check_caps();
   impose_driven_velocities();

@@ -37,10 +37,19 @@ void Box2dWorldEngine::add_contact_force(BodyState& body, const ContactReading& 
   body.contact_torque += arm.x() * force.y() - arm.y() * force.x();
 }
 
+b2Vec2 Box2dWorldEngine::basal_impulse(int id) const {
+  return readout_restored_ ? restored_.basal_impulse[id] : disks_[id].basal->GetReactionForce(1.0f);
+}
+
+float Box2dWorldEngine::basal_angular_impulse(int id) const {
+  return readout_restored_ ? restored_.basal_angular_impulse[id]
+                           : disks_[id].basal->GetReactionTorque(1.0f);
+}
+
 void Box2dWorldEngine::finish_forces(BodyState& s) const {
   const DiskBody& d = disks_[s.id];
   const float inv_dt = static_cast<float>(1.0 / settings_.dt);
-  s.basal_torque = d.basal->GetReactionTorque(inv_dt) / b2units::torque;
+  s.basal_torque = inv_dt * basal_angular_impulse(s.id) / b2units::torque;
   if (d.velocity_driven) {
     // The plate resists the imposed motion with the rule's force, opposite to V.
     const double slip = s.velocity.norm() + std::abs(s.omega) * s.radius;
@@ -51,7 +60,7 @@ void Box2dWorldEngine::finish_forces(BodyState& s) const {
     // The drive supplies whatever keeps the intruder unaccelerated.
     s.drive_force = -(s.contact_force + s.basal_force);
   } else {
-    s.basal_force = b2units::from_b2(d.basal->GetReactionForce(inv_dt), b2units::force);
+    s.basal_force = b2units::from_b2(inv_dt * basal_impulse(s.id), b2units::force);
     if (s.kind == BodyKind::intruder && driving_.mode == DrivingMode::thrust)
       s.drive_force = Vec2(driving_.thrust, 0.0);
   }
@@ -84,12 +93,17 @@ void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
     out.bodies[i] = kinematic_state(static_cast<int>(i));
   out.contacts.clear();
   const float inv_dt = static_cast<float>(1.0 / settings_.dt);
-  ContactReading reading;
-  for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
-    if (!read_contact(*c, inv_dt, start_transforms_, reading)) continue;
+  const auto add = [&](const ContactReading& reading) {
     if (reading.id_a >= 0) add_contact_force(out.bodies[reading.id_a], reading, false);
     if (reading.id_b >= 0) add_contact_force(out.bodies[reading.id_b], reading, true);
     if (with_contacts) out.contacts.push_back(to_record(reading));
+  };
+  if (readout_restored_) {
+    for (const ContactReading& reading : restored_.contacts) add(reading);
+  } else {
+    ContactReading reading;
+    for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
+      if (read_contact(*c, inv_dt, start_transforms_, reading)) add(reading);
   }
   for (BodyState& s : out.bodies) finish_forces(s);
   std::sort(out.contacts.begin(), out.contacts.end(),
@@ -104,9 +118,13 @@ void Box2dWorldEngine::intruders(std::vector<BodyState>& out) const {
   ContactReading reading;
   for (int i = 0; i < intruder_count_; ++i) {
     out[i] = kinematic_state(i);
-    for (const b2ContactEdge* e = disks_[i].body->GetContactList(); e; e = e->next) {
-      if (!read_contact(*e->contact, inv_dt, start_transforms_, reading)) continue;
-      add_contact_force(out[i], reading, reading.id_b == i);
+    if (readout_restored_) {
+      for (const ContactReading& r : restored_.intruders[i])
+        add_contact_force(out[i], r, r.id_b == i);
+    } else {
+      for (const b2ContactEdge* e = disks_[i].body->GetContactList(); e; e = e->next)
+        if (read_contact(*e->contact, inv_dt, start_transforms_, reading))
+          add_contact_force(out[i], reading, reading.id_b == i);
     }
     finish_forces(out[i]);
   }

@@ -3,10 +3,12 @@
 #include <box2d/b2_world.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/snapshot.h"
 #include "engines/box2d/box2d_engine.h"
+#include "engines/box2d/checkpoint_io.h"
 #include "engines/box2d/contact_readout.h"
 #include "engines/box2d/pair_listener.h"
 #include "engines/box2d/world_builder.h"
@@ -31,7 +33,25 @@ class Box2dWorldEngine final : public Box2dEngine {
   void set_velocity(int body, const Vec2& velocity, double omega) override;
   void set_external_force(int body, const Vec2& force) override;
 
+  // Checkpoints (box2d_checkpoint.cpp; guarantees in docs/box2d-engine.md, Checkpoints).
+  bool supports_checkpoints() const override { return true; }
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes) override;
+
  private:
+  // The readout of the last step before a restore. Its impulses live in Box2D contacts and
+  // joints that a rebuilt world does not have; snapshots use these until the next step.
+  struct RestoredReadout {
+    std::vector<ContactReading> contacts;                // touching, world contact-list order
+    std::vector<std::vector<ContactReading>> intruders;  // per intruder, its contact-edge order
+    std::vector<b2Vec2> basal_impulse;                   // per disk, Box2D impulse units
+    std::vector<float> basal_angular_impulse;            // per disk, Box2D angular impulse units
+    std::vector<SavedImpulses> impulses;  // warm-start cache, world contact-list order
+  };
+  void prime_solver();
+  void save_readout(b2checkpoint::Writer& out) const;
+  b2Vec2 basal_impulse(int id) const;         // last step's basal joint impulse, Box2D units
+  float basal_angular_impulse(int id) const;  // idem, angular
   void apply_forces();
   void impose_driven_velocities();
   void update_basal_limits(const DiskBody& disk);
@@ -59,6 +79,9 @@ class Box2dWorldEngine final : public Box2dEngine {
   Box2dCapCounters caps_;
   Box2dProfile profile_;
   bool cap_warned_ = false;
+  bool readout_restored_ = false;  // no step since restore_state: snapshots use restored_
+  RestoredReadout restored_;
+  ImpulseTable warm_start_;  // saved contact impulses for the first step after a restore
 };
 
 }  // namespace granbox

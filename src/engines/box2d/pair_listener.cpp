@@ -15,4 +15,8 @@ void PairCoefficientListener::BeginContact(b2Contact* contact) {
   contact->SetRestitutionThreshold(restitution_threshold_);
 }
 
+void PairCoefficientListener::PreSolve(b2Contact* contact, const b2Manifold*) {
+  if (warm_start_) apply_impulses(*contact, *warm_start_);
+}
+
 }  // namespace granbox

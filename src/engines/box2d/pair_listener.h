@@ -7,6 +7,7 @@
 #include <box2d/b2_world_callbacks.h>
 
 #include "core/scene.h"
+#include "engines/box2d/contact_impulses.h"
 
 namespace granbox {
 
@@ -20,11 +21,16 @@ class PairCoefficientListener : public b2ContactListener {
         restitution_threshold_(restitution_threshold) {}
 
   void BeginContact(b2Contact* contact) override;
+  // While a table is set (the first step after a checkpoint restore), every contact about
+  // to be solved gets its saved impulses as the solver's start. nullptr: none.
+  void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
+  void set_warm_start(const ImpulseTable* table) { warm_start_ = table; }
 
  private:
   PairTable pairs_;
   int intruder_count_;
   float restitution_threshold_;
+  const ImpulseTable* warm_start_ = nullptr;
 };
 
 }  // namespace granbox

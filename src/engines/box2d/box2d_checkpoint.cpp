@@ -1,0 +1,211 @@
+// Checkpoints of the box2d engine: what Box2D 2.4 lets a rebuilt world take over exactly
+// (bodies, step count, the adapter's own state and readout), in the layout below. What a
+// restored run guarantees: docs/box2d-engine.md, section Checkpoints.
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "engines/box2d/body_ids.h"
+#include "engines/box2d/box2d_world_engine.h"
+#include "engines/box2d/checkpoint_io.h"
+
+namespace granbox {
+namespace {
+
+constexpr std::uint64_t kMagic = 0x31767374'64327862;  // "bx2dstv1", layout version 1
+constexpr int kLowestWallId = -4;                      // WallId values are -1..-4
+
+using Pair = std::array<double, 2>;  // a Vec2 as raw doubles
+
+std::vector<Pair> to_pairs(const std::vector<Vec2>& v) {
+  std::vector<Pair> out;
+  for (const Vec2& x : v) out.push_back({x.x(), x.y()});
+  return out;
+}
+
+std::vector<Vec2> to_vecs(const std::vector<Pair>& v) {
+  std::vector<Vec2> out;
+  for (const Pair& x : v) out.emplace_back(x[0], x[1]);
+  return out;
+}
+
+// The dynamic state of the disks, one vector per field (no padding in the bytes).
+struct BodyArrays {
+  std::vector<b2Vec2> positions;      // Box2D length units, origin at the cell centre
+  std::vector<float> angles;          // rad
+  std::vector<b2Vec2> velocities;     // Box2D velocity units
+  std::vector<float> omegas;          // rad/s
+  std::vector<std::uint8_t> awake;    // 1 awake, 0 asleep
+  std::vector<b2Transform> start;     // transforms at the start of the last step
+  std::vector<Pair> start_positions;  // initial centres of the velocity drive, m
+  std::vector<Pair> external_forces;  // N
+};
+
+void write(b2checkpoint::Writer& w, const BodyArrays& b) {
+  w.vector(b.positions);
+  w.vector(b.angles);
+  w.vector(b.velocities);
+  w.vector(b.omegas);
+  w.vector(b.awake);
+  w.vector(b.start);
+  w.vector(b.start_positions);
+  w.vector(b.external_forces);
+}
+
+void read(b2checkpoint::Reader& r, BodyArrays& b) {
+  r.vector(b.positions);
+  r.vector(b.angles);
+  r.vector(b.velocities);
+  r.vector(b.omegas);
+  r.vector(b.awake);
+  r.vector(b.start);
+  r.vector(b.start_positions);
+  r.vector(b.external_forces);
+}
+
+bool finite(const b2Vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+void check_bodies(const BodyArrays& b, std::size_t n) {
+  const bool sizes = b.positions.size() == n && b.angles.size() == n && b.velocities.size() == n &&
+                     b.omegas.size() == n && b.awake.size() == n && b.start.size() == n &&
+                     b.start_positions.size() == n && b.external_forces.size() == n;
+  if (!sizes) b2checkpoint::Reader::fail("body arrays do not match the packing");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!finite(b.positions[i]) || !finite(b.velocities[i]) || !std::isfinite(b.angles[i]) ||
+        !std::isfinite(b.omegas[i]) || b.awake[i] > 1)
+      b2checkpoint::Reader::fail("body " + std::to_string(i) + " has a non-finite state");
+}
+
+void check_contacts(const std::vector<ContactReading>& contacts, int n) {
+  for (const ContactReading& c : contacts)
+    if (c.id_a < kLowestWallId || c.id_a >= n || c.id_b < kLowestWallId || c.id_b >= n)
+      b2checkpoint::Reader::fail("contact names a body that does not exist");
+}
+
+}  // namespace
+
+void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
+  RestoredReadout now;
+  if (readout_restored_) {
+    now = restored_;
+  } else {
+    const float inv_dt = static_cast<float>(1.0 / settings_.dt);
+    ContactReading reading;
+    for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
+      if (read_contact(*c, inv_dt, start_transforms_, reading)) now.contacts.push_back(reading);
+    now.intruders.resize(intruder_count_);
+    for (int i = 0; i < intruder_count_; ++i)
+      for (const b2ContactEdge* e = disks_[i].body->GetContactList(); e; e = e->next)
+        if (read_contact(*e->contact, inv_dt, start_transforms_, reading))
+          now.intruders[i].push_back(reading);
+    now.impulses = save_impulses(world_->GetContactList());
+    for (std::size_t i = 0; i < disks_.size(); ++i) {
+      now.basal_impulse.push_back(basal_impulse(static_cast<int>(i)));
+      now.basal_angular_impulse.push_back(basal_angular_impulse(static_cast<int>(i)));
+    }
+  }
+  w.vector(now.contacts);
+  for (const auto& list : now.intruders) w.vector(list);
+  w.vector(now.basal_impulse);
+  w.vector(now.basal_angular_impulse);
+  w.vector(now.impulses);
+}
+
+// Box2D scales the warm-start impulses by dt over the previous step's dt (dtRatio), and a
+// world that never stepped has no previous step (b2World::m_inv_dt0 = 0, private): its first
+// step would start the solver cold whatever the manifolds hold. One step with the basal
+// joints switched off gives the world its previous dt and leaves the joints' accumulated
+// impulses at zero; everything else it changes is overwritten by the restore.
+void Box2dWorldEngine::prime_solver() {
+  for (const DiskBody& d : disks_) {
+    d.basal->SetMaxForce(0.0f);
+    d.basal->SetMaxTorque(0.0f);
+  }
+  world_->Step(static_cast<float>(settings_.dt), settings_.velocity_iterations,
+               settings_.position_iterations);
+}
+
+std::string Box2dWorldEngine::save_state() const {
+  b2checkpoint::Writer w;
+  w.value(kMagic);
+  w.value<std::uint64_t>(disks_.size());
+  w.value<std::int32_t>(intruder_count_);
+  w.value(settings_.dt);
+  w.value(steps_);
+  w.value(caps_);
+  w.value<std::uint8_t>(cap_warned_ ? 1 : 0);
+  BodyArrays b;
+  for (const DiskBody& d : disks_) {
+    b.positions.push_back(d.body->GetPosition());
+    b.angles.push_back(d.body->GetAngle());
+    b.velocities.push_back(d.body->GetLinearVelocity());
+    b.omegas.push_back(d.body->GetAngularVelocity());
+    b.awake.push_back(d.body->IsAwake() ? 1 : 0);
+  }
+  b.start = start_transforms_;
+  b.start_positions = to_pairs(start_positions_);
+  b.external_forces = to_pairs(external_forces_);
+  write(w, b);
+  save_readout(w);
+  return w.take();
+}
+
+// Everything is read and checked before anything is changed: a bad state leaves the engine
+// as it was.
+void Box2dWorldEngine::restore_state(const std::string& bytes) {
+  b2checkpoint::Reader r(bytes);
+  if (r.value<std::uint64_t>() != kMagic) r.fail("not a box2d engine state");
+  if (r.value<std::uint64_t>() != disks_.size() || r.value<std::int32_t>() != intruder_count_)
+    r.fail("the state was saved for another packing");
+  if (r.value<double>() != settings_.dt) r.fail("the state was saved with another run.box2d.dt");
+  const auto steps = r.value<std::int64_t>();
+  if (steps < 0) r.fail("negative step count");
+  const auto caps = r.value<Box2dCapCounters>();
+  const auto warned = r.value<std::uint8_t>();
+  BodyArrays b;
+  read(r, b);
+  check_bodies(b, disks_.size());
+  RestoredReadout readout;
+  r.vector(readout.contacts);
+  readout.intruders.resize(intruder_count_);
+  for (auto& list : readout.intruders) r.vector(list);
+  r.vector(readout.basal_impulse);
+  r.vector(readout.basal_angular_impulse);
+  r.vector(readout.impulses);
+  r.expect_end();
+  const int n = static_cast<int>(disks_.size());
+  check_contacts(readout.contacts, n);
+  for (const SavedImpulses& c : readout.impulses)
+    if (c.id_a < kLowestWallId || c.id_a >= n || c.id_b < kLowestWallId || c.id_b >= n ||
+        c.count < 1 || c.count > b2_maxManifoldPoints)
+      r.fail("contact impulses name a body that does not exist");
+  for (const auto& list : readout.intruders) check_contacts(list, n);
+  if (readout.basal_impulse.size() != disks_.size() ||
+      readout.basal_angular_impulse.size() != disks_.size())
+    r.fail("basal readout does not match the packing");
+
+  prime_solver();
+  for (std::size_t i = 0; i < disks_.size(); ++i) {
+    b2Body* body = disks_[i].body;
+    body->SetAwake(true);  // so that the velocities below are kept
+    body->SetTransform(b.positions[i], b.angles[i]);
+    body->SetLinearVelocity(b.velocities[i]);
+    body->SetAngularVelocity(b.omegas[i]);
+    if (b.awake[i] == 0) body->SetAwake(false);  // a sleeping body's velocities are zero
+  }
+  steps_ = steps;
+  caps_ = caps;
+  cap_warned_ = warned != 0;
+  start_transforms_ = b.start;
+  start_positions_ = to_vecs(b.start_positions);
+  external_forces_ = to_vecs(b.external_forces);
+  for (const DiskBody& d : disks_) update_basal_limits(d);
+  warm_start_.clear();
+  for (const SavedImpulses& c : readout.impulses) warm_start_[{c.id_a, c.id_b}] = c;
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
+    apply_impulses(*c, warm_start_);  // contacts the first step will not create anew
+  restored_ = std::move(readout);
+  readout_restored_ = true;
+}
+
+}  // namespace granbox
