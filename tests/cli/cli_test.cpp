@@ -249,3 +249,44 @@ TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
   EXPECT_EQ(granbox("run --resume " + cut.string()).exit_code, 2) << "already completed";
   fs::remove_all(dir);
 }
+
+TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
+  // box2d continues from exact bodies and warm-started contacts, but Box2D rebuilds its
+  // broad phase, so the continuation is not bit-identical (docs/box2d-engine.md): check that
+  // the resumed run completes, keeps every row, and its drag stays finite and positive.
+  const fs::path dir = temp_dir("resume_box2d");
+  const fs::path cut = dir / "cut";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = kGranbox + " run " + kScenes +
+                            "/small.toml --set output.frames_interval=0 --set run.duration=1.0 "
+                            "--quiet -o " + cut.string();
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::error_code ec;
+  for (int k = 0; k < 600; ++k) {
+    const auto size = fs::file_size(cut / "intruders.csv", ec);
+    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 800) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  const Result r = granbox("run --resume " + cut.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp(cut / "summary.json"));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["resumed"], true);
+  const double drag = s["intruder"][0]["drag_mean_N"];
+  EXPECT_TRUE(std::isfinite(drag));
+  EXPECT_GT(drag, 0.0);
+  // One row per sample from 0 to 1 s at 0.05 s, nothing lost or doubled by the resume.
+  const std::string csv = slurp(cut / "intruders.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 21);
+  fs::remove_all(dir);
+}
