@@ -55,6 +55,16 @@ Result granbox(const std::string& args) {
   return r;
 }
 
+// Waits (up to 30 s) until a run has written more than `bytes` to `path`.
+void wait_for_file_size(const fs::path& path, std::uintmax_t bytes) {
+  std::error_code ec;
+  for (int k = 0; k < 1500; ++k) {
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > bytes) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
 // A fast variant of the small scene for tests.
 const std::string kShortRun =
     kScenes + "/small.toml --set run.duration=0.3 --set run.drag_skip=0.1 --quiet";
@@ -146,12 +156,7 @@ TEST(Cli, SigtermStopsCleanlyWithOutputsFlushed) {
     _exit(127);
   }
   // Wait until the run has started writing samples, then ask it to stop.
-  std::error_code ec;
-  for (int k = 0; k < 600; ++k) {
-    const auto size = fs::file_size(out / "intruders.csv", ec);
-    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 400) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  wait_for_file_size(out / "intruders.csv", 400);
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -206,9 +211,10 @@ TEST(Cli, RunWritesFramesAtTheFrameIntervalAndAnalyzeAndRenderReadTheSnapshots) 
 TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
   const fs::path dir = temp_dir("resume");
   const std::string scene = kScenes + "/small.toml";
-  const std::string common = "--engine dem --set run.duration=0.25 --set run.drag_skip=0.05 "
-                             "--set run.sample_interval=0.005 --set output.frames_interval=0 "
-                             "--set output.contacts_interval=0.05 --quiet";
+  const std::string common =
+      "--engine dem --set run.duration=0.25 --set run.drag_skip=0.05 "
+      "--set run.sample_interval=0.005 --set output.frames_interval=0 "
+      "--set output.contacts_interval=0.05 --quiet";
   ASSERT_EQ(granbox("run " + scene + " " + common + " -o " + (dir / "whole").string()).exit_code,
             0);
 
@@ -221,12 +227,7 @@ TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
     _exit(127);
   }
   // Stop it somewhere in the middle: after a few samples have been written.
-  std::error_code ec;
-  for (int k = 0; k < 600; ++k) {
-    const auto size = fs::file_size(cut / "intruders.csv", ec);
-    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 1500) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  wait_for_file_size(cut / "intruders.csv", 1500);
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -261,16 +262,12 @@ TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
   if (pid == 0) {
     const std::string cmd = kGranbox + " run " + kScenes +
                             "/small.toml --set output.frames_interval=0 --set run.duration=1.0 "
-                            "--quiet -o " + cut.string();
+                            "--quiet -o " +
+                            cut.string();
     execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::error_code ec;
-  for (int k = 0; k < 600; ++k) {
-    const auto size = fs::file_size(cut / "intruders.csv", ec);
-    if (!ec && size != static_cast<std::uintmax_t>(-1) && size > 800) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  wait_for_file_size(cut / "intruders.csv", 800);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
