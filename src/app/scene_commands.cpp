@@ -25,10 +25,10 @@ int check_command(const SceneArgs& args) {
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     std::cout << write_scene_toml(scene);
     const double rayleigh = scene_rayleigh_time(scene);
-    std::fprintf(stderr,
-                 "%s: ok; Rayleigh time %.4g s, dem dt = %.3g s (%.1f%% of it), box2d dt = %.3g s\n",
-                 args.scene_path.c_str(), rayleigh, scene.run.dem.dt,
-                 100.0 * scene.run.dem.dt / rayleigh, scene.run.box2d.dt);
+    std::fprintf(
+        stderr, "%s: ok; Rayleigh time %.4g s, dem dt = %.3g s (%.1f%% of it), box2d dt = %.3g s\n",
+        args.scene_path.c_str(), rayleigh, scene.run.dem.dt, 100.0 * scene.run.dem.dt / rayleigh,
+        scene.run.box2d.dt);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -14,7 +14,7 @@ class InputError : public std::runtime_error {
         line_(line),
         key_(std::move(key)) {}
   const std::string& file() const { return file_; }
-  int line() const { return line_; }  // 0 when no line applies
+  int line() const { return line_; }               // 0 when no line applies
   const std::string& key() const { return key_; }  // dotted key, e.g. "grains.packing_fraction"
 
  private:

@@ -6,10 +6,10 @@ namespace granbox {
 
 // Elastic and inertial properties of one material.
 struct Material {
-  std::string name;              // label, e.g. "polyurethane"
-  double youngs_modulus = 0.0;   // E, Pa
-  double poisson_ratio = 0.0;    // nu, non-dimensional
-  double density = 0.0;          // rho, kg/m^3
+  std::string name;             // label, e.g. "polyurethane"
+  double youngs_modulus = 0.0;  // E, Pa
+  double poisson_ratio = 0.0;   // nu, non-dimensional
+  double density = 0.0;         // rho, kg/m^3
 };
 
 // Coefficients of one kind of disk-disk or disk-wall contact.

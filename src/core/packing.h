@@ -16,12 +16,12 @@ struct Disk {
 };
 
 struct Packing {
-  double length_x = 0.0;        // cell size along x, m
-  double length_y = 0.0;        // cell size along y, m
-  bool periodic_x = false;      // periodic along x
-  std::uint64_t seed = 0;       // seed it was generated with
-  int intruder_count = 0;       // disks[0..intruder_count) are the intruders
-  std::vector<Disk> disks;      // intruders first, then grains
+  double length_x = 0.0;    // cell size along x, m
+  double length_y = 0.0;    // cell size along y, m
+  bool periodic_x = false;  // periodic along x
+  std::uint64_t seed = 0;   // seed it was generated with
+  int intruder_count = 0;   // disks[0..intruder_count) are the intruders
+  std::vector<Disk> disks;  // intruders first, then grains
 
   // Disk area / cell area, intruders included (as the paper counts).
   double packing_fraction() const;

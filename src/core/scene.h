@@ -98,22 +98,22 @@ struct RunSpec {
   std::string engine = "box2d";  // "box2d" or "dem"
   double duration = 10.0;        // simulated time, s (maximum, whatever end condition)
   // End conditions besides the duration (any one that holds ends the run):
-  bool stop_at_far_wall = false;  // stop when the leading intruder centre is within
+  bool stop_at_far_wall = false;     // stop when the leading intruder centre is within
   double far_wall_distance = 0.032;  // this distance of the far (+x) wall, m (2 d_int)
-  bool stop_when_stalled = false;  // stop when every intruder's speed stayed below
-  double stall_speed = 1e-4;       // this speed, m/s,
-  double stall_time = 1.0;         // for this long, s (counted after drag_skip)
-  double sample_interval = 0.1;  // time between samples (time series, contact snapshots), s
-  std::uint64_t seed = 1;        // seed of the packing generator
-  int threads = 1;               // worker threads (dem engine)
-  double drag_skip = 0.0;        // start-up time excluded from time averages, s
+  bool stop_when_stalled = false;    // stop when every intruder's speed stayed below
+  double stall_speed = 1e-4;         // this speed, m/s,
+  double stall_time = 1.0;           // for this long, s (counted after drag_skip)
+  double sample_interval = 0.1;      // time between samples (time series, contact snapshots), s
+  std::uint64_t seed = 1;            // seed of the packing generator
+  int threads = 1;                   // worker threads (dem engine)
+  double drag_skip = 0.0;            // start-up time excluded from time averages, s
   Box2dSettings box2d;
   DemSettings dem;
 };
 
 struct PrepSpec {
-  double initial_spread = 1.3;   // grains first placed over a box this many times the cell side
-  std::string packing_file;      // load a saved packing instead of generating (empty: generate)
+  double initial_spread = 1.3;  // grains first placed over a box this many times the cell side
+  std::string packing_file;     // load a saved packing instead of generating (empty: generate)
 };
 
 struct MeasureSpec {

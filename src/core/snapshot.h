@@ -36,13 +36,13 @@ struct BodyState {
 
 // One touching contact between body i and body j (j < 0: a wall, see WallId).
 struct ContactRecord {
-  int i = 0;                // body id
-  int j = 0;                // body id, or a WallId
-  Vec2 point{0, 0};         // contact point, m
-  Vec2 normal{1, 0};        // unit normal, pointing from i towards j
-  double normal_force = 0;  // magnitude of the repulsive normal force (>= 0), N
+  int i = 0;                    // body id
+  int j = 0;                    // body id, or a WallId
+  Vec2 point{0, 0};             // contact point, m
+  Vec2 normal{1, 0};            // unit normal, pointing from i towards j
+  double normal_force = 0;      // magnitude of the repulsive normal force (>= 0), N
   double tangential_force = 0;  // signed tangential force on j along t = (-n_y, n_x), N
-  double overlap = 0;       // geometric overlap (>= 0 for soft contacts, ~0 for rigid), m
+  double overlap = 0;           // geometric overlap (>= 0 for soft contacts, ~0 for rigid), m
 };
 
 // Force on body j from the contact (body i receives the opposite).
@@ -52,11 +52,11 @@ inline Vec2 force_on_j(const ContactRecord& c) {
 }
 
 struct Snapshot {
-  double time = 0.0;                     // simulated time, s
-  std::int64_t step = 0;                 // steps taken so far
-  std::vector<BodyState> bodies;         // all disks; intruders first
-  std::vector<ContactRecord> contacts;   // touching contacts (empty if not requested)
-  int intruder_count = 0;                // bodies[0..intruder_count) are intruders
+  double time = 0.0;                    // simulated time, s
+  std::int64_t step = 0;                // steps taken so far
+  std::vector<BodyState> bodies;        // all disks; intruders first
+  std::vector<ContactRecord> contacts;  // touching contacts (empty if not requested)
+  int intruder_count = 0;               // bodies[0..intruder_count) are intruders
 };
 
 }  // namespace granbox

@@ -17,10 +17,10 @@ class Engine {
  public:
   virtual ~Engine() = default;
   virtual std::string_view name() const = 0;
-  virtual double dt() const = 0;            // time step, s
-  virtual double time() const = 0;          // simulated time, s
-  virtual std::int64_t steps() const = 0;   // steps taken
-  virtual void step() = 0;                  // advance by dt()
+  virtual double dt() const = 0;           // time step, s
+  virtual double time() const = 0;         // simulated time, s
+  virtual std::int64_t steps() const = 0;  // steps taken
+  virtual void step() = 0;                 // advance by dt()
   // The whole state. Contacts (every touching pair, with forces) only if with_contacts.
   virtual void snapshot(Snapshot& out, bool with_contacts) const = 0;
   // The intruders only (bodies[0..intruder_count)); cheap enough to call every step.
