@@ -65,6 +65,24 @@ void wait_for_file_size(const fs::path& path, std::uintmax_t bytes) {
   }
 }
 
+// Starts `granbox run ARGS -o OUT`, waits until OUT/intruders.csv holds more than `bytes`,
+// sends `sig`, and returns the exit code (-1 if it did not exit normally).
+int run_until_signalled(const std::string& args, const fs::path& out, std::uintmax_t bytes,
+                        int sig) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const std::string cmd = "exec " + kGranbox + " run " + args + " -o " + out.string();
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  wait_for_file_size(out / "intruders.csv", bytes);
+  kill(pid, sig);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 // A fast variant of the small scene for tests.
 const std::string kShortRun =
     kScenes + "/small.toml --set run.duration=0.3 --set run.drag_skip=0.1 --quiet";
@@ -147,21 +165,10 @@ TEST(Cli, SameSeedGivesIdenticalOutputs) {
 TEST(Cli, SigtermStopsCleanlyWithOutputsFlushed) {
   const fs::path dir = temp_dir("sig");
   const fs::path out = dir / "run";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string scene = kScenes + "/small.toml";
-    execl(kGranbox.c_str(), "granbox", "run", scene.c_str(), "--set", "run.duration=1000",
-          "--quiet", "-o", out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Wait until the run has started writing samples, then ask it to stop.
-  wait_for_file_size(out / "intruders.csv", 400);
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const int code = run_until_signalled(kScenes + "/small.toml --set run.duration=1000 --quiet", out,
+                                       400, SIGTERM);
+  EXPECT_EQ(code, 128 + SIGTERM);
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["status"], "interrupted");
   EXPECT_FALSE(fs::exists(out / "DONE"));
@@ -219,21 +226,10 @@ TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
             0);
 
   const fs::path cut = dir / "cut";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string cmd = kGranbox + " run " + scene + " " + common + " -o " + cut.string();
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Stop it somewhere in the middle: after a few samples have been written.
-  wait_for_file_size(cut / "intruders.csv", 1500);
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
-  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const int code = run_until_signalled(scene + " " + common, cut, 1500, SIGTERM);
+  if (code == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_EQ(code, 128 + SIGTERM);
   ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(cut / "DONE"));
 
@@ -257,23 +253,11 @@ TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
   // the resumed run completes, keeps every row, and its drag stays finite and positive.
   const fs::path dir = temp_dir("resume_box2d");
   const fs::path cut = dir / "cut";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string cmd = kGranbox + " run " + kScenes +
-                            "/small.toml --set output.frames_interval=0 --set run.duration=1.0 "
-                            "--quiet -o " +
-                            cut.string();
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  wait_for_file_size(cut / "intruders.csv", 800);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
-  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  const int code = run_until_signalled(
+      kScenes + "/small.toml --set output.frames_interval=0 --set run.duration=1.0 --quiet", cut,
+      800, SIGINT);
+  if (code == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_EQ(code, 128 + SIGINT);
   const Result r = granbox("run --resume " + cut.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp(cut / "summary.json"));
