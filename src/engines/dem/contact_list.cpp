@@ -100,18 +100,19 @@ void build_refs(int body_count, ContactList& list) {
     if (list.second[k] >= 0) ++as_second[list.second[k]];
   }
   list.offsets.assign(body_count + 1, 0);
-  list.middle.assign(body_count, 0);
+  std::vector<int> fill_first(body_count), fill_second(body_count);
   for (int b = 0; b < body_count; ++b) {
-    list.middle[b] = list.offsets[b] + as_first[b];
-    list.offsets[b + 1] = list.middle[b] + as_second[b];
+    fill_first[b] = list.offsets[b];
+    fill_second[b] = list.offsets[b] + as_first[b];
+    list.offsets[b + 1] = fill_second[b] + as_second[b];
   }
-  list.refs.resize(list.offsets.back());
-  std::vector<int> fill_first(list.offsets.begin(), list.offsets.end() - 1);
-  std::vector<int> fill_second(list.middle);
+  list.at_first.resize(list.size());
+  list.at_second.resize(list.size());
   for (int k = 0; k < list.size(); ++k) {
-    list.refs[fill_first[list.first[k]]++] = k;
-    if (list.second[k] >= 0) list.refs[fill_second[list.second[k]]++] = k;
+    list.at_first[k] = fill_first[list.first[k]]++;
+    list.at_second[k] = list.second[k] >= 0 ? fill_second[list.second[k]]++ : -1;
   }
+  list.contrib.assign(list.offsets.back(), BodyForce{});
 }
 
 }  // namespace
@@ -168,8 +169,6 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
       next.spring.push_back(kept ? list.spring[old] : 0.0);
     }
   }
-  const std::size_t n = next.first.size();
-  next.force.assign(n, SlotForce{});
   finish_contact_list(p, next);
   list = std::move(next);
 }

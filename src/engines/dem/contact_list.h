@@ -2,16 +2,23 @@
 // Verlet list of potential contacts (disk-disk and disk-wall) with skin, built with a cell
 // list, carrying the tangential history of surviving pairs over each rebuild.
 //
-// Each pair is stored once (first < second, walls as negative WallId in second), its forces
-// are written to its own slot, and every body gathers its slots in a fixed order (refs):
-// results do not depend on the number of threads or on scheduling.
+// Each pair is stored once (first < second, walls as negative WallId in second). The force
+// pass writes what a slot gives each of its bodies to that body's own entries of a body-major
+// array (contrib), each entry written by exactly one slot; every body then sums its entries in
+// a fixed order: results do not depend on the number of threads or on scheduling.
 #include <vector>
 
 #include "engines/dem/particles.h"
 
 namespace granbox::dem {
 
-// What one pair slot passes to its two bodies (one cache line holds two slots).
+// What one pair slot gives one of its bodies.
+struct BodyForce {
+  double fx = 0.0, fy = 0.0;  // force on the body, N
+  double torque = 0.0;        // torque on the body, N m
+};
+
+// The force of one pair slot as a whole (snapshots, checkpoints).
 struct SlotForce {
   double fx = 0.0, fy = 0.0;  // force on second (from first), N
   double torque[2] = {0, 0};  // torque on first [0] and on second [1], N m
@@ -30,15 +37,27 @@ struct ContactList {
   std::vector<int> first;                // body id i
   std::vector<int> second;               // body id j > i, or a WallId (< 0)
   std::vector<double> spring;            // tangential history s along t, m
-  std::vector<SlotForce> force;          // per slot
   std::vector<SlotConstants> constants;  // per slot
-  // Body p's slots: refs[offsets[p] .. middle[p]) where p is first (it receives -force),
-  // refs[middle[p] .. offsets[p+1]) where p is second (+force); each in slot order.
+  // Body p's entries: contrib[offsets[p] .. offsets[p+1]), first those of the slots where p is
+  // first, then those where p is second, each in slot order. Slot k writes its first body's
+  // entry at_first[k] and its second body's at_second[k] (-1 for a wall).
+  std::vector<BodyForce> contrib;
   std::vector<int> offsets;
-  std::vector<int> middle;
-  std::vector<int> refs;  // slot indices
+  std::vector<int> at_first, at_second;
 
   int size() const { return static_cast<int>(first.size()); }
+  // The force of slot k (from the entries of its bodies).
+  SlotForce slot_force(int k) const {
+    const BodyForce& a = contrib[at_first[k]];
+    if (at_second[k] < 0) return {-a.fx, -a.fy, {a.torque, 0.0}};
+    const BodyForce& b = contrib[at_second[k]];
+    return {b.fx, b.fy, {a.torque, b.torque}};
+  }
+  // Sets slot k's entries from its force as a whole (restoring a checkpoint).
+  void set_slot_force(int k, const SlotForce& f) {
+    contrib[at_first[k]] = {-f.fx, -f.fy, f.torque[0]};
+    if (at_second[k] >= 0) contrib[at_second[k]] = {f.fx, f.fy, f.torque[1]};
+  }
 };
 
 // Walls present in the box, in the order the list stores them (ascending id).
@@ -54,8 +73,8 @@ void wall_geometry(int wall, const Box& box, double x, double y, double& gap, do
 void rebuild_contact_list(const Particles& particles, int intruder_count, const Box& box,
                           double skin, ContactList& list);
 
-// Fills the slot constants and the gather indices of a list whose first, second, spring and
-// force are set (a restored checkpoint).
+// Fills the slot constants and the gather indices of a list whose first, second and spring are
+// set (a rebuild, a restored checkpoint); the entries are zeroed.
 void finish_contact_list(const Particles& particles, ContactList& list);
 
 }  // namespace granbox::dem

@@ -44,15 +44,17 @@ class DemEngine final : public Engine {
     p_.vx.at(body) = velocity.x() + half * p_.fx[body] * p_.inv_mass[body];
     p_.vy.at(body) = velocity.y() + half * p_.fy[body] * p_.inv_mass[body];
     p_.omega.at(body) = omega + half * p_.torque[body] * p_.inv_inertia[body];
+    predict_all();
   }
 
  private:
   bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
-  double drift();  // returns the largest squared displacement since the last rebuild
+  double predict(int i);  // next position of body i; returns its squared move since the rebuild
+  void predict_all();
   void rebuild();
-  void evaluate_forces(double history_dt, double kick);
+  void evaluate_forces(double history_dt, double kick, double angle_dt);
   void gather_contacts(int i, double& fx, double& fy, double& torque) const;
-  void update_body(int i, double kick);
+  double update_body(int i, double kick, double angle_dt);
   BodyState body_state(int i) const;
   void append_contact(int k, std::vector<ContactRecord>& out) const;
 
@@ -75,8 +77,10 @@ class DemEngine final : public Engine {
   Box box_;
   Particles p_;
   ContactList list_;
-  std::vector<double> ref_x_, ref_y_;  // positions at the last rebuild, m
-  std::vector<Vec2> drive_force_;      // per intruder, N
+  std::vector<double> ref_x_, ref_y_;    // positions at the last rebuild, m
+  std::vector<double> next_x_, next_y_;  // x_{n+1} = x_n + dt v_{n+1/2}, m
+  double next_move2_ = 0.0;              // largest squared move of next_ since the rebuild, m^2
+  std::vector<Vec2> drive_force_;        // per intruder, N
   std::int64_t rebuilds_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
@@ -108,29 +112,33 @@ DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
   drive_force_.assign(intruder_count_, Vec2(0, 0));
   for (int i = 0; i < intruder_count_; ++i)
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
+  next_x_.resize(p_.count);
+  next_y_.resize(p_.count);
   rebuild();
-  evaluate_forces(0.0, 0.5 * dt_);  // F_0, and the opening half kick to v_{1/2}
+  evaluate_forces(0.0, 0.5 * dt_, 0.0);  // F_0, and the opening half kick to v_{1/2}
 }
 
 // Velocity Verlet with the closing half kick of a step and the opening half kick of the next
 // merged into one kick of dt (update_body): between steps vx, vy, omega hold the half-step
 // values v_{n+1/2} and fx, fy, torque the forces F_n; the reported velocity is
-// v_n = v_{n+1/2} - (dt/2) F_n / m. Drift: x_{n+1} = x_n + dt v_{n+1/2}.
-double DemEngine::drift() {
-  Particles& p = p_;
-  double max_move2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
-    reduction(max                                                                 \
-              : max_move2)
-  for (int i = 0; i < p.count; ++i) {
-    p.x[i] += dt_ * p.vx[i];
-    p.y[i] += dt_ * p.vy[i];
-    p.angle[i] += dt_ * p.omega[i];
-    if (box_.periodic_x) p.x[i] -= box_.length_x * std::floor(p.x[i] / box_.length_x);
-    const double mx = box_.wrap_dx(p.x[i] - ref_x_[i]), my = p.y[i] - ref_y_[i];
-    max_move2 = std::max(max_move2, mx * mx + my * my);
-  }
-  return max_move2;
+// v_n = v_{n+1/2} - (dt/2) F_n / m. Drift: x_{n+1} = x_n + dt v_{n+1/2}, computed by the same
+// pass as the kick (into next_x_, next_y_; the step starts by swapping them in) and the angle
+// at the start of that pass, so that a step runs two parallel loops: contacts, then bodies.
+inline double DemEngine::predict(int i) {
+  const Particles& p = p_;
+  double x = p.x[i] + dt_ * p.vx[i];
+  if (box_.periodic_x) x -= box_.length_x * std::floor(x / box_.length_x);
+  const double y = p.y[i] + dt_ * p.vy[i];
+  next_x_[i] = x, next_y_[i] = y;
+  const double mx = box_.wrap_dx(x - ref_x_[i]), my = y - ref_y_[i];
+  return mx * mx + my * my;
+}
+
+// After the velocities changed outside a step (set_velocity, restore_state): the same
+// arithmetic as the fused pass, so the continuation is bit for bit the same.
+void DemEngine::predict_all() {
+  next_move2_ = 0.0;
+  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, predict(i));
 }
 
 void DemEngine::rebuild() {
@@ -141,36 +149,38 @@ void DemEngine::rebuild() {
 }
 
 void DemEngine::step() {
-  const double max_move2 = drift();
-  if (max_move2 > 0.25 * skin_ * skin_) rebuild();
-  evaluate_forces(dt_, dt_);
+  std::swap(p_.x, next_x_);
+  std::swap(p_.y, next_y_);
+  if (next_move2_ > 0.25 * skin_ * skin_) rebuild();
+  evaluate_forces(dt_, dt_, dt_);
   time_ += dt_;
   ++steps_;
 }
 
-// Contact forces at x_{n+1} with the half-step velocities, then every body's resultant and
-// its kick by `kick` (dt inside a step, dt/2 at the start).
-void DemEngine::evaluate_forces(double history_dt, double kick) {
+// Contact forces at x_{n+1} with the half-step velocities, then every body's resultant, its
+// kick by `kick` (dt inside a step, dt/2 at the start) and its next position; the angle
+// advances by angle_dt with the velocity before the kick (dt inside a step, 0 at the start).
+void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
   KernelContext ctx{&p_, box_, table_, history_dt, threads_};
   law_->compute_forces(ctx, list_);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (int i = 0; i < p_.count; ++i) update_body(i, kick);
+  double max_move2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
+    reduction(max                                                                 \
+              : max_move2)
+  for (int i = 0; i < p_.count; ++i)
+    max_move2 = std::max(max_move2, update_body(i, kick, angle_dt));
+  next_move2_ = max_move2;
 }
 
 // Sums body i's contact slots in list order (the same order whoever calls it).
 inline void DemEngine::gather_contacts(int i, double& fx_out, double& fy_out,
                                        double& tq_out) const {
   double fx = 0.0, fy = 0.0, tq = 0.0;  // locals: no store per term through the references
-  const SlotForce* slots = list_.force.data();
-  const int* refs = list_.refs.data();
-  const int begin = list_.offsets[i], middle = list_.middle[i], end = list_.offsets[i + 1];
-  for (int r = begin; r < middle; ++r) {
-    const SlotForce& f = slots[refs[r]];
-    fx -= f.fx, fy -= f.fy, tq += f.torque[0];
-  }
-  for (int r = middle; r < end; ++r) {
-    const SlotForce& f = slots[refs[r]];
-    fx += f.fx, fy += f.fy, tq += f.torque[1];
+  const BodyForce* entries = list_.contrib.data();
+  const int end = list_.offsets[i + 1];
+  for (int r = list_.offsets[i]; r < end; ++r) {
+    const BodyForce& f = entries[r];
+    fx += f.fx, fy += f.fy, tq += f.torque;
   }
   fx_out = fx, fy_out = fy, tq_out = tq;
 }
@@ -184,9 +194,11 @@ Vec2 imposed_basal_force(const Vec2& velocity, const Vec2& other_force, const Ba
   return basal_friction_force(Vec2(0.0, 0.0), other_force, 1.0, 0.0, limits);
 }
 
-// Sums body i's contact slots, adds basal friction and driving, and kicks the velocity.
-void DemEngine::update_body(int i, double kick) {
+// Sums body i's contact slots, adds basal friction and driving, kicks the velocity and
+// predicts the next position (returns its squared move since the last rebuild).
+double DemEngine::update_body(int i, double kick, double angle_dt) {
   Particles& p = p_;
+  if (angle_dt != 0.0) p.angle[i] += angle_dt * p.omega[i];
   double fx, fy, tq;
   gather_contacts(i, fx, fy, tq);
   const bool intruder = i < intruder_count_;
@@ -206,16 +218,15 @@ void DemEngine::update_body(int i, double kick) {
   p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
   fx += basal.x(), fy += basal.y(), tq += plate_torque;
   p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
-  if (intruder) {
-    drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
-    if (velocity_mode_) {
-      if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
-      return;
-    }
+  if (intruder) drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+  if (imposed(i)) {
+    if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
+  } else {
+    p.vx[i] += kick * fx * p.inv_mass[i];
+    p.vy[i] += kick * fy * p.inv_mass[i];
+    p.omega[i] += kick * tq * p.inv_inertia[i];
   }
-  p.vx[i] += kick * fx * p.inv_mass[i];
-  p.vy[i] += kick * fy * p.inv_mass[i];
-  p.omega[i] += kick * tq * p.inv_inertia[i];
+  return predict(i);
 }
 
 BodyState DemEngine::body_state(int i) const {
@@ -266,7 +277,7 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord>& out) const {
   c.point = Vec2(p.x[i] + arm * nx, p.y[i] + arm * ny);
   // The damping can make the applied normal force slightly attractive at the end of a fast
   // collision (LIGGGHTS without limitForce); the record keeps its repulsive part only.
-  const SlotForce& f = list_.force[k];
+  const SlotForce f = list_.slot_force(k);
   c.normal_force = std::max(0.0, f.fx * nx + f.fy * ny);
   c.tangential_force = -f.fx * ny + f.fy * nx;
   out.push_back(c);
@@ -302,7 +313,9 @@ std::string DemEngine::save_state() const {
   w.value(p_.count), w.value(time_), w.value(steps_), w.value(rebuilds_);
   for (const auto* v : dynamic_arrays(const_cast<Particles&>(p_))) w.vector(*v);
   w.vector(ref_x_), w.vector(ref_y_), w.vector(drive_force_);
-  w.vector(list_.first), w.vector(list_.second), w.vector(list_.spring), w.vector(list_.force);
+  std::vector<SlotForce> force(list_.size());
+  for (int k = 0; k < list_.size(); ++k) force[k] = list_.slot_force(k);
+  w.vector(list_.first), w.vector(list_.second), w.vector(list_.spring), w.vector(force);
   return w.take();
 }
 
@@ -315,20 +328,28 @@ void DemEngine::restore_state(const std::string& bytes) {
   time_ = r.value<double>(), steps_ = r.value<std::int64_t>(), rebuilds_ = r.value<std::int64_t>();
   for (auto* v : dynamic_arrays(p_)) r.vector(*v);
   r.vector(ref_x_), r.vector(ref_y_), r.vector(drive_force_);
-  r.vector(list_.first), r.vector(list_.second), r.vector(list_.spring), r.vector(list_.force);
+  std::vector<SlotForce> force;
+  r.vector(list_.first), r.vector(list_.second), r.vector(list_.spring), r.vector(force);
   if (!r.done()) throw std::runtime_error("dem checkpoint: trailing bytes");
+  if (force.size() != list_.first.size() || list_.second.size() != list_.first.size() ||
+      list_.spring.size() != list_.first.size())
+    throw std::runtime_error("dem checkpoint: inconsistent contact list");
   finish_contact_list(p_, list_);
+  for (int k = 0; k < list_.size(); ++k) list_.set_slot_force(k, force[k]);
+  predict_all();
 }
 
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
-  for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.angle, &p_.omega, &p_.fx, &p_.fy,
-                        &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque, &p_.radius,
-                        &p_.height, &p_.mass, &p_.inertia, &ref_x_, &ref_y_, &list_.spring})
+  for (const auto* v :
+       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,    &p_.omega,
+        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque,
+        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass, &p_.inv_inertia,
+        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring})
     total += bytes(*v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
-           bytes(list_.offsets) + bytes(list_.middle) + bytes(list_.refs) + bytes(list_.force) +
-           bytes(list_.constants) + bytes(drive_force_);
+           bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
+           bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 

@@ -62,16 +62,19 @@ template <class Law>
 }
 
 inline void clear_slot(ContactList& l, int k) {
-  l.force[k] = SlotForce{};
+  l.contrib[l.at_first[k]] = BodyForce{};
+  if (l.at_second[k] >= 0) l.contrib[l.at_second[k]] = BodyForce{};
   l.spring[k] = 0.0;
 }
 
+// Writes the slot's force to its bodies' entries: -F and its torque to first, +F and its
+// torque to second (a wall has no entry).
+template <bool kWall>
 inline void store_slot(ContactList& l, int k, const ContactKinematics& m, const ContactForce& f) {
-  SlotForce& out = l.force[k];
-  out.fx = f.normal * m.nx - f.tangential * m.ny;
-  out.fy = f.normal * m.ny + f.tangential * m.nx;
-  out.torque[0] = -m.arm_i * f.tangential;
-  out.torque[1] = -m.arm_j * f.tangential;
+  const double fx = f.normal * m.nx - f.tangential * m.ny;
+  const double fy = f.normal * m.ny + f.tangential * m.nx;
+  l.contrib[l.at_first[k]] = {-fx, -fy, -m.arm_i * f.tangential};
+  if constexpr (!kWall) l.contrib[l.at_second[k]] = {fx, fy, -m.arm_j * f.tangential};
   l.spring[k] = f.spring;
 }
 
@@ -95,7 +98,7 @@ template <class Law>
   const ContactForce f =
       contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
                          sc.height_sum, l.spring[k], ctx.history_dt);
-  store_slot(l, k, m, f);
+  store_slot<false>(l, k, m, f);
 }
 
 // A wall is a fixed plane: R* = r_i, m* = m_i, H = 2 h_i (mirror-image disk).
@@ -116,7 +119,7 @@ template <class Law>
   const ContactForce f =
       contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
                          sc.height_sum, l.spring[k], ctx.history_dt);
-  store_slot(l, k, m, f);
+  store_slot<true>(l, k, m, f);
 }
 
 }  // namespace granbox::dem
