@@ -2,21 +2,26 @@
 // 0.4 m x 0.4 m cell at phi ~ 0.76 with basal friction and one intruder driven at V, for 1 and
 // 2 threads in one run, plus the engine's memory per particle.
 //   dem_bench [steps=3000] [warmup=1000] [cell_m=0.4] [threads=12: 1 and 2; or 1; or 2]
-//             [rounds=1]
-// The packing is a jittered bidisperse triangular lattice built here (4 and 5 mm grains,
-// N_large / N_small ~ 0.64); the warm-up lets its initial overlaps relax before timing.
+//             [rounds=1] [packing=lattice | paper | FILE]
+// lattice: a jittered bidisperse triangular lattice built here (4 and 5 mm grains,
+// N_large / N_small ~ 0.64, the packing the LIGGGHTS side of bench/peers runs), relaxed first;
+// the warm-up lets its remaining overlaps relax before timing.
+// paper: the paper's protocol (src/prep, granbox prepare) for the cell, phi = 0.76, seed 1:
+// grains in random order, as a user's run gets them. FILE: a packing saved by granbox prepare.
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "core/packing.h"
 #include "core/scene.h"
 #include "core/snapshot.h"
 #include "engines/dem/dem_engine.h"
 #include "peers/lattice_packing.h"
+#include "prep/packing_prep.h"
 
 namespace {
 
@@ -65,11 +70,20 @@ int main(int argc, char** argv) {
   scene.run.engine = "dem";
   scene.cell = {cell, cell, false};
   scene.intruders.start = Vec2(cell / 4, cell / 2);
-  const Packing packing = dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1),
-                                             3000, which == 1 ? 1 : 2);
+  const std::string source = argc > 6 ? argv[6] : "lattice";
+  scene.grains.packing_fraction = 0.76;
+  scene.run.seed = 1;
+  const Packing packing =
+      source == "lattice"
+          ? dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000,
+                               which == 1 ? 1 : 2)
+      : source == "paper" ? prepare_packing(scene)
+                          : load_packing(source);
   const double n = packing.disks.size();
-  std::printf("dem_bench: %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d warm-up\n", n,
-              packing.packing_fraction(), scene.run.dem.dt, steps, warmup);
+  std::printf(
+      "dem_bench: %s packing, %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d "
+      "warm-up\n",
+      source.c_str(), n, packing.packing_fraction(), scene.run.dem.dt, steps, warmup);
   std::printf(
       "| threads | wall s | CPU s | particle-steps / wall s | particle-steps / CPU s | "
       "rebuilds | memory B/particle |\n|---|---|---|---|---|---|---|\n");

@@ -55,8 +55,10 @@ void expect_golden(const std::string& name, std::uint64_t got, std::uint64_t gol
 
 // Golden hashes: x86-64, GCC 12, -ffp-contract=off, Release and sanitizer builds alike.
 constexpr std::uint64_t kBox2dGolden = 0xe67ab36b707a9765ULL;
-constexpr std::uint64_t kDemGolden1 = 0x8304cfd09eea9894ULL;
-constexpr std::uint64_t kDemGolden2 = 0x8304cfd09eea9894ULL;
+// dem: changed 2026-12-14 when the engine began keeping the disks in locality order (the sums
+// over a disk's contacts run in another order; same physics, other rounding).
+constexpr std::uint64_t kDemGolden1 = 0x1b37a98d801fd545ULL;
+constexpr std::uint64_t kDemGolden2 = 0x1b37a98d801fd545ULL;
 
 TEST(Determinism, Box2dFinalStateMatchesGolden) {
   const std::uint64_t a = run_and_hash("box2d", 1, 500);

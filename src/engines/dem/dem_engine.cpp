@@ -39,7 +39,8 @@ class DemEngine final : public Engine {
   DemEngineInfo info() const;
   void set_basal_torque(bool enabled) { basal_torque_ = enabled; }
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
-  void set_velocity(int body, const Vec2& velocity, double omega) {
+  void set_velocity(int body_id, const Vec2& velocity, double omega) {
+    const int body = index_of_.at(body_id);
     const double half = 0.5 * dt_;
     p_.vx.at(body) = velocity.x() + half * p_.fx[body] * p_.inv_mass[body];
     p_.vy.at(body) = velocity.y() + half * p_.fy[body] * p_.inv_mass[body];
@@ -75,7 +76,9 @@ class DemEngine final : public Engine {
   const NormalLawEntry* law_ = nullptr;
   PairConstants table_[9];  // [3 * class_i + class_j]
   Box box_;
-  Particles p_;
+  Particles p_;                // in locality order (locality_order)
+  std::vector<int> order_;     // internal index -> body id (packing index)
+  std::vector<int> index_of_;  // body id -> internal index
   ContactList list_;
   std::vector<double> ref_x_, ref_y_;    // positions at the last rebuild, m
   std::vector<double> next_x_, next_y_;  // x_{n+1} = x_n + dt v_{n+1/2}, m
@@ -108,7 +111,14 @@ DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
   rayleigh_time_ = scene_rayleigh_time(scene);
   make_pair_table(scene, table_);
   box_ = {packing.length_x, packing.length_y, packing.periodic_x};
-  p_ = make_particles(scene, packing);
+  order_ = locality_order(packing);
+  index_of_.resize(order_.size());
+  Packing ordered = packing;
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    index_of_[order_[k]] = static_cast<int>(k);
+    ordered.disks[k] = packing.disks[order_[k]];
+  }
+  p_ = make_particles(scene, ordered);
   drive_force_.assign(intruder_count_, Vec2(0, 0));
   for (int i = 0; i < intruder_count_; ++i)
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
@@ -232,7 +242,7 @@ double DemEngine::update_body(int i, double kick, double angle_dt) {
 BodyState DemEngine::body_state(int i) const {
   const Particles& p = p_;
   BodyState b;
-  b.id = i;
+  b.id = order_[i];
   b.kind = static_cast<BodyKind>(p.kind[i]);
   b.radius = p.radius[i];
   b.mass = p.mass[i];
@@ -258,7 +268,7 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord>& out) const {
   const Particles& p = p_;
   const int i = list_.first[k], j = list_.second[k];
   ContactRecord c;
-  c.i = i, c.j = j;
+  c.i = order_[i], c.j = j >= 0 ? order_[j] : j;
   double nx, ny;
   if (j >= 0) {
     const double dx = box_.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
@@ -280,6 +290,10 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord>& out) const {
   const SlotForce f = list_.slot_force(k);
   c.normal_force = std::max(0.0, f.fx * nx + f.fy * ny);
   c.tangential_force = -f.fx * ny + f.fy * nx;
+  if (c.j >= 0 && c.i > c.j) {  // as body ids i < j: the same contact seen from the other side
+    std::swap(c.i, c.j);
+    c.normal = -c.normal;  // t flips with n and so does the force on "j": N and T are unchanged
+  }
   out.push_back(c);
 }
 
@@ -288,10 +302,15 @@ void DemEngine::snapshot(Snapshot& out, bool with_contacts) const {
   out.step = steps_;
   out.intruder_count = intruder_count_;
   out.bodies.resize(p_.count);
-  for (int i = 0; i < p_.count; ++i) out.bodies[i] = body_state(i);
+  for (int i = 0; i < p_.count; ++i) out.bodies[order_[i]] = body_state(i);
   out.contacts.clear();
   if (!with_contacts) return;
   for (int k = 0; k < list_.size(); ++k) append_contact(k, out.contacts);
+  // Body-id order, whatever order the engine keeps the disks in.
+  std::sort(out.contacts.begin(), out.contacts.end(),
+            [](const ContactRecord& a, const ContactRecord& b) {
+              return a.i != b.i ? a.i < b.i : a.j < b.j;
+            });
 }
 
 void DemEngine::intruders(std::vector<BodyState>& out) const {
@@ -305,12 +324,13 @@ std::vector<std::vector<double>*> dynamic_arrays(Particles& p) {
           &p.fx, &p.fy, &p.torque, &p.basal_fx, &p.basal_fy, &p.basal_torque};
 }
 
-constexpr char kStateMagic[] = "granbox-dem-state-1";
+constexpr char kStateMagic[] = "granbox-dem-state-2";
 
 std::string DemEngine::save_state() const {
   StateWriter w;
   for (char c : std::string(kStateMagic)) w.value(c);
   w.value(p_.count), w.value(time_), w.value(steps_), w.value(rebuilds_);
+  w.vector(order_);
   for (const auto* v : dynamic_arrays(const_cast<Particles&>(p_))) w.vector(*v);
   w.vector(ref_x_), w.vector(ref_y_), w.vector(drive_force_);
   std::vector<SlotForce> force(list_.size());
@@ -326,6 +346,9 @@ void DemEngine::restore_state(const std::string& bytes) {
   if (r.value<int>() != p_.count)
     throw std::runtime_error("dem checkpoint: packing has a different number of disks");
   time_ = r.value<double>(), steps_ = r.value<std::int64_t>(), rebuilds_ = r.value<std::int64_t>();
+  std::vector<int> order;
+  r.vector(order);
+  if (order != order_) throw std::runtime_error("dem checkpoint: made from a different packing");
   for (auto* v : dynamic_arrays(p_)) r.vector(*v);
   r.vector(ref_x_), r.vector(ref_y_), r.vector(drive_force_);
   std::vector<SlotForce> force;
@@ -349,7 +372,8 @@ DemEngineInfo DemEngine::info() const {
     total += bytes(*v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
            bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
-           bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_);
+           bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +
+           bytes(index_of_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 

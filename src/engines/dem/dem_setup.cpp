@@ -1,9 +1,13 @@
 #include "engines/dem/dem_setup.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/rayleigh.h"
@@ -67,6 +71,27 @@ Particles make_particles(const Scene& scene, const Packing& packing) {
     p.kind[i] = static_cast<std::uint8_t>(d.kind);
   }
   return p;
+}
+
+std::vector<int> locality_order(const Packing& packing) {
+  const int n = static_cast<int>(packing.disks.size());
+  double radius = 0.0;
+  for (int i = packing.intruder_count; i < n; ++i)
+    radius = std::max(radius, packing.disks[i].radius);
+  const double cell = std::max(2.0 * radius, 1e-9);
+  const bool rows_along_x = packing.length_x <= packing.length_y;  // slow index: longer side
+  auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  std::vector<std::pair<std::int64_t, std::int64_t>> key(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec2& c = packing.disks[i].position;
+    key[i] = rows_along_x ? std::pair(cell_of(c.y()), cell_of(c.x()))
+                          : std::pair(cell_of(c.x()), cell_of(c.y()));
+  }
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin() + packing.intruder_count, order.end(),
+                   [&](int a, int b) { return key[a] < key[b]; });
+  return order;
 }
 
 void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {

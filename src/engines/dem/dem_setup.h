@@ -1,6 +1,8 @@
 #pragma once
 // Turning a Scene and a Packing into the dem engine's arrays and constants, and checking the
 // time step against the Rayleigh time.
+#include <vector>
+
 #include "core/packing.h"
 #include "core/scene.h"
 #include "engines/dem/force_kernel.h"
@@ -11,6 +13,14 @@ namespace granbox::dem {
 // Throws InputError (key run.dem.dt) when dt is not positive or above 20% of the Rayleigh
 // time; writes a warning to stderr above 10%. Also checks skin, inertia factor, threads.
 void check_dem_settings(const Scene& scene);
+
+// The order the engine keeps the disks in (internal index -> packing index): intruders first as
+// in the packing, then the grains by cells of one grain diameter, row by row along the longer
+// side of the cell (ties by packing index). Neighbours then sit close in memory, and the
+// threads' contiguous index ranges are compact regions that share only their border: a
+// packing in random order would make every contact read the other thread's freshly written
+// data (measured: 2 threads 2.2x slower than 1 on the paper's prepared packing).
+std::vector<int> locality_order(const Packing& packing);
 
 // Masses m = rho pi r^2 h, inertia I = inertia_factor m r^2, positions from the packing.
 Particles make_particles(const Scene& scene, const Packing& packing);
