@@ -39,47 +39,53 @@ inline double damping_coefficient(double beta, double stiffness, double reduced_
   return -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * reduced_mass);
 }
 
-// What a normal law gives for one overlap.
+// What a normal law gives for one overlap. As in LIGGGHTS' normal models (and the DESIgn
+// toolbox's), the law also fixes the stiffness of the Mindlin spring that goes with it; both
+// laws here follow S_n = 1.5 k_n and k_t = 6 (G*/Y*) k_n with k_n = F / delta.
 struct NormalSpring {
-  double force = 0.0;              // elastic repulsion k_n delta, N
-  double tangent_stiffness = 0.0;  // S_n = dF/d(delta), enters the damping, N/m
+  double force = 0.0;                 // elastic repulsion k_n delta, N
+  double damping_stiffness = 0.0;     // S_n in gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), N/m
+  double tangential_stiffness = 0.0;  // k_t of the tangential spring (= S_t), N/m
 };
 
 // Inputs of a normal law for one contact.
 struct NormalInput {
   double youngs = 0.0;          // Y*, Pa
+  double shear = 0.0;           // G*, Pa
   double reduced_radius = 0.0;  // R*, m
   double overlap = 0.0;         // delta > 0, m
   double root = 0.0;            // sqrt(R* delta), m (computed once by the caller)
   double height_sum = 0.0;      // H = h_i + h_j, m (thickness-aware laws)
 };
 
-// LIGGGHTS "model hertz": k_n = 4/3 Y* sqrt(R* delta), S_n = 2 Y* sqrt(R* delta).
-struct HertzLaw {
-  static NormalSpring evaluate(const NormalInput& in) {
-    return {(4.0 / 3.0) * in.youngs * in.root * in.overlap, 2.0 * in.youngs * in.root};
-  }
-};
-
-// DESIgn toolbox disk law: k_n = pi Y* H f(x), x = delta R* / (2 H^2),
-// f(x) = (0.9117 x^2 + 0.2722 x + 0.003324) / (x^2 + 1.524 x + 0.03159); S_n = dF/d(delta).
-struct HertzDiskLaw {
-  static NormalSpring evaluate(const NormalInput& in) {
-    const double h = in.height_sum;
-    const double x = in.overlap * in.reduced_radius / (2.0 * h * h);
-    const double num = (0.9117 * x + 0.2722) * x + 0.003324;
-    const double den = (x + 1.524) * x + 0.03159;
-    const double f = num / den;
-    const double df = ((2.0 * 0.9117 * x + 0.2722) * den - num * (2.0 * x + 1.524)) / (den * den);
-    const double scale = std::numbers::pi * in.youngs * h;
-    return {scale * f * in.overlap, scale * (f + x * df)};
-  }
-};
-
 // Mindlin tangential stiffness of LIGGGHTS "tangential history": k_t = S_t = 8 G* sqrt(R* delta).
 inline double tangential_stiffness(double shear_modulus, double root) {
   return 8.0 * shear_modulus * root;
 }
+
+// LIGGGHTS "model hertz": k_n = 4/3 Y* sqrt(R* delta), S_n = 2 Y* sqrt(R* delta) (= dF/d(delta)),
+// k_t = 8 G* sqrt(R* delta).
+struct HertzLaw {
+  static NormalSpring evaluate(const NormalInput& in) {
+    return {(4.0 / 3.0) * in.youngs * in.root * in.overlap, 2.0 * in.youngs * in.root,
+            tangential_stiffness(in.shear, in.root)};
+  }
+};
+
+// DESIgn toolbox disk law (LIGGGHTS "model hertz/disk" of A. Herman's sea-ice toolbox,
+// USER-SEAICE/normal_model_hertz_disk.h): k_n = pi Y* H f(x), x = delta R* / (2 H^2),
+// f(x) = (0.9117 x^2 + 0.2722 x + 0.003324) / (x^2 + 1.524 x + 0.03159), F = k_n delta. As
+// there, the damping takes the secant k_n the way the Hertz law does, gamma_n = -beta
+// sqrt(5 k_n m*) (S_n = 1.5 k_n, not dF/d(delta)), and k_t = 6 (G*/Y*) k_n.
+struct HertzDiskLaw {
+  static NormalSpring evaluate(const NormalInput& in) {
+    const double h = in.height_sum;
+    const double x = in.overlap * in.reduced_radius / (2.0 * h * h);
+    const double f = ((0.9117 * x + 0.2722) * x + 0.003324) / ((x + 1.524) * x + 0.03159);
+    const double kn = std::numbers::pi * in.youngs * h * f;
+    return {kn * in.overlap, 1.5 * kn, 6.0 * (in.shear / in.youngs) * kn};
+  }
+};
 
 // Result of one tangential-history update.
 struct TangentialUpdate {

@@ -51,10 +51,11 @@ template <class Law>
                                                          double height_sum, double spring,
                                                          double history_dt) {
   const double root = std::sqrt(reduced_radius * k.overlap);
-  const NormalSpring s = Law::evaluate({c.youngs, reduced_radius, k.overlap, root, height_sum});
+  const NormalSpring s =
+      Law::evaluate({c.youngs, c.shear, reduced_radius, k.overlap, root, height_sum});
   const double fn =
-      s.force - damping_coefficient(c.beta, s.tangent_stiffness, reduced_mass) * k.normal_velocity;
-  const double kt = tangential_stiffness(c.shear, root);
+      s.force - damping_coefficient(c.beta, s.damping_stiffness, reduced_mass) * k.normal_velocity;
+  const double kt = s.tangential_stiffness;
   const TangentialUpdate t =
       tangential_history(spring, k.slip_velocity, history_dt, kt,
                          damping_coefficient(c.beta, kt, reduced_mass), c.friction * std::fabs(fn));

@@ -1,11 +1,12 @@
 // Head-on impacts with the hertz_disk law (the DESIgn toolbox disk law). In the paper's regime
 // x = delta R* / (2 H^2) stays below ~1e-3, where f(x) = f(0) (1 + O(30 x)): the law is a
-// linear spring k0 = pi Y* H f(0). The engine damps it like the Hertz law,
-// gamma = 2 sqrt(5/6) |beta(e)| sqrt(S_n m*) with S_n = dF/d(delta), i.e. a linear dashpot of
-// damping ratio zeta = sqrt(5/6) |beta(e)|, whose restitution is exp(-pi zeta / sqrt(1 -
-// zeta^2)), not e: the sqrt(5/6) belongs to the Hertz exponent 3/2 (a linear spring needs
-// zeta = |beta|). The tests check the closed-form linear spring-dashpot result (restitution
-// within 1%, contact duration pi / (omega0 sqrt(1 - zeta^2)) within 1%) and that it is above e.
+// linear spring k0 = pi Y* H f(0). The toolbox (LIGGGHTS USER-SEAICE normal_model_hertz_disk.h)
+// damps it as LIGGGHTS damps Hertz, with the secant: gamma = |beta(e)| sqrt(5 k_n m*), i.e. a
+// linear dashpot of damping ratio zeta = sqrt(5/4) |beta(e)|, whose restitution is
+// exp(-pi zeta / sqrt(1 - zeta^2)), not e: the 5/6 and 3/2 belong to the Hertz exponent (a linear
+// spring would need zeta = |beta|). The tests check the closed-form linear spring-dashpot result
+// (restitution within 1%, contact duration pi / (omega0 sqrt(1 - zeta^2)) within 1%) and that it
+// is below e.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,7 +29,7 @@ struct LinearDashpot {
 };
 
 LinearDashpot linear_dashpot(double stiffness, double reduced_mass, double e) {
-  const double zeta = std::sqrt(5.0 / 6.0) * std::fabs(beta_of(e));
+  const double zeta = std::sqrt(5.0 / 4.0) * std::fabs(beta_of(e));
   const double damped = std::sqrt(stiffness / reduced_mass) * std::sqrt(1 - zeta * zeta);
   return {std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)),
           std::numbers::pi / damped};
@@ -66,12 +67,12 @@ Scene disk_law_scene() {
 void expect_linear_dashpot(const Measured& got, const LinearDashpot& want, double e) {
   EXPECT_NEAR(got.restitution, want.restitution, 0.01 * want.restitution);
   EXPECT_NEAR(got.duration, want.duration, 0.01 * want.duration);
-  EXPECT_GT(got.restitution, e * (1 + 0.5 * (want.restitution / e - 1)));  // visibly above e
+  EXPECT_LT(got.restitution, e * (1 - 0.5 * (1 - want.restitution / e)));  // visibly below e
 }
 
 class HertzDiskHeadOn : public ::testing::TestWithParam<double> {};
 
-TEST_P(HertzDiskHeadOn, GrainsFollowLinearDashpotOfSqrtFiveSixthsBeta) {
+TEST_P(HertzDiskHeadOn, GrainsFollowLinearDashpotOfSqrtFiveFourthsBeta) {
   const double e = GetParam(), r = 0.002, v = 0.01;  // each grain, m/s
   Scene scene = disk_law_scene();
   scene.pairs.grain_grain.restitution = e;
@@ -92,7 +93,8 @@ TEST_P(HertzDiskHeadOn, GrainsFollowLinearDashpotOfSqrtFiveSixthsBeta) {
 
 INSTANTIATE_TEST_SUITE_P(Restitutions, HertzDiskHeadOn, ::testing::Values(0.30, 0.56, 0.70));
 
-// Against a wall: H = 2 h (the mirror-image disk), R* = r, m* = m.
+// Against a wall: H = 2 h (the mirror-image disk: granbox's choice, the toolbox leaves H unset
+// for walls), R* = r, m* = m.
 TEST(HertzDiskWall, FollowsLinearDashpotWithMirrorThickness) {
   const double e = 0.7, r = 0.002, v = 0.02;
   Scene scene = disk_law_scene();

@@ -1,7 +1,9 @@
 // Contact laws alone and through the engine: static Hertz force, the hertz_disk law, every
-// registered law's tangent stiffness against a finite difference, the Coulomb reset, the
-// time-step guard, periodic x.
+// registered law's damping and tangential stiffnesses, the Coulomb reset, the time-step guard,
+// periodic x.
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "core/error.h"
 #include "dem_test_util.h"
@@ -44,20 +46,29 @@ TEST(ContactLaw, StaticHertzDiskForce) {
   EXPECT_NEAR(static_force("hertz_disk", delta), std::numbers::pi * ys * h * f * delta, 1e-12);
 }
 
-TEST(ContactLaw, EveryRegisteredLawHasConsistentTangentStiffness) {
+// Every registered law: positive force and stiffnesses, and the LIGGGHTS convention that ties
+// the damping and tangential stiffnesses to the secant k_n = F / delta: S_n = 1.5 k_n (the Hertz
+// ratio 2 / (4/3)) and k_t = 6 (G*/Y*) k_n (8 G* / ((4/3) Y*)). For the Hertz law S_n is also the
+// tangent dF/d(delta) (finite difference) and k_t = 8 G* sqrt(R* delta).
+TEST(ContactLaw, EveryRegisteredLawTiesItsStiffnessesToTheSecant) {
   ASSERT_GE(dem::normal_laws().size(), 2u);
   EXPECT_STREQ(dem::normal_laws()[0].name, "hertz");
+  const double ys = 2.76e6, gs = 1.1e6, r = 1e-3, h = 0.0064;
   for (const dem::NormalLawEntry& law : dem::normal_laws()) {
     for (double delta : {1e-7, 1e-6, 1e-5, 1e-4}) {
-      auto eval = [&](double d) {
-        return law.evaluate({2.76e6, 1e-3, d, std::sqrt(1e-3 * d), 0.0064}).force;
-      };
-      const double h = 1e-4 * delta;
-      const double fd = (eval(delta + h) - eval(delta - h)) / (2 * h);
-      const double s =
-          law.evaluate({2.76e6, 1e-3, delta, std::sqrt(1e-3 * delta), 0.0064}).tangent_stiffness;
-      EXPECT_NEAR(s, fd, 1e-6 * std::fabs(fd)) << law.name << " delta " << delta;
-      EXPECT_GT(eval(delta), 0.0);
+      auto eval = [&](double d) { return law.evaluate({ys, gs, r, d, std::sqrt(r * d), h}); };
+      const dem::NormalSpring s = eval(delta);
+      ASSERT_GT(s.force, 0.0);
+      const double secant = s.force / delta;
+      EXPECT_NEAR(s.damping_stiffness, 1.5 * secant, 1e-12 * secant) << law.name << " " << delta;
+      EXPECT_NEAR(s.tangential_stiffness, 6.0 * gs / ys * secant, 1e-12 * secant)
+          << law.name << " " << delta;
+      if (std::string(law.name) == "hertz") {
+        const double step = 1e-4 * delta;
+        const double fd = (eval(delta + step).force - eval(delta - step).force) / (2 * step);
+        EXPECT_NEAR(s.damping_stiffness, fd, 1e-6 * fd) << delta;
+        EXPECT_NEAR(s.tangential_stiffness, 8 * gs * std::sqrt(r * delta), 1e-9 * fd) << delta;
+      }
     }
   }
   EXPECT_EQ(dem::find_normal_law("no_such_law"), nullptr);
