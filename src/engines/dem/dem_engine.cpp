@@ -1,6 +1,9 @@
 #include "engines/dem/dem_engine.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,6 +16,7 @@
 #include "engines/dem/dem_setup.h"
 #include "engines/dem/law_registry.h"
 #include "engines/dem/particles.h"
+#include "engines/dem/work_split.h"
 
 namespace granbox {
 namespace dem {
@@ -54,6 +58,7 @@ class DemEngine final : public Engine {
   void predict_all();
   void rebuild();
   void evaluate_forces(double history_dt, double kick, double angle_dt);
+  void rebalance();
   void gather_contacts(int i, double& fx, double& fy, double& torque) const;
   double update_body(int i, double kick, double angle_dt);
   BodyState body_state(int i) const;
@@ -85,6 +90,13 @@ class DemEngine final : public Engine {
   double next_move2_ = 0.0;              // largest squared move of next_ since the rebuild, m^2
   std::vector<Vec2> drive_force_;        // per intruder, N
   std::int64_t rebuilds_ = 0;
+  // Work sharing (work_split.h): thread t takes the disks [body_split_[t], body_split_[t+1])
+  // and the slots whose first disk is among them, a contiguous, spatially compact range each;
+  // the split follows the threads' measured speed every 32 steps.
+  std::vector<int> body_split_;
+  std::vector<int> slot_split_;
+  std::vector<double> busy_;  // per thread, s of work since the last rebalance
+  int balance_steps_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
 };
@@ -124,6 +136,9 @@ DemEngine::DemEngine(const Scene& scene, const Packing& packing) {
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
   next_x_.resize(p_.count);
   next_y_.resize(p_.count);
+  body_split_ = even_split(p_.count, threads_);
+  slot_split_.resize(threads_ + 1);
+  busy_.assign(threads_, 0.0);
   rebuild();
   evaluate_forces(0.0, 0.5 * dt_, 0.0);  // F_0, and the opening half kick to v_{1/2}
 }
@@ -171,15 +186,39 @@ void DemEngine::step() {
 // kick by `kick` (dt inside a step, dt/2 at the start) and its next position; the angle
 // advances by angle_dt with the velocity before the kick (dt inside a step, 0 at the start).
 void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
-  KernelContext ctx{&p_, box_, table_, history_dt, threads_};
-  law_->compute_forces(ctx, list_);
+  const KernelContext ctx{&p_, box_, table_, history_dt};
+  const int ranges = threads_;
+  for (int t = 0; t <= ranges; ++t)
+    slot_split_[t] =
+        static_cast<int>(std::lower_bound(list_.first.begin(), list_.first.end(), body_split_[t]) -
+                         list_.first.begin());
+  using Clock = std::chrono::steady_clock;
   double max_move2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
-    reduction(max                                                                 \
-              : max_move2)
-  for (int i = 0; i < p_.count; ++i)
-    max_move2 = std::max(max_move2, update_body(i, kick, angle_dt));
+#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
+  {
+    // Range t is run by thread t (by thread t mod team if OpenMP gave fewer threads).
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < ranges; t += team) {  // busy_[t] is written by its thread only
+      const auto begin = Clock::now();
+      law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1]);
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+#pragma omp barrier
+    for (int t = me; t < ranges; t += team) {
+      const auto begin = Clock::now();
+      for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
+        max_move2 = std::max(max_move2, update_body(i, kick, angle_dt));
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+  }
   next_move2_ = max_move2;
+  if (ranges > 1 && ++balance_steps_ == 32) rebalance();
+}
+
+void DemEngine::rebalance() {
+  rebalance_split(body_split_, busy_);
+  std::fill(busy_.begin(), busy_.end(), 0.0);
+  balance_steps_ = 0;
 }
 
 // Sums body i's contact slots in list order (the same order whoever calls it).

@@ -24,7 +24,6 @@ struct KernelContext {
   Box box;
   const PairConstants* table = nullptr;  // table[3 * class_i + class_j]
   double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
-  int threads = 1;          // OpenMP threads
 };
 
 // Relative motion of a contact, j relative to i, in the contact frame.

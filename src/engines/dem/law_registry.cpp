@@ -3,13 +3,11 @@
 namespace granbox::dem {
 namespace {
 
-// The neighbour loop over all pair slots, once for every law (OpenMP, static schedule: each
-// slot is written by one thread only).
+// The neighbour loop over the pair slots [begin, end), once for every law (the engine's
+// threads each run it on their own range: each slot is written by one thread only).
 template <class Law>
-void compute_contact_forces(const KernelContext& ctx, ContactList& list) {
-  const int n = list.size();
-#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1)
-  for (int k = 0; k < n; ++k) {
+void compute_contact_forces(const KernelContext& ctx, ContactList& list, int begin, int end) {
+  for (int k = begin; k < end; ++k) {
     if (list.second[k] >= 0)
       disk_disk<Law>(ctx, list, k);
     else

@@ -11,9 +11,10 @@
 namespace granbox::dem {
 
 struct NormalLawEntry {
-  const char* name;                                            // scene key run.dem.normal_law
-  void (*compute_forces)(const KernelContext&, ContactList&);  // the neighbour loop
-  NormalSpring (*evaluate)(const NormalInput&);                // the law alone (tests)
+  const char* name;  // scene key run.dem.normal_law
+  // The neighbour loop over the slots [begin, end).
+  void (*compute_forces)(const KernelContext&, ContactList&, int begin, int end);
+  NormalSpring (*evaluate)(const NormalInput&);  // the law alone (tests)
 };
 
 std::span<const NormalLawEntry> normal_laws();

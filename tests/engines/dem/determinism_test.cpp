@@ -46,6 +46,13 @@ TEST(Determinism, SameAnswerForOneAndTwoThreads) {
   EXPECT_EQ(one, run_hash(2, false));
 }
 
+// More ranges than cores (3, 5): each thread's range still moves with the measured speeds.
+TEST(Determinism, SameAnswerForMoreThreadsThanCores) {
+  const std::uint64_t one = run_hash(1, false);
+  EXPECT_EQ(one, run_hash(3, false));
+  EXPECT_EQ(one, run_hash(5, false));
+}
+
 TEST(Determinism, SameAnswerForOneAndTwoThreadsPeriodic) {
   EXPECT_EQ(run_hash(1, true), run_hash(2, true));
 }
