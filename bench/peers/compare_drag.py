@@ -9,7 +9,9 @@ Drag = force the drive supplies along x = -(contact + basal) x-force on the intr
 grains' part (contact x-force) is reported apart, since the basal part is the same constant
 mu_d m g in all codes. Prints means over the run (0-0.2 s for the standard run) and over 0.1 s
 windows, the relative difference of every pair of codes, and the correlation of every pair of
-contact-force series (sampled every 100 steps)."""
+contact-force series (sampled every 100 steps). Runs longer than 0.3 s also get 0.2 s windows,
+per-window correlations, and the means after 0.2 s with batch-means standard errors (once
+the trajectories have decorrelated, only the statistics can agree)."""
 import itertools
 import math
 import os
@@ -56,6 +58,16 @@ def correlation(a, b):
     va = sum((x - ma) ** 2 for x in a)
     vb = sum((y - mb) ** 2 for y in b)
     return cov / math.sqrt(va * vb) if va > 0 and vb > 0 else float("nan")
+
+
+def batch_mean(series, idx, batches=10):
+    """Mean of series[idx] and its standard error from the means of `batches` equal batches."""
+    values = [series[k] for k in idx]
+    size = len(values) // batches
+    means = [mean(values[b * size:(b + 1) * size]) for b in range(batches)]
+    m = mean(means)
+    var = sum((x - m) ** 2 for x in means) / (batches - 1)
+    return mean(values), math.sqrt(var / batches)
 
 
 def parse_args(argv):
@@ -107,13 +119,31 @@ def main():
     every = range(len(steps))
     row(f"mean drag (drive x-force), 0-{times[-1]:.1f} s, N", drag, every)
     row(f"mean grain contact x-force, 0-{times[-1]:.1f} s, N", contact, every)
-    for lo, hi in ((0.0, 0.1), (0.1, 0.2)):
+    windows = [(0.0, 0.1), (0.1, 0.2)]
+    while windows[-1][1] + 1e-9 < times[-1]:  # longer runs: 0.2 s windows after the first 0.2 s
+        windows.append((windows[-1][1], windows[-1][1] + 0.2))
+    for lo, hi in windows:
         idx = [k for k, t in enumerate(times) if lo < t <= hi]
         if idx:
             row(f"contact x-force, {lo:.1f}-{hi:.1f} s, N", contact, idx)
     for a, b in pairs:
         print(f"correlation of the contact x-force series, {a} vs {b}: "
               f"{correlation(contact[a], contact[b]):.3f}")
+    if times[-1] > 0.3:
+        # Once the trajectories have decorrelated only the statistics can agree: per window the
+        # correlation, and after 0.2 s each code's mean with a batch-means standard error.
+        for lo, hi in windows[2:]:
+            idx = [k for k, t in enumerate(times) if lo < t <= hi]
+            print(f"correlation {lo:.1f}-{hi:.1f} s: " + ", ".join(
+                f"{a} vs {b} {correlation([contact[a][k] for k in idx], [contact[b][k] for k in idx]):.3f}"
+                for a, b in pairs))
+        idx = [k for k, t in enumerate(times) if t > 0.2]
+        stats = {n: batch_mean(contact[n], idx) for n in names}
+        print(f"contact x-force after 0.2 s (mean +- batch-means SE, 10 batches), N: " + ", ".join(
+            f"{n} {m:.6g} +- {e:.2g}" for n, (m, e) in stats.items()))
+        print("differences in units of the combined SE: " + ", ".join(
+            f"{a} vs {b} {abs(stats[a][0] - stats[b][0]) / math.hypot(stats[a][1], stats[b][1]):.2f}"
+            for a, b in pairs))
 
 
 if __name__ == "__main__":
