@@ -42,6 +42,7 @@ struct FrameOptions {
   bool velocity_arrows = false;          // one arrow per disk, from its centre
   double arrow_seconds = 0.0;            // arrow length per speed, m per (m/s) = s; 0: automatic
   bool time_stamp = true;                // "t = ... s" in the top-left corner
+  std::string title;                     // text before the time stamp, e.g. "box2d  " (ASCII)
   bool scale_bar = true;                 // length scale in the bottom-left corner
   bool colour_bar = true;   // force colour bar (and heat-map bar) in a strip on the right
   std::optional<Rect> roi;  // region-of-interest outline, m

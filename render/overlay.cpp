@@ -186,7 +186,8 @@ void add_overlay(const Snapshot& snapshot, const FrameOptions& options, const Vi
                  FrameGeometry& out) {
   const float scale = static_cast<float>(text_scale(options.height));
   if (options.time_stamp)
-    add_label_panel(out.overlay, 8 * scale, 8 * scale, format("t = %.3f s", snapshot.time), scale);
+    add_label_panel(out.overlay, 8 * scale, 8 * scale,
+                    options.title + format("t = %.3f s", snapshot.time), scale);
   if (options.scale_bar) add_scale_bar(view, out.overlay, scale);
   const int strip = colour_bar_strip_px(options);
   if (strip <= 0) return;

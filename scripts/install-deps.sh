@@ -10,6 +10,7 @@ pkgs=(
   libbox2d-dev libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libstb-dev zlib1g-dev
+  python3-matplotlib
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -6,7 +6,7 @@
 namespace granbox {
 namespace {
 
-constexpr char kMagic[8] = {'G', 'B', 'C', 'K', 'P', 'T', '1', '\n'};
+constexpr char kMagic[8] = {'G', 'B', 'C', 'K', 'P', 'T', '2', '\n'};
 
 template <typename T>
 void put(std::string& out, const T& v) {
@@ -77,6 +77,8 @@ std::string encode_checkpoint(const RunLoopState& s, const std::string& engine_s
   for (const auto& series : s.drag_series) put_doubles(out, series);
   put(out, s.stalled_since);
   put(out, s.snapshots_written);
+  put(out, s.energy.initial);
+  put(out, s.energy.drive_work);
   put<std::uint64_t>(out, engine_state.size());
   out += engine_state;
   return out;
@@ -98,6 +100,8 @@ void decode_checkpoint(const std::string& bytes, const std::string& source, RunL
   for (auto& series : s.drag_series) series = r.doubles();
   s.stalled_since = r.get<double>();
   s.snapshots_written = r.get<std::int32_t>();
+  s.energy.initial = r.get<double>();
+  s.energy.drive_work = r.get<double>();
   engine_state = r.rest_block();
 }
 

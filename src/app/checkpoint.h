@@ -1,11 +1,13 @@
 #pragma once
 // Checkpoint files: RUN_DIR/checkpoint.bin, written atomically. They hold the run loop's own
 // state (sample accumulators, end-condition clocks, how much of each output file is valid)
-// and the engine's state (Engine::save_state). Format: magic "GBCKPT1\n", then the fields of
+// and the engine's state (Engine::save_state). Format: magic "GBCKPT2\n", then the fields of
 // RunLoopState in order (little-endian), then u64 length + engine bytes.
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "app/runaway.h"
 
 namespace granbox {
 
@@ -19,6 +21,7 @@ struct RunLoopState {
   std::vector<std::vector<double>> drag_series;  // per intruder, interval means, N
   double stalled_since = -1.0;                   // s
   std::int32_t snapshots_written = 0;            // snapshot files so far
+  EnergyLedger energy;                           // energy given to the run (runaway check)
 };
 
 std::string encode_checkpoint(const RunLoopState& loop, const std::string& engine_state);

@@ -1,6 +1,7 @@
 #pragma once
 // The granbox subcommands. Each returns the process exit code:
 //   0 success, 1 the run failed (runtime error), 2 bad input (nothing run, nothing written),
+//   3 (compare) the engines disagree,
 //   130/143 interrupted by SIGINT/SIGTERM (outputs flushed, summary written).
 #include <string>
 #include <vector>
@@ -31,7 +32,17 @@ struct RenderArgs {
   bool force = false;   // replace earlier frames
 };
 
+struct CompareArgs {
+  SceneArgs scene;
+  std::string out_dir;  // -o DIR; default runs/<scene name>-compare
+  bool force = false;   // replace an earlier comparison in out_dir
+  bool quiet = false;   // no progress line
+  int jobs = 2;         // 2: both engines at once (dem on one thread); 1: one after the other
+  int frames = 4;       // side-by-side frames over the shorter run (0: none)
+};
+
 int check_command(const SceneArgs& args);
+int compare_command(const CompareArgs& args);
 int run_command(const RunArgs& args);
 int render_command(const RenderArgs& args);
 int analyze_command(const std::string& run_dir, const std::string& out_dir, bool force);

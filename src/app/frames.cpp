@@ -1,5 +1,7 @@
 #include "app/frames.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #ifdef GRANBOX_HAVE_RENDER
@@ -7,6 +9,7 @@
 #include "render/frame_options.h"
 #include "render/frame_schedule.h"
 #include "render/frame_sink.h"
+#include "render/png.h"
 #include "render/renderer.h"
 #endif
 
@@ -91,6 +94,32 @@ void FrameRecorder::on_sample(const Snapshot& snapshot) {
 
 void FrameRecorder::finish() { impl_->sink.finish(); }
 
+void write_frame_pair(const Scene& scene, const Snapshot& left, const Snapshot& right,
+                      const std::string& left_title, const std::string& right_title,
+                      const std::string& png_path, int width) {
+  FrameSettings settings;
+  settings.width = width;
+  settings.height =
+      std::max(1, static_cast<int>(std::lround(width * scene.cell.length_y / scene.cell.length_x)));
+  render::FrameOptions options = frame_options(scene, settings);
+  render::Renderer renderer;
+  options.title = left_title;
+  const render::Image a = renderer.render(left, options);
+  options.title = right_title;
+  const render::Image b = renderer.render(right, options);
+  const int gap = 12;  // px
+  render::Image pair(a.width + gap + b.width, std::max(a.height, b.height));
+  std::fill(pair.rgb.begin(), pair.rgb.end(), std::uint8_t{255});
+  const auto blit = [&pair](const render::Image& img, int x0) {
+    for (int y = 0; y < img.height; ++y)
+      std::copy_n(img.rgb.begin() + static_cast<std::ptrdiff_t>(y) * img.width * 3, img.width * 3,
+                  pair.rgb.begin() + (static_cast<std::ptrdiff_t>(y) * pair.width + x0) * 3);
+  };
+  blit(a, 0);
+  blit(b, a.width + gap);
+  render::write_png(pair, png_path);
+}
+
 int FrameRecorder::frames() const { return impl_->frames; }
 
 #else  // built without render/
@@ -104,6 +133,10 @@ FrameRecorder::FrameRecorder(const Scene&, const FrameSettings&) {
 }
 FrameRecorder::~FrameRecorder() = default;
 void FrameRecorder::on_sample(const Snapshot&) {}
+void write_frame_pair(const Scene&, const Snapshot&, const Snapshot&, const std::string&,
+                      const std::string&, const std::string&, int) {
+  throw std::runtime_error("this granbox was built without the renderer");
+}
 void FrameRecorder::finish() {}
 int FrameRecorder::frames() const { return 0; }
 

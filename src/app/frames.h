@@ -20,6 +20,13 @@ struct FrameSettings {
 // Settings from the scene's [output] keys, frames under run_dir/frames.
 FrameSettings frame_settings_from_scene(const Scene& scene, const std::string& run_dir);
 
+// Two snapshots of one scene drawn side by side (e.g. box2d left, dem right, at one time),
+// each `width` px wide with the cell's aspect ratio, separated by a white gap, into one PNG;
+// each titled before its time stamp. Throws std::runtime_error without a renderer.
+void write_frame_pair(const Scene& scene, const Snapshot& left, const Snapshot& right,
+                      const std::string& left_title, const std::string& right_title,
+                      const std::string& png_path, int width);
+
 class FrameRecorder {
  public:
   // Throws std::runtime_error (with what to do) when no renderer is available (built without

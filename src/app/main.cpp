@@ -34,6 +34,22 @@ int main(int argc, char** argv) {
   run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
   run->add_flag("-q,--quiet", run_args.quiet, "no progress line");
 
+  granbox::CompareArgs compare_args;
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "run a scene on box2d and on dem from one packing and compare them (exit 0 agree, 3 "
+      "disagree; tolerances: the scene's [compare] table or --set compare.KEY=VALUE)");
+  add_scene_options(compare, compare_args.scene);
+  compare->add_option("-o,--output", compare_args.out_dir,
+                      "output directory (default runs/<scene name>-compare)");
+  compare->add_flag("--force", compare_args.force, "replace an earlier comparison there");
+  compare->add_flag("-q,--quiet", compare_args.quiet, "no progress line");
+  compare->add_option("--jobs", compare_args.jobs,
+                      "2: both engines at once, dem on one thread (default); 1: one after the "
+                      "other");
+  compare->add_option("--frames", compare_args.frames,
+                      "side-by-side frames of the two engines (default 4; 0: none)");
+
   granbox::SceneArgs prepare_args;
   std::string packing_path;
   bool prepare_force = false;
@@ -69,6 +85,13 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args);
   if (*run) return granbox::run_command(run_args);
+  if (*compare) {
+    if (!compare_args.scene.engine.empty()) {
+      std::cerr << "error: compare runs both engines; --engine is not an option here\n";
+      return 2;
+    }
+    return granbox::compare_command(compare_args);
+  }
   if (*render) return granbox::render_command(render_args);
   if (*analyze) return granbox::analyze_command(analyze_dir, analyze_out, analyze_force);
   if (*prepare) return granbox::prepare_command(prepare_args, packing_path, prepare_force);

@@ -91,7 +91,8 @@ int resume_command(const RunArgs& args) {
     RunLoop loop(scene, packing, dir, args.quiet, &g_signal);
     loop.resume_from_checkpoint();
     const RunOutcome outcome = loop.run();
-    if (!args.quiet) std::cerr << outcome.message << "\n";
+    // A failure is always reported; --quiet only drops the progress and completion lines.
+    if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -138,7 +139,8 @@ int run_command(const RunArgs& args) {
     save_packing(packing, out_dir + "/packing.txt");
     RunLoop loop(scene, packing, out_dir, args.quiet, &g_signal);
     const RunOutcome outcome = loop.run();
-    if (!args.quiet) std::cerr << outcome.message << "\n";
+    // A failure is always reported; --quiet only drops the progress and completion lines.
+    if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -62,6 +62,10 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   const double dt = engine_->dt();
   total_steps_ = std::llround(scene_.run.duration / dt);
   sample_every_ = steps_for(scene_.run.sample_interval, dt);
+  // The bodies are checked for a runaway every 0.1 ms of simulated time (every step for
+  // box2d's steps, every 31 for dem's 3.2 us): a numerical blow-up grows by orders of
+  // magnitude within tens of steps, so it is caught within that many of its start.
+  check_every_ = std::min(sample_every_, steps_for(1e-4, dt));
   const double sample_dt = static_cast<double>(sample_every_) * dt;
   const double contacts_interval = scene_.output.contacts_interval > 0
                                        ? scene_.output.contacts_interval
@@ -144,6 +148,19 @@ void RunLoop::accumulate_step() {
   for (std::size_t k = 0; k < intruders_.size(); ++k)
     state_.drag_sum[k] += intruder_drag(intruders_[k], scene_.driving);
   ++state_.drag_steps;
+  state_.energy.add_drive_power(intruders_, engine_->dt());
+  if (engine_->steps() % check_every_ == 0) {
+    engine_->snapshot(check_snapshot_, false);
+    check_runaway(check_snapshot_);
+  }
+}
+
+void RunLoop::check_runaway(const Snapshot& snapshot) {
+  const double supplied = state_.energy.supplied() + runaway_limits_.energy_floor;
+  max_energy_ratio_ = std::max(max_energy_ratio_, kinetic_energy(snapshot) / supplied);
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, max_overlap_ratio(snapshot));
+  if (auto problem = find_runaway(snapshot, scene_, runaway_limits_, &state_.energy))
+    throw std::runtime_error("runaway: " + *problem);
 }
 
 void RunLoop::sample(bool write_contacts) {
@@ -177,8 +194,7 @@ void RunLoop::sample(bool write_contacts) {
     if (lammps_dump_) lammps_dump_->write(snapshot_);
     if (vtk_dump_) vtk_dump_->write(snapshot_);
   }
-  if (auto problem = find_runaway(snapshot_, scene_, runaway_limits_))
-    throw std::runtime_error("runaway: " + *problem);
+  check_runaway(snapshot_);
 }
 
 std::string RunLoop::check_end_conditions() {
@@ -261,6 +277,8 @@ RunOutcome RunLoop::run() {
       intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns);
       if (scene_.output.contacts) std::filesystem::create_directories(out_dir_ + "/snapshots");
       engine_->intruders(intruders_);
+      engine_->snapshot(snapshot_, true);
+      state_.energy.initial = kinetic_energy(snapshot_) + elastic_energy_bound(snapshot_);
       sample(scene_.output.contacts);
     }
     first_step_ = engine_->steps();
@@ -304,8 +322,10 @@ RunOutcome RunLoop::run() {
     outcome.message = std::string("run failed: ") + e.what();
     try {
       if (intruder_csv_) intruder_csv_->flush();
-      // The last sampled state, for diagnosis.
-      if (!snapshot_.bodies.empty()) write_snapshot_file(snapshot_, out_dir_ + "/failed_state.gbs");
+      // The engine's state when the run failed (the step a runaway was found), for diagnosis.
+      Snapshot failed;
+      engine_->snapshot(failed, true);
+      write_snapshot_file(failed, out_dir_ + "/failed_state.gbs");
     } catch (const std::exception&) {
       // Already failing; the summary below still records the first error.
     }
@@ -366,6 +386,15 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["drag_mean_over_intruders_N"] = g.mean;
   s["drag_mean_over_intruders_stderr_N"] = g.standard_error;
   if (!measures_note_.empty()) s["measures_note"] = measures_note_;
+  // How close the run came to the runaway limits (docs: "Runaway detection").
+  s["runaway_margins"] = {{"max_overlap_ratio", max_overlap_ratio_},
+                          {"overlap_limit_ratio", runaway_limits_.max_overlap_ratio},
+                          {"max_kinetic_over_supplied_energy", max_energy_ratio_},
+                          {"energy_limit_ratio", runaway_limits_.energy_factor},
+                          {"energy_supplied_J", state_.energy.supplied()}};
+  json diagnostics = json::object();
+  for (const auto& [name, value] : engine_->diagnostics()) diagnostics[name] = value;
+  s["engine_diagnostics"] = diagnostics;
   s["frames_written"] = frames_ ? frames_->frames() : 0;
   if (!frames_note_.empty()) s["frames_note"] = frames_note_;
   try {

@@ -39,6 +39,7 @@ class RunLoop {
  private:
   void sample(bool write_contacts);
   void accumulate_step();
+  void check_runaway(const Snapshot& snapshot);
   std::string check_end_conditions();
   void write_checkpoint();
   void progress_line(bool final_line);
@@ -58,8 +59,13 @@ class RunLoop {
   std::int64_t sample_every_ = 1;      // steps between samples
   std::int64_t contacts_every_ = 1;    // steps between contact snapshot files
   std::int64_t checkpoint_every_ = 0;  // steps between checkpoints (0: none)
+  std::int64_t check_every_ = 1;       // steps between runaway checks of the bodies
   std::vector<BodyState> intruders_;   // scratch, refreshed every step
   Snapshot snapshot_;                  // the latest sample
+  Snapshot check_snapshot_;            // bodies only, for the runaway check between samples
+  double max_overlap_ratio_ = 0.0;     // largest overlap / smaller radius seen at samples
+  double max_energy_ratio_ = 0.0;      // largest kinetic energy / energy supplied seen
+                                       // (both since this process started)
   RunawayLimits runaway_limits_;
   RunLoopState state_;           // everything a checkpoint must carry besides the engine
   double wall_start_ = 0.0;      // s

@@ -84,6 +84,11 @@ struct Box2dSettings {
   bool warm_starting = true;            // reuse last step's impulses as the solver's start
   bool allow_sleeping = true;           // clusters at rest for 0.5 s sleep until touched
                                         // (Box2D islands; exact for bodies held at rest)
+  // Sub-steps: a step is split into n equal Box2D steps so that the fastest body moves at
+  // most substep_motion small-grain radii per Box2D step (a rigid contact is found only once
+  // the disks overlap, so this bounds the penetration of an impact). n <= max_substeps.
+  double substep_motion = 0.1;  // small-grain radii per Box2D step, non-dimensional
+  int max_substeps = 64;        // upper bound of n per step
 };
 
 struct DemSettings {
@@ -143,6 +148,21 @@ struct OutputSpec {
                                       // SIGINT/SIGTERM
 };
 
+// Tolerances of `granbox compare` (box2d against dem on one packing). A quantity agrees when
+// |box2d - dem| <= tolerance * |dem| (relative) or <= tolerance (absolute, marked). A negative
+// tolerance reports the quantity without judging it. Defaults: docs/compare.md.
+struct CompareSpec {
+  double drag = 0.2;          // time-averaged drag per intruder and group mean, relative
+  double coordination = 0.1;  // Z, cell and moving ROI, relative
+  double non_rattlers = 0.2;  // N, cell and moving ROI, relative
+  double anisotropy = 0.1;    // fabric anisotropy rho, cell and moving ROI, absolute
+  double load_bearing = 0.2;  // load-bearing share of the contacts, relative
+  double cavity_area = 0.5;   // cavity area behind each intruder, relative
+  double separation = 0.25;   // final centre-centre distance of each intruder pair, relative
+  double end_time = 0.25;     // simulated time to the run's end condition, relative
+  bool pattern = true;        // the group pattern (clump, attraction, ...) must be the same
+};
+
 struct Scene {
   std::string source_path;  // the scene file it was read from ("" if built in code)
   std::string name = "scene";
@@ -157,6 +177,7 @@ struct Scene {
   PrepSpec prep;
   MeasureSpec measure;
   OutputSpec output;
+  CompareSpec compare;
 };
 
 // Mass and moment of inertia of a flat disk (short cylinder) of radius r, height h.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/packing.h"
@@ -33,6 +34,10 @@ class Engine {
   virtual bool supports_checkpoints() const { return false; }
   virtual std::string save_state() const;
   virtual void restore_state(const std::string& bytes);
+
+  // Engine-specific counters for summary.json["engine_diagnostics"] (name, value), e.g. how
+  // often box2d split a step. Default: none.
+  virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }
 };
 
 // Names of the registered engines, in registry order.

@@ -11,7 +11,7 @@ const std::vector<TableSchema>& scene_schema() {
       {"",
        {"name"},
        {"cell", "grains", "intruders", "driving", "materials", "pairs", "basal", "run", "prep",
-        "measure", "output"}},
+        "measure", "output", "compare"}},
       {"cell", {"Lx", "Ly", "periodic_x", "wall_material"}, {}},
       {"grains",
        {"small_diameter", "large_diameter", "height", "material", "split", "large_fraction",
@@ -41,7 +41,7 @@ const std::vector<TableSchema>& scene_schema() {
        {"box2d", "dem"}},
       {"run.box2d",
        {"dt", "velocity_iterations", "position_iterations", "restitution_threshold",
-        "warm_starting", "allow_sleeping"},
+        "warm_starting", "allow_sleeping", "substep_motion", "max_substeps"},
        {}},
       {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
       {"prep", {"initial_spread", "packing_file"}, {}},
@@ -51,6 +51,10 @@ const std::vector<TableSchema>& scene_schema() {
         "frame_roi", "movie", "dump_interval", "dump_lammps", "dump_vtk", "checkpoint_interval"},
        {}},
       {"measure", {"roi_centre", "roi_side"}, {}},
+      {"compare",
+       {"drag", "Z", "N", "rho", "load_bearing", "cavity_area", "separation", "end_time",
+        "pattern"},
+       {}},
   };
   return schema;
 }

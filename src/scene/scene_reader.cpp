@@ -146,6 +146,8 @@ void read_box2d(const Section& s, Box2dSettings& b) {
   s.integer("velocity_iterations", b.velocity_iterations, 1, kMaxIterations);
   s.integer("position_iterations", b.position_iterations, 0, kMaxIterations);
   s.number("restitution_threshold", b.restitution_threshold, non_negative());
+  s.number("substep_motion", b.substep_motion, positive());
+  s.integer("max_substeps", b.max_substeps, 1, 4096);
   s.boolean("warm_starting", b.warm_starting);
   s.boolean("allow_sleeping", b.allow_sleeping);
 }
@@ -250,6 +252,18 @@ void read_measure(const Section& s, const CellSpec& cell, MeasureSpec& m) {
   s.number("roi_side", m.roi_side, positive());
 }
 
+void read_compare(const Section& s, CompareSpec& c) {
+  s.number("drag", c.drag);
+  s.number("Z", c.coordination);
+  s.number("N", c.non_rattlers);
+  s.number("rho", c.anisotropy);
+  s.number("load_bearing", c.load_bearing);
+  s.number("cavity_area", c.cavity_area);
+  s.number("separation", c.separation);
+  s.number("end_time", c.end_time);
+  s.boolean("pattern", c.pattern);
+}
+
 void read_name(const Section& root, std::string& name) {
   if (root.string("name", name) && name.empty()) root.fail("name", "must not be empty");
 }
@@ -274,6 +288,7 @@ Scene scene_from_table(const toml::table& root, const Locator& locator,
   read_prep(doc.sub("prep"), base_directory, scene.prep);
   read_measure(doc.sub("measure"), scene.cell, scene.measure);
   read_output(doc.sub("output"), scene.output);
+  read_compare(doc.sub("compare"), scene.compare);
   return scene;
 }
 

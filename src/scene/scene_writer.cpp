@@ -190,6 +190,9 @@ void write_run(TomlWriter& w, const RunSpec& r) {
   w.number("restitution_threshold", r.box2d.restitution_threshold, "m/s");
   w.boolean("warm_starting", r.box2d.warm_starting, "");
   w.boolean("allow_sleeping", r.box2d.allow_sleeping, "resting clusters sleep until touched");
+  w.number("substep_motion", r.box2d.substep_motion,
+           "small-grain radii the fastest body may move per Box2D step");
+  w.integer("max_substeps", r.box2d.max_substeps, "Box2D steps per step at most");
   w.table("run.dem");
   w.number("dt", r.dem.dt, "s");
   w.string("normal_law", r.dem.normal_law, "\"hertz\" or \"hertz_disk\"");
@@ -239,6 +242,18 @@ std::string write_scene_toml(const Scene& s) {
   w.line("roi_centre", point(s.measure.roi_centre), "centre of the fixed region of interest, m");
   w.number("roi_side", s.measure.roi_side, "side of the fixed region of interest, m");
   write_prep_output(w, s.prep, s.output);
+  const CompareSpec& c = s.compare;
+  const char* tol = "granbox compare tolerance, relative; < 0: not judged";
+  w.table("compare");
+  w.number("drag", c.drag, tol);
+  w.number("Z", c.coordination, tol);
+  w.number("N", c.non_rattlers, tol);
+  w.number("rho", c.anisotropy, "granbox compare tolerance, absolute; < 0: not judged");
+  w.number("load_bearing", c.load_bearing, tol);
+  w.number("cavity_area", c.cavity_area, tol);
+  w.number("separation", c.separation, tol);
+  w.number("end_time", c.end_time, tol);
+  w.boolean("pattern", c.pattern, "the group pattern must be the same");
   return w.str();
 }
 

@@ -1,2 +1,4 @@
 granbox_add_test(NAME determinism_test SOURCES determinism_test.cpp
   LIBS granbox_engines granbox_prep granbox_scene)
+granbox_add_test(NAME runaway_run_test SOURCES runaway_run_test.cpp
+  LIBS granbox_app TIMEOUT 600)

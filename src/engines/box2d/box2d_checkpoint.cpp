@@ -12,7 +12,7 @@
 namespace granbox {
 namespace {
 
-constexpr std::uint64_t kMagic = 0x31767374'64327862;  // "bx2dstv1", layout version 1
+constexpr std::uint64_t kMagic = 0x32767374'64327862;  // "bx2dstv2", layout version 2
 constexpr int kLowestWallId = -4;                      // WallId values are -1..-4
 
 using Pair = std::array<double, 2>;  // a Vec2 as raw doubles
@@ -89,7 +89,7 @@ void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
   if (readout_restored_) {
     now = restored_;
   } else {
-    const float inv_dt = static_cast<float>(1.0 / settings_.dt);
+    const float inv_dt = static_cast<float>(1.0 / substep_);
     ContactReading reading;
     for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
       if (read_contact(*c, inv_dt, start_transforms_, reading)) now.contacts.push_back(reading);
@@ -116,12 +116,12 @@ void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
 // step would start the solver cold whatever the manifolds hold. One step with the basal
 // joints switched off gives the world its previous dt and leaves the joints' accumulated
 // impulses at zero; everything else it changes is overwritten by the restore.
-void Box2dWorldEngine::prime_solver() {
+void Box2dWorldEngine::prime_solver(double previous_step) {
   for (const DiskBody& d : disks_) {
     d.basal->SetMaxForce(0.0f);
     d.basal->SetMaxTorque(0.0f);
   }
-  world_->Step(static_cast<float>(settings_.dt), settings_.velocity_iterations,
+  world_->Step(static_cast<float>(previous_step), settings_.velocity_iterations,
                settings_.position_iterations);
 }
 
@@ -132,6 +132,7 @@ std::string Box2dWorldEngine::save_state() const {
   w.value<std::int32_t>(intruder_count_);
   w.value(settings_.dt);
   w.value(steps_);
+  w.value(substep_);
   w.value(caps_);
   w.value<std::uint8_t>(cap_warned_ ? 1 : 0);
   BodyArrays b;
@@ -160,6 +161,8 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
   if (r.value<double>() != settings_.dt) r.fail("the state was saved with another run.box2d.dt");
   const auto steps = r.value<std::int64_t>();
   if (steps < 0) r.fail("negative step count");
+  const auto substep = r.value<double>();
+  if (!(substep > 0 && substep <= settings_.dt)) r.fail("Box2D step length out of range");
   const auto caps = r.value<Box2dCapCounters>();
   const auto warned = r.value<std::uint8_t>();
   BodyArrays b;
@@ -184,7 +187,7 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
       readout.basal_angular_impulse.size() != disks_.size())
     r.fail("basal readout does not match the packing");
 
-  prime_solver();
+  prime_solver(substep);
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     b2Body* body = disks_[i].body;
     body->SetAwake(true);  // so that the velocities below are kept
@@ -194,6 +197,7 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
     if (b.awake[i] == 0) body->SetAwake(false);  // a sleeping body's velocities are zero
   }
   steps_ = steps;
+  substep_ = substep;
   caps_ = caps;
   cap_warned_ = warned != 0;
   start_transforms_ = b.start;

@@ -51,6 +51,8 @@ void validate(const Scene& scene, const Packing& packing) {
     throw InputError(file, 0, "run.box2d.position_iterations", "must be >= 0");
   if (s.restitution_threshold < 0)
     throw InputError(file, 0, "run.box2d.restitution_threshold", "must be >= 0");
+  if (!(s.substep_motion > 0)) throw InputError(file, 0, "run.box2d.substep_motion", "must be > 0");
+  if (s.max_substeps < 1) throw InputError(file, 0, "run.box2d.max_substeps", "must be >= 1");
   if (packing.intruder_count < 0 || packing.intruder_count > static_cast<int>(packing.disks.size()))
     throw std::invalid_argument("box2d engine: packing intruder_count out of range");
   for (std::size_t i = 0; i < packing.disks.size(); ++i) {
@@ -83,27 +85,57 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
   b2Body* ground = world_->CreateBody(&ground_def);
   create_walls(*world_, packing.length_x, packing.length_y);
   disks_ = create_disks(*world_, ground, scene, packing);
+  substep_ = settings_.dt;
+  min_radius_ = 0.5 * scene.grains.small_diameter;
   for (const Disk& d : packing.disks) start_positions_.push_back(d.position);
   external_forces_.assign(disks_.size(), Vec2::Zero());
-  impose_driven_velocities();
+  impose_driven_velocities(0.0);
   for (const DiskBody& d : disks_) update_basal_limits(d);
   record_start_transforms();
 }
 
+// The number of equal Box2D steps this step is split into: the fastest body (at its velocity
+// now) moves at most substep_motion small-grain radii per Box2D step, so that a contact
+// that forms is found at a penetration of about that much at most (a rigid contact exists only
+// once the disks overlap). Depends on the state only, so a restored run splits as the original.
+int Box2dWorldEngine::substeps_for_fastest_body() const {
+  double fastest = 0.0;  // m/s
+  for (const DiskBody& d : disks_)
+    fastest = std::max(fastest, static_cast<double>(d.body->GetLinearVelocity().Length()));
+  fastest /= b2units::velocity;
+  const double allowed = settings_.substep_motion * min_radius_;  // m per Box2D step
+  const double needed = std::ceil(fastest * settings_.dt / allowed - 1e-9);
+  if (!(needed > 1.0)) return 1;
+  return needed >= settings_.max_substeps ? settings_.max_substeps : static_cast<int>(needed);
+}
+
 void Box2dWorldEngine::step() {
-  if (readout_restored_) listener_.set_warm_start(&warm_start_);
-  readout_restored_ = false;
-  record_start_transforms();
-  apply_forces();
-  world_->Step(static_cast<float>(settings_.dt), settings_.velocity_iterations,
-               settings_.position_iterations);
-  listener_.set_warm_start(nullptr);
-  warm_start_.clear();
-  ++steps_;
-  check_caps();
-  impose_driven_velocities();
-  for (const DiskBody& d : disks_) update_basal_limits(d);
-  accumulate_profile();
+  const int n = substeps_for_fastest_body();
+  if (n > 1) ++caps_.substepped_steps;
+  caps_.max_substeps_used = std::max(caps_.max_substeps_used, n);
+  if (n == settings_.max_substeps && n > 1) ++caps_.substep_cap_steps;
+  const double h = settings_.dt / n;
+  for (int k = 0; k < n; ++k) {
+    if (readout_restored_) listener_.set_warm_start(&warm_start_);
+    readout_restored_ = false;
+    record_start_transforms();
+    apply_forces();
+    world_->Step(static_cast<float>(h), settings_.velocity_iterations,
+                 settings_.position_iterations);
+    listener_.set_warm_start(nullptr);
+    warm_start_.clear();
+    substep_ = h;
+    ++caps_.substeps;
+    check_caps(h);
+    // The driven path and the basal limits follow each Box2D step; the last one ends
+    // exactly at the step's time.
+    const bool last = k + 1 == n;
+    if (last) ++steps_;
+    impose_driven_velocities(last ? time()
+                                  : static_cast<double>(steps_) * settings_.dt + (k + 1) * h);
+    for (const DiskBody& d : disks_) update_basal_limits(d);
+    accumulate_profile();
+  }
 }
 
 void Box2dWorldEngine::apply_forces() {
@@ -118,12 +150,12 @@ void Box2dWorldEngine::apply_forces() {
 
 // An imposed velocity: each velocity-driven intruder is put back on its exact path
 // x0 + V t, y0 (double precision, so float rounding cannot accumulate) at velocity (V, 0).
-void Box2dWorldEngine::impose_driven_velocities() {
+void Box2dWorldEngine::impose_driven_velocities(double t) {
   if (driving_.mode != DrivingMode::velocity) return;
   const b2Vec2 velocity(static_cast<float>(driving_.velocity * b2units::velocity), 0.0f);
   for (int i = 0; i < intruder_count_; ++i) {
     b2Body* body = disks_[i].body;
-    const Vec2 target = start_positions_[i] + Vec2(driving_.velocity * time(), 0.0);
+    const Vec2 target = start_positions_[i] + Vec2(driving_.velocity * t, 0.0);
     body->SetTransform(b2units::to_b2_position(target, centre_), body->GetAngle());
     body->SetLinearVelocity(velocity);
   }
@@ -140,8 +172,8 @@ void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
   disk.basal->SetMaxTorque(static_cast<float>(limits.max_torque * b2units::torque));
 }
 
-void Box2dWorldEngine::check_caps() {
-  const float h = static_cast<float>(settings_.dt);
+void Box2dWorldEngine::check_caps(double step_length) {
+  const float h = static_cast<float>(step_length);
   double worst = 0.0;
   int worst_id = -1;
   for (std::size_t i = 0; i < disks_.size(); ++i) {
@@ -162,8 +194,9 @@ void Box2dWorldEngine::check_caps() {
   std::fprintf(stderr,
                "granbox box2d: warning: at t = %.6g s body %d moved %.0f%% of Box2D's per-step "
                "motion cap (b2_maxTranslation = 2 mm, b2_maxRotation = pi/2); above 100%% "
-               "Box2D silently slows it. Reduce run.box2d.dt (now %.3g s).\n",
-               time(), worst_id, 100.0 * worst, settings_.dt);
+               "Box2D silently slows it. Reduce run.box2d.dt (now %.3g s, Box2D step %.3g s) "
+               "or raise run.box2d.max_substeps.\n",
+               time(), worst_id, 100.0 * worst, settings_.dt, step_length);
 }
 
 void Box2dWorldEngine::accumulate_profile() {
@@ -175,6 +208,17 @@ void Box2dWorldEngine::accumulate_profile() {
   profile_.solve_velocity += p.solveVelocity;
   profile_.solve_position += p.solvePosition;
   profile_.broadphase += p.broadphase;
+}
+
+std::vector<std::pair<std::string, double>> Box2dWorldEngine::diagnostics() const {
+  const auto d = [](std::int64_t v) { return static_cast<double>(v); };
+  return {{"box2d_steps", d(caps_.substeps)},
+          {"substepped_steps", d(caps_.substepped_steps)},
+          {"max_substeps_used", caps_.max_substeps_used},
+          {"substep_cap_steps", d(caps_.substep_cap_steps)},
+          {"near_motion_cap_steps", d(caps_.near_cap_steps)},
+          {"max_translation_cap_fraction", caps_.max_translation_fraction},
+          {"max_rotation_cap_fraction", caps_.max_rotation_fraction}};
 }
 
 Box2dWorldStats Box2dWorldEngine::world_stats() const {

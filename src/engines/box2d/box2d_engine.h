@@ -17,6 +17,10 @@ struct Box2dCapCounters {
   std::int64_t near_cap_steps = 0;      // steps with some body at >= 50% of a cap
   double max_translation_fraction = 0;  // largest |v| dt / b2_maxTranslation seen, non-dim.
   double max_rotation_fraction = 0;     // largest |omega| dt / b2_maxRotation seen, non-dim.
+  std::int64_t substepped_steps = 0;    // steps split into more than one Box2D step
+  std::int64_t substeps = 0;            // Box2D steps taken in all
+  int max_substeps_used = 0;            // largest split of one step
+  std::int64_t substep_cap_steps = 0;   // steps where run.box2d.max_substeps bound the split
 };
 
 // Wall-clock time Box2D spent in each phase, summed over all steps so far (b2Profile), ms.

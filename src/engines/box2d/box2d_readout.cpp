@@ -48,7 +48,7 @@ float Box2dWorldEngine::basal_angular_impulse(int id) const {
 
 void Box2dWorldEngine::finish_forces(BodyState& s) const {
   const DiskBody& d = disks_[s.id];
-  const float inv_dt = static_cast<float>(1.0 / settings_.dt);
+  const float inv_dt = static_cast<float>(1.0 / substep_);
   s.basal_torque = inv_dt * basal_angular_impulse(s.id) / b2units::torque;
   if (d.velocity_driven) {
     // The plate resists the imposed motion with the rule's force, opposite to V.
@@ -92,7 +92,7 @@ void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
   for (std::size_t i = 0; i < disks_.size(); ++i)
     out.bodies[i] = kinematic_state(static_cast<int>(i));
   out.contacts.clear();
-  const float inv_dt = static_cast<float>(1.0 / settings_.dt);
+  const float inv_dt = static_cast<float>(1.0 / substep_);
   const auto add = [&](const ContactReading& reading) {
     if (reading.id_a >= 0) add_contact_force(out.bodies[reading.id_a], reading, false);
     if (reading.id_b >= 0) add_contact_force(out.bodies[reading.id_b], reading, true);
@@ -114,7 +114,7 @@ void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
 
 void Box2dWorldEngine::intruders(std::vector<BodyState>& out) const {
   out.resize(intruder_count_);
-  const float inv_dt = static_cast<float>(1.0 / settings_.dt);
+  const float inv_dt = static_cast<float>(1.0 / substep_);
   ContactReading reading;
   for (int i = 0; i < intruder_count_; ++i) {
     out[i] = kinematic_state(i);

@@ -28,6 +28,7 @@ class Box2dWorldEngine final : public Box2dEngine {
   void intruders(std::vector<BodyState>& out) const override;
 
   Box2dCapCounters cap_counters() const override { return caps_; }
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
   Box2dProfile profile() const override { return profile_; }
   Box2dWorldStats world_stats() const override;
   void set_velocity(int body, const Vec2& velocity, double omega) override;
@@ -48,14 +49,15 @@ class Box2dWorldEngine final : public Box2dEngine {
     std::vector<float> basal_angular_impulse;            // per disk, Box2D angular impulse units
     std::vector<SavedImpulses> impulses;  // warm-start cache, world contact-list order
   };
-  void prime_solver();
+  void prime_solver(double previous_step);  // s
   void save_readout(b2checkpoint::Writer& out) const;
   b2Vec2 basal_impulse(int id) const;         // last step's basal joint impulse, Box2D units
   float basal_angular_impulse(int id) const;  // idem, angular
   void apply_forces();
-  void impose_driven_velocities();
+  void impose_driven_velocities(double t);  // on the path x0 + V t at simulated time t, s
   void update_basal_limits(const DiskBody& disk);
-  void check_caps();
+  void check_caps(double h);
+  int substeps_for_fastest_body() const;
   void accumulate_profile();
   void record_start_transforms();
   BodyState kinematic_state(int id) const;  // everything but the forces
@@ -76,6 +78,8 @@ class Box2dWorldEngine final : public Box2dEngine {
   std::vector<Vec2> external_forces_;          // N, per body
   std::vector<b2Transform> start_transforms_;  // each disk's at the start of the last step
   std::int64_t steps_ = 0;
+  double substep_ = 0.0;     // length of the last Box2D step, s (dt / its sub-step count)
+  double min_radius_ = 0.0;  // small-grain radius, m (sub-step rule)
   Box2dCapCounters caps_;
   Box2dProfile profile_;
   bool cap_warned_ = false;

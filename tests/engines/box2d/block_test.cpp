@@ -85,8 +85,11 @@ TEST(Box2dBlock, ContactRecordsObeyNewtonsThirdLaw) {
 // Thrust drive: the reported forces (contact + basal + drive) account for every body's
 // momentum change over a step, so they are the forces Box2D actually applied. Tolerance:
 // Box2D's float velocities (~1 m/s here) round to ~6e-8 m/s, i.e. m ulp(v) / dt ~ 2e-6 N.
+// The readout is that of the step's last Box2D step (docs/box2d-engine.md), so the identity
+// holds for a step of one Box2D step: sub-steps off here.
 TEST(Box2dBlock, ReportedForcesBalanceMomentumChange) {
-  const Scene scene = pushing_scene(DrivingMode::thrust);
+  Scene scene = pushing_scene(DrivingMode::thrust);
+  scene.run.box2d.max_substeps = 1;
   auto engine = make_box2d(scene, intruder_and_block(scene));
   run_steps(*engine, 300);
   Snapshot before, after;

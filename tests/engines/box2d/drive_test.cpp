@@ -86,12 +86,13 @@ TEST(Box2dDrive, ThrustAcceleratesLoneIntruder) {
 
 // 0.8 N on a lone intruder at dt = 1 ms: it passes 1 m/s (half of Box2D's 2 mm/step cap)
 // after ~8 ms; the engine must count those steps. At dt = 0.2 ms over the same 20 ms the
-// cap is 10 m/s and is never approached.
+// cap is 10 m/s and is never approached. Sub-steps off: they would keep it from the cap.
 TEST(Box2dDrive, CountsStepsNearTheTranslationCap) {
   for (const double dt : {1e-3, 2e-4}) {
     Scene scene = block_scene(DrivingMode::thrust);
     scene.driving.thrust = 0.8;
     scene.run.box2d.dt = dt;
+    scene.run.box2d.max_substeps = 1;
     auto engine = make_box2d(scene, packing_of(scene, {intruder(0.02, 0.03)}));
     run_steps(*engine, static_cast<int>(std::lround(0.02 / dt)));
     const Box2dCapCounters caps = engine->cap_counters();
@@ -103,6 +104,41 @@ TEST(Box2dDrive, CountsStepsNearTheTranslationCap) {
       EXPECT_LT(caps.max_translation_fraction, 0.5);
     }
   }
+}
+
+// Sub-steps: the same 0.8 N intruder at dt = 1 ms. Each step is split so that no Box2D step
+// moves it more than substep_motion small-grain radii (0.1 x 2 mm = 0.2 mm at the split's
+// start; it accelerates by F/m h within the step, 0.14 m/s per ms here), the split follows
+// its speed (v dt / 0.2 mm), and the motion is the same as without the split: constant
+// acceleration (F - mu_d m g) / m, whatever the Box2D step.
+TEST(Box2dDrive, SubstepsFollowTheFastestBody) {
+  Scene scene = block_scene(DrivingMode::thrust);
+  scene.driving.thrust = 0.8;
+  scene.run.box2d.dt = 1e-3;
+  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.02, 0.03)}));
+  const double r_small = 0.5 * scene.grains.small_diameter;
+  const double allowed = scene.run.box2d.substep_motion * r_small;  // m per Box2D step
+  std::int64_t box2d_steps_before = 0;
+  Snapshot s;
+  for (int k = 0; k < 20; ++k) {
+    engine->snapshot(s, false);
+    const double v = s.bodies[0].velocity.norm();
+    engine->step();
+    const Box2dCapCounters caps = engine->cap_counters();
+    const std::int64_t split = caps.substeps - box2d_steps_before;
+    box2d_steps_before = caps.substeps;
+    EXPECT_EQ(split, std::max<std::int64_t>(
+                         1, static_cast<std::int64_t>(std::ceil(v * 1e-3 / allowed - 1e-9))))
+        << "step " << k << ", v = " << v;
+    EXPECT_LE(v * 1e-3 / static_cast<double>(split), allowed * (1 + 1e-6));
+  }
+  EXPECT_GT(engine->cap_counters().substepped_steps, 10);
+  EXPECT_EQ(engine->cap_counters().near_cap_steps, 0);
+  engine->snapshot(s, false);
+  const BodyState& b = s.bodies[0];
+  const double a =
+      (0.8 - scene.basal.intruder.dynamic_coefficient * b.mass * scene.basal.gravity) / b.mass;
+  EXPECT_NEAR(b.velocity.x(), a * 0.02, 0.01 * a * 0.02);
 }
 
 }  // namespace

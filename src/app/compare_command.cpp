@@ -1,0 +1,345 @@
+// granbox compare SCENE: one packing, the scene on box2d and on dem (two `granbox run`
+// processes, at once on two cores by default), then the comparison (app/compare.h): a table on
+// stdout, compare.md, compare.json, a plot of both drag series, and frames side by side.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/compare.h"
+#include "app/frames.h"
+#include "core/error.h"
+#include "output/atomic_file.h"
+#include "output/run_output.h"
+#include "output/snapshot_io.h"
+#include "prep/packing_prep.h"
+#include "scene/scene_io.h"
+
+#ifndef GRANBOX_SOURCE_DIR
+#define GRANBOX_SOURCE_DIR "."
+#endif
+
+namespace granbox {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Scene checks of an engine that the scene reader does not make (the reader checks dt).
+void check_scene_for_engine(const Scene& scene) {
+  if (scene.run.engine == "box2d" && scene.cell.periodic_x)
+    throw InputError(scene.source_path, 0, "cell.periodic_x",
+                     "compare runs the box2d engine, which has no periodic boundaries; use walls");
+}
+
+std::atomic<int> g_compare_signal{0};
+void on_compare_signal(int sig) { g_compare_signal.store(sig); }
+
+std::string self_executable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("granbox") : p.string();
+}
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+struct Child {
+  std::string engine;
+  pid_t pid = -1;
+  bool done = false;
+  int exit_code = 0;
+  double cpu_s = 0.0;
+};
+
+// Starts `granbox run` for one engine, output to DIR/ENGINE, log to DIR/ENGINE.log.
+Child start_run(const CompareArgs& args, const std::string& engine, const std::string& dir,
+                const std::string& packing, bool one_thread) {
+  std::vector<std::string> argv = {self_executable(), "run", args.scene.scene_path};
+  for (const std::string& o : args.scene.overrides) argv.insert(argv.end(), {"--set", o});
+  argv.insert(argv.end(), {"--set", "prep.packing_file=" + toml_string(packing)});
+  // Results do not depend on the dem thread count (bit-identical), only the wall time does.
+  if (one_thread && engine == "dem") argv.insert(argv.end(), {"--set", "run.threads=1"});
+  argv.insert(argv.end(), {"--engine", engine, "-o", dir + "/" + engine, "--force", "--quiet"});
+  const std::string log = dir + "/" + engine + ".log";
+  Child c;
+  c.engine = engine;
+  c.pid = fork();
+  if (c.pid < 0) throw std::runtime_error("cannot start the " + engine + " run (fork failed)");
+  if (c.pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> cargv;
+    for (std::string& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    execv(cargv[0], cargv.data());
+    _exit(127);
+  }
+  return c;
+}
+
+// Reaps a child that ended; true when it has.
+bool poll_child(Child& c, bool block) {
+  if (c.done) return true;
+  int status = 0;
+  struct rusage usage = {};
+  const pid_t r = wait4(c.pid, &status, block ? 0 : WNOHANG, &usage);
+  if (r != c.pid) return false;
+  c.done = true;
+  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  c.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return true;
+}
+
+// The simulated time of the last row of a run's intruders.csv (progress), s.
+double last_sample_time(const std::string& csv) {
+  std::ifstream in(csv, std::ios::binary | std::ios::ate);
+  if (!in) return 0.0;
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  std::size_t end = tail.find_last_of('\n');
+  if (end == std::string::npos || end == 0) return 0.0;
+  const std::size_t start = tail.find_last_of('\n', end - 1);
+  const std::string line = tail.substr(start == std::string::npos ? 0 : start + 1);
+  try {
+    return std::stod(line);
+  } catch (...) {
+    return 0.0;
+  }
+}
+
+nlohmann::json read_summary(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+// Runs the engines (both at once when jobs > 1), with a progress line; forwards SIGINT/SIGTERM.
+std::vector<Child> run_engines(const CompareArgs& args, const std::string& dir,
+                               const std::string& packing, double duration) {
+  struct sigaction sa = {};
+  sa.sa_handler = on_compare_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const std::vector<std::string> engines = {"box2d", "dem"};
+  std::vector<Child> children;
+  const auto start = std::chrono::steady_clock::now();
+  const bool together = args.jobs > 1;
+  std::size_t next = 0;
+  bool forwarded = false;
+  while (true) {
+    std::size_t running = 0;
+    for (Child& c : children) running += poll_child(c, false) ? 0 : 1;
+    if (g_compare_signal.load() != 0 && !forwarded) {
+      for (Child& c : children)
+        if (!c.done) kill(c.pid, g_compare_signal.load());
+      forwarded = true;
+    }
+    while (!forwarded && next < engines.size() && running < (together ? 2u : 1u)) {
+      children.push_back(start_run(args, engines[next++], dir, packing, together));
+      ++running;
+    }
+    if (running == 0 && (next == engines.size() || forwarded)) break;
+    if (!args.quiet) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::string line;
+      for (const Child& c : children) {
+        char b[96];
+        const double t = last_sample_time(dir + "/" + c.engine + "/intruders.csv");
+        std::snprintf(b, sizeof b, "%s t = %.4g s%s   ", c.engine.c_str(), t,
+                      c.done ? (c.exit_code == 0 ? " (done)" : " (ended)") : "");
+        line += b;
+      }
+      std::fprintf(stderr, "%scompare: %s(of %.4g s at most)  elapsed %.0f s%s",
+                   isatty(2) ? "\r" : "", line.c_str(), duration, elapsed,
+                   isatty(2) ? "   " : "\n");
+    }
+    for (int k = 0; k < (isatty(2) ? 10 : 100) && g_compare_signal.load() == 0; ++k) {
+      bool any_ended = false;
+      for (Child& c : children) any_ended = any_ended || (!c.done && poll_child(c, false));
+      if (any_ended) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  if (!args.quiet && isatty(2)) std::fprintf(stderr, "\n");
+  return children;
+}
+
+// The snapshot file of a run nearest to time t, or "".
+std::string nearest_snapshot(const std::vector<std::pair<double, std::string>>& files, double t) {
+  std::string best;
+  double best_gap = INFINITY;
+  for (const auto& [time, path] : files)
+    if (std::abs(time - t) < best_gap) {
+      best_gap = std::abs(time - t);
+      best = path;
+    }
+  return best;
+}
+
+std::vector<std::pair<double, std::string>> snapshot_times(const std::string& run_dir) {
+  std::vector<std::pair<double, std::string>> out;
+  for (const std::string& f : list_snapshot_files(run_dir)) {
+    try {
+      out.emplace_back(read_snapshot_file(f).time, f);
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
+// Frames of the two engines side by side at `count` times over the shorter run; returns a note
+// when they cannot be drawn.
+std::string write_side_by_side(const Scene& scene, const std::string& dir, double end_time,
+                               int count) {
+  const auto box2d = snapshot_times(dir + "/box2d");
+  const auto dem = snapshot_times(dir + "/dem");
+  if (box2d.empty() || dem.empty()) return "no snapshots to draw (output.contacts = false?)";
+  fs::create_directories(dir + "/frames");
+  for (int k = 1; k <= count; ++k) {
+    const double t = end_time * k / count;
+    const std::string a = nearest_snapshot(box2d, t), b = nearest_snapshot(dem, t);
+    char name[64];
+    std::snprintf(name, sizeof name, "/frames/side_by_side_%d.png", k);
+    try {
+      write_frame_pair(scene, read_snapshot_file(a), read_snapshot_file(b), "box2d  ", "dem  ",
+                       dir + name, 900);
+    } catch (const std::exception& e) {
+      return std::string("frames not drawn: ") + e.what();
+    }
+  }
+  return "";
+}
+
+std::string run_plot(const std::string& dir, const std::string& title) {
+  const std::string python = "/usr/bin/python3";
+  const std::string script = std::string(GRANBOX_SOURCE_DIR) + "/scripts/plot_compare.py";
+  if (!fs::exists(python)) return "no plot: Debian's /usr/bin/python3 is missing";
+  if (!fs::exists(script)) return "no plot: " + script + " is missing";
+  const std::string cmd =
+      python + " '" + script + "' '" + dir + "' '" + title + "' > '" + dir + "/plot.log' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    return "no plot (" + dir +
+           "/plot.log; is python3-matplotlib installed? "
+           "apt-get install python3-matplotlib)";
+  return "";
+}
+
+}  // namespace
+
+int compare_command(const CompareArgs& args) {
+  Scene scene;
+  std::string dir;
+  // Everything that can be bad input is checked (for both engines) before anything is written.
+  try {
+    if (args.jobs < 1) throw InputError("--jobs", 0, "", "must be 1 or more");
+    for (const char* engine : {"dem", "box2d"}) {
+      SceneArgs a = args.scene;
+      a.engine = engine;
+      scene = load_scene(a);
+      check_scene_for_engine(scene);
+    }
+    dir = args.out_dir.empty() ? "runs/" + scene.name + "-compare" : args.out_dir;
+    if (!scene.prep.packing_file.empty()) load_packing(scene.prep.packing_file);
+    prepare_run_directory(dir, args.force);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  try {
+    write_file_atomic(dir + "/scene.toml", write_scene_toml(scene));
+    std::string packing_path = scene.prep.packing_file;
+    if (packing_path.empty()) {
+      if (!args.quiet) std::fprintf(stderr, "compare: preparing one packing for both engines\n");
+      packing_path = dir + "/packing.txt";
+      save_packing(prepare_packing(scene), packing_path);
+    }
+    packing_path = fs::absolute(packing_path).string();
+    std::vector<Child> children = run_engines(args, dir, packing_path, scene.run.duration);
+    if (g_compare_signal.load() != 0) {
+      std::cerr << "compare interrupted; the runs can be continued with granbox run --resume "
+                << dir << "/box2d (and /dem)\n";
+      return 128 + g_compare_signal.load();
+    }
+    EngineRun test, reference;
+    for (const Child& c : children) {
+      EngineRun& r = c.engine == "box2d" ? test : reference;
+      r.engine = c.engine;
+      r.directory = dir + "/" + c.engine;
+      r.summary = read_summary(r.directory);
+      r.cpu_s = c.cpu_s;
+      r.exit_code = c.exit_code;
+      if (c.exit_code != 0)
+        std::cerr << "compare: the " << c.engine << " run ended with exit code " << c.exit_code
+                  << " (" << dir << "/" << c.engine << ".log)\n";
+    }
+    Comparison comparison = compare_runs(test, reference, scene.compare);
+    double end_time = INFINITY;
+    for (const EngineRun* r : {&test, &reference})
+      end_time = std::min(end_time,
+                          r->summary.is_object() ? r->summary.value("simulated_time_s", 0.0) : 0.0);
+    if (const std::string note = run_plot(dir, scene.name); !note.empty()) {
+      std::cerr << "warning: " << note << "\n";
+      comparison.notes.push_back(note);
+    }
+    if (end_time > 0 && args.frames > 0)
+      if (const std::string note = write_side_by_side(scene, dir, end_time, args.frames);
+          !note.empty()) {
+        std::cerr << "warning: " << note << "\n";
+        comparison.notes.push_back(note);
+      }
+    const std::string md = comparison_markdown(comparison, test, reference, scene.name);
+    write_file_atomic(dir + "/compare.md", md);
+    nlohmann::json j = comparison_json(comparison, test, reference);
+    j["scene"] = scene.name;
+    j["scene_file"] = scene.source_path;
+    j["packing_file"] = packing_path;
+    write_file_atomic(dir + "/compare.json", j.dump(2) + "\n");
+    std::cout << md;
+    if (!args.quiet) std::cerr << "compare: outputs in " << dir << "\n";
+    if (comparison.verdict == "incomplete") return 1;
+    return comparison.verdict == "agree" ? 0 : 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace granbox
