@@ -21,7 +21,7 @@ function(granbox_add_test)
 endfunction()
 
 # Areas whose tests are built (all by default; a developer may narrow it while iterating).
-set(GRANBOX_TEST_AREAS "unit;scene;prep;engines;measure;cli;render;fuzz;reliability" CACHE STRING
+set(GRANBOX_TEST_AREAS "unit;scene;prep;engines;measure;cli;render;fuzz;reliability;compare" CACHE STRING
   "test areas to build (subdirectories of tests/)")
 foreach(area IN LISTS GRANBOX_TEST_AREAS)
   if(area STREQUAL "render" AND NOT GRANBOX_BUILD_RENDER)

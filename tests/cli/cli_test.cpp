@@ -271,3 +271,31 @@ TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 21);
   fs::remove_all(dir);
 }
+
+// --quiet drops the progress and completion lines, never the reason a run failed.
+TEST(Cli, QuietRunStillPrintsWhyItFailed) {
+  const fs::path out = temp_dir("quiet_failure");
+  const Result r = granbox("run " + kScenes +
+                           "/small.toml --set driving.mode='\"thrust\"' --set driving.thrust=1e4 "
+                           "--set run.duration=0.05 --set output.frames_interval=0 --quiet -o " +
+                           out.string() + " --force");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("run failed: runaway"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "failed_state.gbs"));
+  EXPECT_FALSE(fs::exists(out / "DONE"));
+  fs::remove_all(out);
+}
+
+// compare checks the scene for both engines before anything is written.
+TEST(Cli, CompareRefusesAPeriodicCellBeforeWritingAnything) {
+  const fs::path out = temp_dir("compare_periodic");
+  fs::remove_all(out);
+  const Result r =
+      granbox("compare " + kScenes + "/small.toml --set cell.periodic_x=true -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("cell.periodic_x"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const Result e = granbox("compare " + kScenes + "/small.toml --engine dem -o " + out.string());
+  EXPECT_EQ(e.exit_code, 2) << e.err;
+  EXPECT_FALSE(fs::exists(out));
+}

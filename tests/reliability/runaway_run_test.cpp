@@ -85,7 +85,9 @@ TEST(RunawayRun, DemAbsurdThrustIsStoppedBeforeItsStateIsNaN) {
   ASSERT_GT(step, 0) << outcome.reason;
   // 57 m/s after 1e4 N / 5.6 g x t: t = 32 us = 10 steps; checked every 31 steps.
   EXPECT_LE(step, 62) << outcome.reason;
-  if (nan_step > 0) EXPECT_LT(step, nan_step) << outcome.reason;
+  if (nan_step > 0) {
+    EXPECT_LT(step, nan_step) << outcome.reason;
+  }
   EXPECT_TRUE(fs::exists(dir + "/failed_state.gbs"));
   EXPECT_FALSE(fs::exists(dir + "/DONE"));
 }
@@ -138,6 +140,7 @@ TEST(RunawayRun, SmallThrustRunsReachTheFarWallOnBothEngines) {
 TEST(RunawayRun, SmallVelocityRunReachesTheFarWallOnBox2d) {
   Scene scene = small_scene();
   scene.run.duration = 10.0;  // 7.5 mm/s: the far wall at ~5.7 s
+  scene.run.box2d.dt = 1e-3;  // the constant-velocity scenes' step
   scene.run.sample_interval = 0.1;
   scene.run.stop_at_far_wall = true;
   expect_sound_run(scene, "velocity_box2d", "far_wall");
