@@ -103,6 +103,12 @@ std::string status_of(const EngineRun& run) {
   return run.summary.value("status", std::string("?"));
 }
 
+// A thrust-driven run (summary.json "driving_mode").
+bool thrust_driven(const json& s) {
+  const json* mode = at_path(s, {"driving_mode"});
+  return mode && mode->is_string() && mode->get<std::string>() == "thrust";
+}
+
 std::string format(double v) {
   if (!std::isfinite(v)) return "-";
   char b[32];
@@ -199,6 +205,15 @@ Comparison compare_runs(const EngineRun& test, const EngineRun& reference, const
       "Z and N count touching contacts: box2d's rigid contacts touch within Box2D's slop "
       "(5 um), dem's soft contacts when they overlap at all; a contact carrying almost no load "
       "can be counted by one engine and not the other (docs/compare.md).");
+  if (t.contains("measures") && thrust_driven(t))
+    c.notes.push_back(
+        "thrust: rigid contacts do not reproduce the dem reference's transit and contact "
+        "numbers. Measured on the compare suite's small cells (3 seeds, docs/compare.md): "
+        "box2d's Z and N 11-25 % below dem's (dem's seed spread 1-4 %), the crossing 14-60 % "
+        "slower (spread 5-6 %), the mean drag 3-13 % higher. Under thrust the intruder's speed "
+        "is set by thrust minus drag, so a few % more drag makes a much slower crossing; the "
+        "box2d step, sub-steps and iterations did not remove it (0.167-0.187 s against dem's "
+        "0.130 s on one packing). Judge transit times and Z under thrust on dem.");
   if (!c.complete)
     c.verdict = "incomplete";
   else

@@ -344,6 +344,7 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["scene"] = scene_.name;
   s["scene_file"] = scene_.source_path;
   s["engine"] = std::string(engine_->name());
+  s["driving_mode"] = scene_.driving.mode == DrivingMode::thrust ? "thrust" : "velocity";
   s["status"] = outcome.status;
   s["end_reason"] = outcome.reason;
   s["resumed"] = resumed_;

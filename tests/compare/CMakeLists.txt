@@ -1,4 +1,8 @@
-# The compare suite (docs/compare.md): box2d against dem on small cells, default suite.
+# The compare suite (docs/compare.md): box2d against dem on small cells, default suite. Too
+# slow under the sanitizers (label nosan); compare_verdict_test runs the same code there.
 granbox_add_test(NAME compare_suite_test SOURCES compare_suite_test.cpp
-  LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
+  LIBS nlohmann_json::nlohmann_json LABELS "compare;nosan" TIMEOUT 900)
 add_dependencies(compare_suite_test granbox)
+granbox_add_test(NAME compare_verdict_test SOURCES compare_verdict_test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(compare_verdict_test granbox)

@@ -17,7 +17,6 @@ namespace {
 
 const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox";
 const std::string kHere = std::string(GRANBOX_SOURCE_DIR) + "/tests/compare";
-const std::string kScenes = std::string(GRANBOX_SOURCE_DIR) + "/scenes";
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -28,9 +27,9 @@ std::string slurp(const fs::path& p) {
 
 // Runs granbox compare on a scene and returns compare.json (the table is in the message).
 nlohmann::json compare(const std::string& scene, const std::string& extra, int& exit_code) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("granbox_compare_" + fs::path(scene).stem().string() + "_" +
-                        std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("granbox_compare_" + fs::path(scene).stem().string() + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string cmd = kGranbox + " compare " + scene + " " + extra + " --frames 1 --quiet -o " +
                           dir.string() + " > " + dir.string() + ".out 2>&1";
@@ -44,11 +43,14 @@ nlohmann::json compare(const std::string& scene, const std::string& extra, int& 
   return j;
 }
 
-void expect_agree(const std::string& scene, const std::string& extra = "") {
+nlohmann::json expect_agree(const std::string& scene, const std::string& extra = "") {
   int code = -1;
-  const nlohmann::json j = compare(scene, extra, code);
+  nlohmann::json j = compare(scene, extra, code);
   const std::string table = j["__table"].get<std::string>();
-  ASSERT_TRUE(j.contains("verdict")) << table;
+  if (!j.contains("verdict")) {
+    ADD_FAILURE() << "no compare.json: " << table;
+    return j;
+  }
   EXPECT_EQ(j["verdict"], "agree") << table;
   EXPECT_EQ(code, 0) << table;
   // Every output a user opens.
@@ -63,29 +65,31 @@ void expect_agree(const std::string& scene, const std::string& extra = "") {
     fs::remove_all(dir);
     fs::remove(dir.string() + ".out");
   }
+  return j;
 }
 
-TEST(CompareSuite, SingleIntruderAtConstantVelocity) { expect_agree(kHere + "/single_velocity.toml"); }
-TEST(CompareSuite, TypeIVDuoAtConstantVelocityDy15) { expect_agree(kHere + "/duo_velocity_dy15.toml"); }
-TEST(CompareSuite, TypeIVDuoAtConstantVelocityDy25) { expect_agree(kHere + "/duo_velocity_dy25.toml"); }
-TEST(CompareSuite, TypeIVDuoUnderThrust) { expect_agree(kHere + "/duo_thrust_IV.toml"); }
-TEST(CompareSuite, TypeIIIDuoUnderThrust) { expect_agree(kHere + "/duo_thrust_III.toml"); }
+// Under thrust, compare says what the rigid engine does not reproduce.
+void expect_thrust_note(const nlohmann::json& j) {
+  bool noted = false;
+  if (j.contains("notes"))
+    for (const auto& n : j["notes"]) noted = noted || n.get<std::string>().rfind("thrust:", 0) == 0;
+  EXPECT_TRUE(noted) << j.value("__table", std::string());
+}
 
-// The verdict can say "disagree" and names the quantity: the same small run with a drag
-// tolerance no two engines meet (0.01 %).
-TEST(CompareSuite, VerdictNamesTheQuantityThatDisagrees) {
-  int code = -1;
-  const nlohmann::json j =
-      compare(kHere + "/single_velocity.toml",
-              "--set compare.drag=1e-4 --set run.duration=0.6 --set run.drag_skip=0.2", code);
-  const std::string table = j["__table"].get<std::string>();
-  ASSERT_TRUE(j.contains("verdict")) << table;
-  EXPECT_EQ(j["verdict"], "disagree") << table;
-  EXPECT_EQ(code, 3) << table;
-  bool named = false;
-  for (const auto& d : j["disagreements"]) named = named || d.get<std::string>().rfind("drag", 0) == 0;
-  EXPECT_TRUE(named) << table;
-  EXPECT_NE(table.find("DISAGREE"), std::string::npos) << table;
+TEST(CompareSuite, SingleIntruderAtConstantVelocity) {
+  expect_agree(kHere + "/single_velocity.toml");
+}
+TEST(CompareSuite, TypeIVDuoAtConstantVelocityDy15) {
+  expect_agree(kHere + "/duo_velocity_dy15.toml");
+}
+TEST(CompareSuite, TypeIVDuoAtConstantVelocityDy25) {
+  expect_agree(kHere + "/duo_velocity_dy25.toml");
+}
+TEST(CompareSuite, TypeIVDuoUnderThrust) {
+  expect_thrust_note(expect_agree(kHere + "/duo_thrust_IV.toml"));
+}
+TEST(CompareSuite, TypeIIIDuoUnderThrust) {
+  expect_thrust_note(expect_agree(kHere + "/duo_thrust_III.toml"));
 }
 
 }  // namespace

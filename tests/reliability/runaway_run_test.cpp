@@ -35,16 +35,14 @@ std::int64_t reported_step(const std::string& reason) {
 bool finite_state(const Snapshot& s) {
   for (const BodyState& b : s.bodies)
     if (!std::isfinite(b.position.x()) || !std::isfinite(b.position.y()) ||
-        !std::isfinite(b.velocity.x()) || !std::isfinite(b.velocity.y()) ||
-        !std::isfinite(b.omega))
+        !std::isfinite(b.velocity.x()) || !std::isfinite(b.velocity.y()) || !std::isfinite(b.omega))
       return false;
   return true;
 }
 
 // The first step at which the engine's state is no longer finite, stepping it alone (the
 // engines are deterministic, so this is the step the run would reach), or -1 within `limit`.
-std::int64_t first_non_finite_step(const Scene& scene, const Packing& packing,
-                                   std::int64_t limit) {
+std::int64_t first_non_finite_step(const Scene& scene, const Packing& packing, std::int64_t limit) {
   auto engine = make_engine(scene, packing);
   Snapshot s;
   while (engine->steps() < limit) {
