@@ -31,7 +31,29 @@ struct RenderArgs {
   bool force = false;   // replace earlier frames
 };
 
-int check_command(const SceneArgs& args);
+struct SweepArgs {
+  SceneArgs series;                        // the series file, --set and --engine for every case
+  std::string out_dir;                     // -o DIR; default runs/<series name>
+  int jobs = 0;                            // --jobs N worker processes; 0: cores / run.threads
+  std::string emit;                        // "", "parallel" (job list) or "slurm" (array script)
+  bool quiet = false;                      // no progress line
+  std::string slurm_time;                  // --slurm-time, #SBATCH --time
+  std::string slurm_partition;             // --slurm-partition
+  std::string slurm_mem;                   // --slurm-mem, #SBATCH --mem
+  int slurm_max_running = 0;               // --slurm-max-running: array %N limit; 0: none
+  std::vector<std::string> slurm_options;  // --slurm-option, verbatim #SBATCH lines
+};
+
+struct ReportArgs {
+  std::string sweep_dir;  // the sweep (or a single run directory)
+  std::string out_dir;    // -o DIR; default SWEEP_DIR/report
+  std::string frames;     // --frames CASE: the case whose frame strip is drawn
+};
+
+// check_case: with a series, print that case's resolved scene instead of the case list.
+int check_command(const SceneArgs& args, const std::string& check_case = "");
+int sweep_command(const SweepArgs& args);
+int report_command(const ReportArgs& args);
 int run_command(const RunArgs& args);
 int render_command(const RenderArgs& args);
 int analyze_command(const std::string& run_dir, const std::string& out_dir, bool force);
@@ -40,5 +62,9 @@ int prepare_command(const SceneArgs& args, const std::string& packing_path, bool
 // Reads the scene with its overrides; InputError propagates.
 struct Scene;
 Scene load_scene(const SceneArgs& args);
+// Reads a series (a scene with or without [sweep]) and checks every case's packing request.
+struct Series;
+Series load_series(const SceneArgs& args);
+void print_series(const Series& series);  // the case list, on stdout
 
 }  // namespace granbox

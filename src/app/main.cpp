@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/sweep_dir.h"
 
 namespace {
 
@@ -22,8 +23,49 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "granbox 0.1.0");
 
   granbox::SceneArgs check_args;
-  CLI::App* check = app.add_subcommand("check", "validate a scene and print it fully resolved");
+  std::string check_case;
+  CLI::App* check = app.add_subcommand(
+      "check", "validate a scene and print it fully resolved, or a series and list its cases");
   add_scene_options(check, check_args);
+  check->add_option("--case", check_case, "with a series: print this case's resolved scene");
+
+  granbox::SweepArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run every case of a series (a scene with [sweep]) in a sweep directory");
+  add_scene_options(sweep, sweep_args.series);
+  sweep->add_option("-o,--output", sweep_args.out_dir,
+                    "sweep directory (default runs/<series name>)");
+  sweep->add_option("-j,--jobs", sweep_args.jobs,
+                    "worker processes (default: cores / run.threads)");
+  sweep->add_option("--emit", sweep_args.emit,
+                    "run nothing; write a GNU parallel job list (parallel) or a Slurm "
+                    "job-array script (slurm)");
+  sweep->add_flag("-q,--quiet", sweep_args.quiet, "no progress line");
+  sweep->add_option("--slurm-time", sweep_args.slurm_time, "--emit slurm: time per task");
+  sweep->add_option("--slurm-partition", sweep_args.slurm_partition, "--emit slurm: partition");
+  sweep->add_option("--slurm-mem", sweep_args.slurm_mem, "--emit slurm: memory per task");
+  sweep->add_option("--slurm-max-running", sweep_args.slurm_max_running,
+                    "--emit slurm: at most this many tasks at once");
+  sweep->add_option("--slurm-option", sweep_args.slurm_options,
+                    "--emit slurm: an extra #SBATCH option, verbatim (repeatable)");
+
+  std::string case_dir, case_name;
+  int case_index = 0;
+  CLI::App* sweep_case = app.add_subcommand(
+      "sweep-case", "run one case of a sweep directory (skip if complete, resume, retry once)");
+  sweep_case->add_option("sweep_dir", case_dir, "sweep directory")->required();
+  sweep_case->add_option("case", case_name, "case name");
+  sweep_case->add_option("--index", case_index, "case by 1-based index (Slurm array task id)");
+
+  granbox::ReportArgs report_args;
+  CLI::App* report = app.add_subcommand(
+      "report", "tables (CSV, Markdown) and plots (PNG) of every case of a sweep directory");
+  report->add_option("sweep_dir", report_args.sweep_dir, "sweep directory")->required();
+  report->add_option("-o,--output", report_args.out_dir,
+                     "report directory (default "
+                     "SWEEP_DIR/report)");
+  report->add_option("--frames", report_args.frames,
+                     "case whose frame strip is drawn (default: the first complete case)");
 
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
@@ -67,7 +109,16 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (*check) return granbox::check_command(check_args);
+  if (*check) return granbox::check_command(check_args, check_case);
+  if (*sweep) return granbox::sweep_command(sweep_args);
+  if (*report) return granbox::report_command(report_args);
+  if (*sweep_case) {
+    if (case_name.empty() == (case_index == 0)) {
+      std::cerr << "error: sweep-case needs a case name or --index K, not both\n";
+      return 2;
+    }
+    return granbox::sweep_case_command(case_dir, case_name, case_index);
+  }
   if (*run) return granbox::run_command(run_args);
   if (*render) return granbox::render_command(render_args);
   if (*analyze) return granbox::analyze_command(analyze_dir, analyze_out, analyze_force);

@@ -8,6 +8,7 @@
 #include "core/rayleigh.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
+#include "scene/sweep.h"
 
 namespace granbox {
 
@@ -19,9 +20,21 @@ Scene load_scene(const SceneArgs& args) {
   return scene;
 }
 
-int check_command(const SceneArgs& args) {
+int check_command(const SceneArgs& args, const std::string& check_case) {
   try {
-    const Scene scene = load_scene(args);
+    const Series series = load_series(args);
+    const SweepCase* chosen = series.form == "scene" ? &series.cases.front() : nullptr;
+    for (const SweepCase& c : series.cases)
+      if (!check_case.empty() && c.name == check_case) chosen = &c;
+    if (!check_case.empty() && (!chosen || series.form == "scene"))
+      throw InputError(args.scene_path, 0, "", "no case named '" + check_case + "'");
+    if (!chosen) {
+      print_series(series);
+      std::fprintf(stderr, "%s: ok; %zu cases, every one valid\n", args.scene_path.c_str(),
+                   series.cases.size());
+      return 0;
+    }
+    const Scene& scene = chosen->scene;
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     std::cout << write_scene_toml(scene);
     const double rayleigh = scene_rayleigh_time(scene);

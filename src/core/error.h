@@ -12,10 +12,12 @@ class InputError : public std::runtime_error {
       : std::runtime_error(format(file, line, key, message)),
         file_(std::move(file)),
         line_(line),
-        key_(std::move(key)) {}
+        key_(std::move(key)),
+        message_(message) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }               // 0 when no line applies
   const std::string& key() const { return key_; }  // dotted key, e.g. "grains.packing_fraction"
+  const std::string& message() const { return message_; }  // what() without file, line, key
 
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
@@ -31,6 +33,7 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string key_;
+  std::string message_;
 };
 
 }  // namespace granbox

@@ -1,0 +1,26 @@
+"""Read granbox run and sweep directories into plain Python tables.
+
+The same reader ``granbox report`` uses, for your own scripts and notebooks. Standard library
+only (``tomllib`` needs Python >= 3.11, Debian 12's python3)::
+
+    import sys; sys.path.insert(0, "/path/to/granbox/python")
+    from granbox_report import load_run, load_sweep
+
+    run = load_run("runs/small")            # one run directory
+    run.status                              # "completed", "failed", "interrupted", ...
+    run.summary["drag_mean_over_intruders_N"]
+    drag = run.intruders()                  # intruders.csv as a Table
+    drag.column("drag_N", id=0)             # one intruder's drag time series
+
+    sweep = load_sweep("runs/duo_velocity_dy")
+    for case in sweep.cases:                # in the order of the series
+        print(case.name, case.values, case.run.status)
+    rows = sweep.table()                    # one dict per case: the report's table
+
+A ``Table`` holds the columns of a CSV file (``table.columns``: name -> list of floats).
+Reference: docs/sweep.md, "Reading runs from Python".
+"""
+
+from .load import Case, Run, Sweep, Table, load_run, load_sweep, read_csv
+
+__all__ = ["Case", "Run", "Sweep", "Table", "load_run", "load_sweep", "read_csv"]

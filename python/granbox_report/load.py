@@ -1,0 +1,189 @@
+"""load_run / load_sweep: granbox run and sweep directories as Python objects."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+class Table:
+    """The columns of a CSV file written by granbox (units in the column names)."""
+
+    def __init__(self, columns: dict[str, list[float]]):
+        self.columns = columns
+
+    def __len__(self) -> int:
+        return len(next(iter(self.columns.values()), []))
+
+    def names(self) -> list[str]:
+        return list(self.columns)
+
+    def column(self, name: str, **where: float) -> list[float]:
+        """A column, optionally only the rows where other columns equal the given values
+        (``column("drag_N", id=1)``)."""
+        values = self.columns[name]
+        if not where:
+            return list(values)
+        keep = [all(self.columns[k][i] == v for k, v in where.items()) for i in range(len(values))]
+        return [v for v, k in zip(values, keep) if k]
+
+    def rows(self) -> list[dict[str, float]]:
+        names = self.names()
+        return [dict(zip(names, row)) for row in zip(*(self.columns[n] for n in names))]
+
+
+def read_csv(path: str | Path) -> Table:
+    """A granbox CSV file (numbers only) as a Table; an absent file gives an empty one."""
+    path = Path(path)
+    if not path.exists():
+        return Table({})
+    with path.open(newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, [])
+        columns: dict[str, list[float]] = {name: [] for name in header}
+        for row in reader:
+            if len(row) != len(header):
+                continue  # a row cut short by an interrupted run
+            for name, value in zip(header, row):
+                try:
+                    columns[name].append(float(value))
+                except ValueError:
+                    columns[name].append(math.nan)
+    return Table(columns)
+
+
+def _read_json(path: Path) -> dict | None:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+@dataclass
+class Run:
+    """One run directory (``granbox run ... -o DIR``)."""
+
+    path: Path
+    scene: dict          # the resolved scene.toml ({} when absent)
+    summary: dict | None  # summary.json, None before the run has written one
+    complete: bool       # DONE exists: the run completed
+
+    @property
+    def status(self) -> str:
+        """"completed", "failed", "interrupted" (resumable), "incomplete" (started, no summary:
+        running or killed) or "not started" (only the scene)."""
+        if self.complete:
+            return "completed"
+        if self.summary:
+            return {"failed": "failed", "interrupted": "interrupted"}.get(
+                self.summary.get("status", ""), self.summary.get("status", "unknown"))
+        if (self.path / "intruders.csv").exists() or (self.path / "packing.txt").exists():
+            return "incomplete"
+        return "not started"
+
+    def intruders(self) -> Table:
+        """intruders.csv: t_s, id, position, velocity, forces, drag_N, drag_mean_N per sample."""
+        return read_csv(self.path / "intruders.csv")
+
+    def network(self) -> Table:
+        """network.csv: Z, N, fabric anisotropy per sample for the cell and the two ROIs."""
+        return read_csv(self.path / "network.csv")
+
+    def trajectories(self) -> Table:
+        """trajectories.csv: separations of every intruder pair per sample."""
+        return read_csv(self.path / "trajectories.csv")
+
+    def table(self, name: str) -> Table:
+        """Any CSV file of the run directory by name (``run.table("chains")``)."""
+        return read_csv(self.path / f"{name}.csv")
+
+    def frames(self) -> list[Path]:
+        """The PNG movie frames the run wrote (output.frames_interval), in time order."""
+        return sorted((self.path / "frames").glob("*.png"))
+
+
+def load_run(path: str | Path) -> Run:
+    """Reads a run directory: its resolved scene, summary and completion marker."""
+    path = Path(path)
+    scene: dict = {}
+    try:
+        scene = tomllib.loads((path / "scene.toml").read_text())
+    except (OSError, tomllib.TOMLDecodeError):
+        pass
+    return Run(path=path, scene=scene, summary=_read_json(path / "summary.json"),
+               complete=(path / "DONE").exists())
+
+
+@dataclass
+class Case:
+    """One case of a sweep: its name, the values it sets over the base scene, its run."""
+
+    index: int                # 1-based, the order of the series (Slurm array task id)
+    name: str
+    values: dict              # dotted scene key -> value, as written in the series
+    run: Run
+    attempts: list = field(default_factory=list)  # logs/<case>.json: one entry per attempt
+    log: Path | None = None   # logs/<case>.log: what the runs printed
+
+    @property
+    def status(self) -> str:
+        return self.run.status
+
+
+@dataclass
+class Sweep:
+    """A sweep directory (``granbox sweep SERIES -o DIR``)."""
+
+    path: Path
+    manifest: dict            # sweep.json
+    cases: list[Case]
+
+    @property
+    def name(self) -> str:
+        return self.manifest.get("series", self.path.name)
+
+    def case(self, name: str) -> Case:
+        for c in self.cases:
+            if c.name == name:
+                return c
+        raise KeyError(name)
+
+    def incomplete(self) -> list[Case]:
+        """The cases that are not complete (failed, interrupted, not started, ...)."""
+        return [c for c in self.cases if c.status != "completed"]
+
+    def table(self) -> list[dict]:
+        """One row per case: values, engine, run length, drag, Z, N, rho, separations,
+        pattern, times (the columns are described in docs/sweep.md)."""
+        from .table import case_row  # noqa: PLC0415 (keeps load importable alone)
+        return [case_row(c) for c in self.cases]
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Reads a sweep directory. A run directory (no sweep.json) is read as a sweep of one
+    case, so the report works on single runs too."""
+    path = Path(path)
+    manifest = _read_json(path / "sweep.json")
+    if manifest is None:
+        if not (path / "scene.toml").exists():
+            raise FileNotFoundError(f"{path}: neither a sweep (sweep.json) nor a run (scene.toml)")
+        run = load_run(path)
+        manifest = {"series": run.scene.get("name", path.name), "form": "run",
+                    "cases": [{"index": 1, "name": path.name, "values": {}}]}
+        return Sweep(path=path, manifest=manifest,
+                     cases=[Case(index=1, name=path.name, values={}, run=run)])
+    cases = []
+    for entry in manifest.get("cases", []):
+        name = entry["name"]
+        record = _read_json(path / "logs" / f"{name}.json") or {}
+        log = path / "logs" / f"{name}.log"
+        cases.append(Case(index=int(entry.get("index", len(cases) + 1)), name=name,
+                          values=dict(entry.get("values", {})),
+                          run=load_run(path / entry.get("run_dir", name)),
+                          attempts=list(record.get("attempts", [])),
+                          log=log if log.exists() else None))
+    return Sweep(path=path, manifest=manifest, cases=cases)

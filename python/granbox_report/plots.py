@@ -1,0 +1,206 @@
+"""The report's PNG plots (matplotlib, Agg backend). Each names its series, engine and run
+length in its title. A plot whose cases are absent from the sweep is not drawn."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .load import Sweep  # noqa: E402
+from .table import TRANSVERSE_PAIR  # noqa: E402
+
+
+def _finite(*values) -> bool:
+    return all(isinstance(v, (int, float)) and math.isfinite(v) for v in values)
+
+
+def describe(sweep: Sweep, rows: list[dict]) -> str:
+    """'series X, engine box2d, runs 0.2 s' for plot titles."""
+    engines = sorted({str(r["engine"]) for r in rows if r.get("engine")})
+    lengths = [r["run_length_s"] for r in rows if _finite(r.get("run_length_s"))]
+    if not lengths:
+        length = "no run finished"
+    elif max(lengths) - min(lengths) < 1e-9:
+        length = f"runs {min(lengths):.3g} s"
+    else:
+        length = f"runs {min(lengths):.3g}-{max(lengths):.3g} s"
+    return f"series {sweep.name}, engine {'/'.join(engines) or '?'}, {length}"
+
+
+def _save(fig, path: Path, written: list[Path]) -> None:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    written.append(path)
+
+
+def drag_vs_separation(sweep, rows, out, written, reference=None):
+    pts = [r for r in rows if r.get("arrangement") == "type_IV" and r.get("mode") == "velocity"
+           and _finite(r.get("gap_d"), r.get("drag_mean_N"))]
+    if not pts:
+        return
+    pts.sort(key=lambda r: r["gap_d"])
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.errorbar([r["gap_d"] for r in pts], [r["drag_mean_N"] for r in pts],
+                yerr=[r["drag_stderr_N"] if _finite(r["drag_stderr_N"]) else 0 for r in pts],
+                fmt="o-", capsize=3, label="duo, mean over the two intruders")
+    if reference and _finite(reference.get("drag_mean_N")):
+        level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
+        ax.axhline(level, color="k", ls="--",
+                   label=f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s)")
+        if _finite(err):
+            ax.axhspan(level - err, level + err, color="k", alpha=0.1)
+    ax.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
+    ax.set_ylabel("mean drag per intruder (N)")
+    ax.set_title("Drag vs separation\n" + describe(sweep, pts), fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, out / "drag_vs_separation.png", written)
+
+
+def network_vs_separation(sweep, rows, out, written):
+    pts = [r for r in rows if r.get("mode") == "velocity" and r.get("arrangement") == "type_IV"
+           and _finite(r.get("gap_d"), r.get("Z_cell"))]
+    if not pts:
+        return
+    pts.sort(key=lambda r: r["gap_d"])
+    x = [r["gap_d"] for r in pts]
+    fig, (az, ar) = plt.subplots(1, 2, figsize=(9, 3.8))
+    for region, style in (("cell", "o-"), ("moving_roi", "s--")):
+        az.plot(x, [r[f"Z_{region}"] for r in pts], style, label=region.replace("_", " "))
+        ar.plot(x, [r[f"rho_{region}"] for r in pts], style, label=region.replace("_", " "))
+    for a, name in ((az, "coordination number Z"), (ar, r"fabric anisotropy $\rho$")):
+        a.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
+        a.set_ylabel(name)
+        a.legend(fontsize=8)
+    fig.suptitle("Z and rho vs separation\n" + describe(sweep, pts), fontsize=9)
+    _save(fig, out / "network_vs_separation.png", written)
+
+
+def final_vs_initial_separation(sweep, rows, out, written):
+    pts = [r for r in rows if r.get("mode") == "thrust" and r.get("arrangement") in TRANSVERSE_PAIR
+           and _finite(r.get("gap_d"), r.get("final_gap_d"))]
+    if not pts:
+        return
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for arrangement, marker in (("type_I", "^"), ("type_II", "v"), ("type_III", "D"),
+                                ("type_IV", "o")):
+        sel = [r for r in pts if r["arrangement"] == arrangement]
+        if sel:
+            ax.plot([r["gap_d"] for r in sel], [r["final_gap_d"] for r in sel], marker, ls="none",
+                    label=arrangement.replace("_", " "))
+    ax.axhline(1.0, color="k", ls="--", label=r"$(\Delta y_f - d_{int})/d_{int} = 1$")
+    lo = min(0.0, min(r["gap_d"] for r in pts))
+    hi = max(r["gap_d"] for r in pts)
+    ax.plot([lo, hi], [lo, hi], color="0.6", lw=0.8, label="separation kept")
+    ax.set_xlabel(r"initial $(\Delta y - d_{int})/d_{int}$")
+    ax.set_ylabel(r"final $(\Delta y_f - d_{int})/d_{int}$")
+    ax.set_title("Final vs initial transverse separation (thrust)\n" + describe(sweep, pts),
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, out / "final_vs_initial_separation.png", written)
+
+
+def thrust_drag_per_intruder(sweep, rows, out, written):
+    pts = [r for r in rows if r.get("mode") == "thrust" and _finite(r.get("drag_mean_N"))]
+    if not pts:
+        return
+    roles = []
+    for r in pts:
+        for k in r:
+            if k.startswith("drag_") and k.endswith("_N") and not k.endswith("_stderr_N") \
+                    and k not in ("drag_mean_N", "drag_stderr_N") and k not in roles:
+                roles.append(k)
+    fig, ax = plt.subplots(figsize=(max(6.4, 0.5 * len(pts) * max(1, len(roles))), 4.4))
+    width = 0.8 / max(1, len(roles))
+    for j, key in enumerate(roles):
+        xs = [i + (j - (len(roles) - 1) / 2) * width for i in range(len(pts))]
+        ys = [r.get(key, math.nan) for r in pts]
+        es = [r.get(key[:-2] + "_stderr_N", 0) for r in pts]
+        es = [e if _finite(e) else 0 for e in es]
+        ax.bar(xs, ys, width, yerr=es, capsize=2, label=key[5:-2].replace("_", " "))
+    ax.set_xticks(range(len(pts)))
+    ax.set_xticklabels([r["case"] for r in pts], rotation=60, ha="right", fontsize=7)
+    ax.set_ylabel("mean drag (N)")
+    ax.set_title("Drag per intruder under thrust (leaders vs trailers)\n" + describe(sweep, pts),
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, out / "thrust_drag_per_intruder.png", written)
+
+
+def drag_time_series(sweep, rows, out, written, max_cases=12):
+    cases = [c for c in sweep.cases if len(c.run.intruders())][:max_cases]
+    if not cases:
+        return
+    fig, ax = plt.subplots(figsize=(7.5, 4.4))
+    for c in cases:
+        t = c.run.intruders()
+        times = sorted(set(t.column("t_s")))
+        # Mean over the intruders at each sample of drag_mean_N (the mean over the steps
+        # since the previous sample).
+        by_time: dict[float, list[float]] = {}
+        for tt, v in zip(t.column("t_s"), t.column("drag_mean_N")):
+            by_time.setdefault(tt, []).append(v)
+        ax.plot(times, [sum(by_time[x]) / len(by_time[x]) for x in times], lw=0.9, label=c.name)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("drag, mean over intruders (N)")
+    ax.set_title("Drag time series\n" + describe(sweep, rows), fontsize=9)
+    ax.legend(fontsize=7, ncol=2)
+    _save(fig, out / "drag_time_series.png", written)
+
+
+def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4):
+    """A strip of `count` frames of one case: the run's own frames, or frames drawn from its
+    snapshots with `granbox render`."""
+    complete = [c for c in sweep.cases if c.status == "completed"]
+    case = next((c for c in sweep.cases if c.name == case_name), None) if case_name else \
+        (complete[0] if complete else None)
+    if case is None:
+        return f"no case {case_name!r} to draw" if case_name else None
+    frames = case.run.frames()
+    if not frames and granbox and (case.run.path / "snapshots").is_dir():
+        target = out / "frames" / case.name
+        length = (case.run.summary or {}).get("simulated_time_s", 0) or 0
+        every = max(length / (count - 1), 1e-9) if length else 0
+        cmd = [granbox, "render", str(case.run.path), "-o", str(target), "--size", "480x480",
+               "--force"] + (["--every", repr(every)] if every else [])
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0:
+            return f"granbox render failed for {case.name}: {done.stderr.strip()[-300:]}"
+        frames = sorted(target.glob("*.png"))
+    if not frames:
+        return f"case {case.name} has no frames nor snapshots to draw"
+    step = max(1, (len(frames) - 1) // (count - 1)) if len(frames) > count else 1
+    chosen = frames[::step][:count]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.6))
+    axes = axes if len(chosen) > 1 else [axes]
+    for a, f in zip(axes, chosen):
+        a.imshow(plt.imread(f))
+        a.set_axis_off()
+        a.set_title(f.stem, fontsize=8)
+    fig.suptitle(f"case {case.name}: frames\n" + describe(sweep, [r for r in rows
+                                                                  if r["case"] == case.name]),
+                 fontsize=9)
+    _save(fig, out / f"frames_{case.name}.png", written)
+    return None
+
+
+def all_plots(sweep: Sweep, rows: list[dict], out: Path, reference=None, frames=None,
+              granbox=None) -> tuple[list[Path], list[str]]:
+    """Draws every plot that the sweep has cases for; returns (files, notes)."""
+    written: list[Path] = []
+    notes: list[str] = []
+    drag_vs_separation(sweep, rows, out, written, reference)
+    network_vs_separation(sweep, rows, out, written)
+    final_vs_initial_separation(sweep, rows, out, written)
+    thrust_drag_per_intruder(sweep, rows, out, written)
+    drag_time_series(sweep, rows, out, written)
+    note = frame_strip(sweep, rows, out, written, frames, granbox)
+    if note:
+        notes.append(note)
+    return written, notes

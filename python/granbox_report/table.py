@@ -1,0 +1,130 @@
+"""The report's table: one row per case of a sweep, written as CSV and Markdown."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+from .load import Case
+
+# The pair of intruders whose transverse separation the study follows, per arrangement.
+TRANSVERSE_PAIR = {"type_I": "trailer_lower-trailer_upper", "type_II": "leader_lower-leader_upper",
+                   "type_III": "leader-trailer", "type_IV": "lower-upper"}
+
+
+def _get(d: dict | None, *keys, default=math.nan):
+    for k in keys:
+        if not isinstance(d, dict) or k not in d:
+            return default
+        d = d[k]
+    return d
+
+
+def transverse_pair(case: Case) -> dict | None:
+    """The summary's pair record (initial/final dx, dy) that the arrangement is about."""
+    arrangement = case.run.scene.get("intruders", {}).get("arrangement", "")
+    pairs = _get(case.run.summary, "measures", "trajectories", "pairs", default=[])
+    wanted = TRANSVERSE_PAIR.get(arrangement)
+    for p in pairs or []:
+        if p.get("name") == wanted:
+            return p
+    return None
+
+
+def case_row(case: Case) -> dict:
+    """Every column of the report for one case (NaN where the run has no value yet)."""
+    run, s = case.run, case.run.summary
+    scene = run.scene
+    intr = scene.get("intruders", {})
+    d = float(intr.get("diameter", math.nan))
+    row: dict = {"case": case.name, "status": case.status}
+    for key, value in case.values.items():
+        row[key] = value
+    row.update({
+        "engine": _get(s, "engine", default=scene.get("run", {}).get("engine", "")),
+        "arrangement": intr.get("arrangement", ""),
+        "mode": scene.get("driving", {}).get("mode", ""),
+        "dx_d": float(intr.get("dx", math.nan)) / d,
+        "dy_d": float(intr.get("dy", math.nan)) / d,
+        "gap_d": (float(intr.get("dy", math.nan)) - d) / d,  # (Dy - d_int) / d_int
+        "phi": _get(s, "packing_fraction"),
+        "seed": scene.get("run", {}).get("seed", ""),
+        "run_length_s": _get(s, "simulated_time_s"),
+        "end_reason": _get(s, "end_reason", default=""),
+        "drag_mean_N": _get(s, "drag_mean_over_intruders_N"),
+        "drag_stderr_N": _get(s, "drag_mean_over_intruders_stderr_N"),
+    })
+    roles = _get(s, "measures", "trajectories", "roles", default=[]) or []
+    for k, intruder in enumerate(_get(s, "intruder", default=[]) or []):
+        role = roles[k] if k < len(roles) else f"intruder_{k}"
+        row[f"drag_{role}_N"] = intruder.get("drag_mean_N", math.nan)
+        row[f"drag_{role}_stderr_N"] = intruder.get("drag_stderr_N", math.nan)
+    for region in ("cell", "moving_roi"):
+        for q in ("Z", "N", "rho"):
+            row[f"{q}_{region}"] = _get(s, "measures", "network", region, q, "mean")
+    pair = transverse_pair(case)
+    row["final_dx_d"] = pair["final_dx_m"] / d if pair else math.nan
+    row["final_dy_d"] = pair["final_dy_m"] / d if pair else math.nan
+    row["final_gap_d"] = (pair["final_dy_m"] - d) / d if pair else math.nan
+    row["pattern"] = _get(s, "measures", "pattern", default="")
+    row["time_to_final_s"] = _get(s, "measures", "trajectories", "time_to_final_s")
+    row["wall_time_s"] = _get(s, "wall_time_s")
+    return row
+
+
+def _columns(rows: list[dict]) -> list[str]:
+    names: list[str] = []
+    for r in rows:
+        for k in r:
+            if k not in names:
+                names.append(k)
+    return names
+
+
+def _text(value, digits: int = 4) -> str:
+    if isinstance(value, float):
+        if math.isnan(value):
+            return ""
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def write_csv(rows: list[dict], path: Path) -> None:
+    names = _columns(rows)
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(names)
+        for r in rows:
+            w.writerow(["" if isinstance(r.get(n), float) and math.isnan(r[n]) else
+                        (repr(r[n]) if isinstance(r.get(n), float) else r.get(n, ""))
+                        for n in names])
+
+
+MARKDOWN_COLUMNS = ["case", "status", "engine", "run_length_s", "end_reason", "drag_mean_N",
+                    "Z_cell", "N_cell", "rho_cell", "Z_moving_roi", "rho_moving_roi",
+                    "final_dy_d", "pattern", "time_to_final_s", "wall_time_s"]
+
+
+def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
+    """The Markdown table: the swept values, then the study's columns (per-intruder drag
+    columns included); every column is in the CSV."""
+    names = _columns(rows)
+    per_intruder = [n for n in names if n.startswith("drag_") and n not in MARKDOWN_COLUMNS
+                    and n != "drag_stderr_N" and not n.endswith("_stderr_N")]
+    shown = ["case", "status"] + value_keys + [c for c in MARKDOWN_COLUMNS[2:] if c in names]
+    at = shown.index("drag_mean_N") + 1 if "drag_mean_N" in shown else len(shown)
+    shown[at:at] = per_intruder
+    lines = ["| " + " | ".join(shown) + " |", "|" + "---|" * len(shown)]
+    for r in rows:
+        cells = []
+        for n in shown:
+            v = r.get(n, "")
+            if n.startswith("drag_") and n.endswith("_N") and not n.endswith("_stderr_N"):
+                err = r.get(n[:-2] + "_stderr_N", math.nan)
+                cells.append(_text(v) + ("" if _text(err) == "" or _text(v) == "" else
+                                         " ± " + _text(err, 2)))
+            else:
+                cells.append(_text(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

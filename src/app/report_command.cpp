@@ -1,0 +1,63 @@
+// granbox report SWEEP_DIR: hands the sweep directory to the Python package
+// python/granbox_report (tables, plots; docs/sweep.md) run by Debian's /usr/bin/python3.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/sweep_dir.h"
+
+extern char** environ;
+
+namespace granbox {
+
+int report_command(const ReportArgs& args) {
+  namespace fs = std::filesystem;
+  const fs::path dir(args.sweep_dir);
+  if (!fs::is_directory(dir) ||
+      (!fs::exists(dir / "sweep.json") && !fs::exists(dir / "scene.toml"))) {
+    std::cerr << "error: " << args.sweep_dir
+              << ": not a sweep directory (no sweep.json) nor a run directory (no scene.toml)\n";
+    return 2;
+  }
+  const char* python_env = std::getenv("GRANBOX_PYTHON");
+  const std::string python = python_env && *python_env ? python_env : "/usr/bin/python3";
+  if (access(python.c_str(), X_OK) != 0) {
+    std::cerr << "error: granbox report needs Python 3 at " << python
+              << " (Debian: apt-get install python3; another: GRANBOX_PYTHON=...)\n";
+    return 1;
+  }
+  const char* package_env = std::getenv("GRANBOX_PYTHON_DIR");
+  const std::string package = package_env && *package_env ? package_env : GRANBOX_PYTHON_DIR;
+  const char* old_path = std::getenv("PYTHONPATH");
+  std::string python_path = package;
+  if (old_path && *old_path) python_path.append(":").append(old_path);
+  setenv("PYTHONPATH", python_path.c_str(), 1);
+
+  std::vector<std::string> argv = {python,         "-m",        "granbox_report",
+                                   args.sweep_dir, "--granbox", self_executable()};
+  if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
+  if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
+  std::vector<char*> c_args;
+  for (const std::string& a : argv) c_args.push_back(const_cast<char*>(a.c_str()));
+  c_args.push_back(nullptr);
+  pid_t pid = 0;
+  if (const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, c_args.data(), environ);
+      rc != 0) {
+    std::cerr << "error: cannot start " << python << ": " << std::strerror(rc) << "\n";
+    return 1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace granbox

@@ -1,0 +1,173 @@
+// granbox sweep-case SWEEP_DIR CASE: one case of an expanded sweep, the unit of work that
+// the local sweep, GNU parallel job lines and Slurm array tasks all run.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/sweep_dir.h"
+#include "core/error.h"
+#include "output/atomic_file.h"
+
+extern char** environ;
+
+namespace granbox {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+constexpr int kMaxAttempts = 2;  // a failed case is retried once
+
+std::atomic<int> g_case_signal{0};
+void on_case_signal(int sig) { g_case_signal.store(sig); }
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+
+// Starts argv with stdout and stderr appended to log_fd, waits for it (forwarding SIGINT /
+// SIGTERM received meanwhile); returns its exit code, 128+signal when it was killed.
+int run_child(const std::vector<std::string>& argv, int log_fd) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  bool forwarded = false;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (!forwarded && g_case_signal.load()) {
+      kill(pid, g_case_signal.load());
+      forwarded = true;
+    }
+  }
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WEXITSTATUS(status);
+}
+
+std::string outcome_name(int code) {
+  if (code == 0) return "completed";
+  if (code == 2) return "bad_input";
+  if (code > 128) return "interrupted";
+  return "failed";
+}
+
+}  // namespace
+
+int sweep_case_command(const std::string& sweep_dir, const std::string& case_name, int index) {
+  std::string name = case_name;
+  try {
+    const std::vector<SweepDirCase> cases = read_sweep_cases(sweep_dir);
+    if (name.empty()) {
+      if (index < 1 || index > static_cast<int>(cases.size()))
+        throw InputError(sweep_dir + "/sweep.json", 0, "",
+                         "case index " + std::to_string(index) + " is outside 1-" +
+                             std::to_string(cases.size()));
+      name = cases[index - 1].name;
+    }
+    bool known = false;
+    for (const SweepDirCase& c : cases) known = known || c.name == name;
+    if (!known) throw InputError(sweep_dir + "/sweep.json", 0, "", "no case named '" + name + "'");
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path run_dir = fs::path(sweep_dir) / name;
+  if (fs::exists(run_dir / "DONE")) {
+    std::cerr << name << ": complete (DONE), skipped\n";
+    return 0;
+  }
+  if (!fs::exists(run_dir / "scene.toml") && !fs::exists(run_dir / "checkpoint.bin")) {
+    std::cerr << "error: " << run_dir.string()
+              << ": no scene.toml; expand the sweep again with granbox sweep\n";
+    return 2;
+  }
+
+  struct sigaction sa = {};
+  sa.sa_handler = on_case_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const fs::path logs = fs::path(sweep_dir) / "logs";
+  fs::create_directories(logs);
+  const std::string log_path = (logs / (name + ".log")).string();
+  const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log_fd < 0) {
+    std::cerr << "error: cannot open " << log_path << ": " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  const std::string self = self_executable();
+  json record = {{"case", name}, {"attempts", json::array()}};
+  int code = 1;
+  for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
+    std::vector<std::string> argv;
+    if (fs::exists(run_dir / "checkpoint.bin"))
+      argv = {self, "run", "--resume", run_dir.string(), "-q"};
+    else
+      argv = {self,      "run", (run_dir / "scene.toml").string(), "-o", run_dir.string(),
+              "--force", "-q"};
+    std::string command;
+    for (const std::string& a : argv)
+      command.append(command.empty() ? "" : " ").append(shell_quote(a));
+    const std::string header =
+        "== " + utc_now() + " attempt " + std::to_string(attempt) + ": " + command + "\n";
+    if (::write(log_fd, header.data(), header.size()) < 0) { /* the log is best effort */
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const std::string started = utc_now();
+    try {
+      code = run_child(argv, log_fd);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      code = 1;
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (code == 0 && !fs::exists(run_dir / "DONE")) code = 1;  // a run that says so writes DONE
+    record["attempts"].push_back(
+        {{"command", command}, {"exit_code", code}, {"wall_s", wall}, {"started", started}});
+    const std::string footer =
+        "== exit " + std::to_string(code) + " (" + outcome_name(code) + ")\n";
+    if (::write(log_fd, footer.data(), footer.size()) < 0) {
+    }
+    // Bad input will not improve, and an interruption asked by the user is not retried.
+    if (code == 0 || code == 2 || g_case_signal.load()) break;
+  }
+  ::close(log_fd);
+  record["status"] = outcome_name(code);
+  record["exit_code"] = code;
+  try {
+    write_file_atomic((logs / (name + ".json")).string(), record.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+  const std::size_t attempts = record["attempts"].size();
+  std::cerr << name << ": " << outcome_name(code) << " (exit " << code << ", " << attempts
+            << (attempts == 1 ? " attempt" : " attempts") << "; log " << log_path << ")\n";
+  return code;
+}
+
+}  // namespace granbox

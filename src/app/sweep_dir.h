@@ -1,0 +1,30 @@
+#pragma once
+// A sweep directory (docs/sweep.md): sweep.json (the manifest: series, cases, their
+// values), one run directory per case (DIR/<case>/, holding the case's resolved scene.toml
+// before it runs), logs/<case>.log (what the runs printed) and logs/<case>.json (attempts).
+#include <string>
+#include <vector>
+
+namespace granbox {
+
+struct SweepDirCase {
+  std::string name;  // case name = run directory name under the sweep directory
+  int threads = 1;   // run.threads of the case
+};
+
+// The cases of DIR/sweep.json in order. Throws InputError when it is missing or unreadable.
+std::vector<SweepDirCase> read_sweep_cases(const std::string& sweep_dir);
+
+// Path of this granbox executable (/proc/self/exe), for the commands a sweep starts or emits.
+std::string self_executable();
+
+// 'text' quoted for a POSIX shell.
+std::string shell_quote(const std::string& text);
+
+// Runs one case of a sweep directory (granbox sweep-case): nothing when it is complete
+// (DONE), `granbox run --resume` when it has a checkpoint, else a fresh `granbox run` of its
+// scene.toml; a failed attempt is retried once. Returns 0 complete, 1 failed, 2 bad input,
+// 128+signal interrupted. `index` is 1-based (Slurm array task id) when case_name is empty.
+int sweep_case_command(const std::string& sweep_dir, const std::string& case_name, int index);
+
+}  // namespace granbox
