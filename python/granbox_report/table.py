@@ -121,7 +121,8 @@ def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
         for n in shown:
             v = r.get(n, "")
             if n.startswith("drag_") and n.endswith("_N") and not n.endswith("_stderr_N"):
-                err = r.get(n[:-2] + "_stderr_N", math.nan)
+                err = r.get("drag_stderr_N" if n == "drag_mean_N" else n[:-2] + "_stderr_N",
+                            math.nan)
                 cells.append(_text(v) + ("" if _text(err) == "" or _text(v) == "" else
                                          " ± " + _text(err, 2)))
             else:

@@ -48,6 +48,7 @@ struct ReportArgs {
   std::string sweep_dir;  // the sweep (or a single run directory)
   std::string out_dir;    // -o DIR; default SWEEP_DIR/report
   std::string frames;     // --frames CASE: the case whose frame strip is drawn
+  std::string reference;  // --reference DIR: single-intruder run or sweep (the drag level)
 };
 
 // check_case: with a series, print that case's resolved scene instead of the case list.

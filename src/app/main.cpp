@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
                      "SWEEP_DIR/report)");
   report->add_option("--frames", report_args.frames,
                      "case whose frame strip is drawn (default: the first complete case)");
+  report->add_option("--reference", report_args.reference,
+                     "run or sweep directory of the single-intruder reference (drag level)");
 
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");

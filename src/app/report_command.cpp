@@ -45,6 +45,7 @@ int report_command(const ReportArgs& args) {
                                    args.sweep_dir, "--granbox", self_executable()};
   if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
+  if (!args.reference.empty()) argv.insert(argv.end(), {"--reference", args.reference});
   std::vector<char*> c_args;
   for (const std::string& a : argv) c_args.push_back(const_cast<char*>(a.c_str()));
   c_args.push_back(nullptr);

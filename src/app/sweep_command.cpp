@@ -72,6 +72,15 @@ std::string values_text(const SweepCase& c) {
   return text.empty() ? "(the base scene)" : text;
 }
 
+// A resolved scene without its comment lines (they name the file it was read from).
+std::string without_comments(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.empty() || line.front() != '#') out.append(line).append("\n");
+  return out;
+}
+
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
@@ -101,7 +110,8 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
   for (const SweepCase& c : series.cases) {
     texts.push_back(write_scene_toml(c.scene));
     const fs::path scene_file = dir / c.name / "scene.toml";
-    if (fs::exists(scene_file) && read_text(scene_file) != texts.back())
+    if (fs::exists(scene_file) &&
+        without_comments(read_text(scene_file)) != without_comments(texts.back()))
       throw InputError(scene_file.string(), 0, "",
                        "case '" + c.name +
                            "' ran here with a different scene (another engine, "

@@ -1,0 +1,94 @@
+"""granbox report: the table (CSV + Markdown) and the plots (PNG) of a sweep directory."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .load import load_sweep
+from .table import case_row, markdown_table, write_csv
+
+
+def reference_row(path: str) -> dict | None:
+    """The single-intruder level: a run directory, or the first completed case of a sweep."""
+    sweep = load_sweep(path)
+    for case in sweep.cases:
+        if case.status == "completed":
+            return case_row(case)
+    return None
+
+
+def write_report(sweep_dir: str, out_dir: str | None = None, frames: str | None = None,
+                 reference: str | None = None, granbox: str | None = None) -> int:
+    sweep = load_sweep(sweep_dir)
+    out = Path(out_dir) if out_dir else sweep.path / "report"
+    out.mkdir(parents=True, exist_ok=True)
+    rows = sweep.table()
+    value_keys: list[str] = []
+    for c in sweep.cases:
+        value_keys += [k for k in c.values if k not in value_keys]
+    write_csv(rows, out / "cases.csv")
+
+    ref = reference_row(reference) if reference else None
+    plot_files, notes = [], []
+    try:
+        from . import plots  # noqa: PLC0415 (matplotlib is optional)
+    except ImportError as e:
+        notes.append(f"no plots: matplotlib is not importable ({e}); Debian: apt-get install "
+                     "python3-matplotlib")
+        print(f"warning: {notes[-1]}", file=sys.stderr)
+    else:
+        plot_files, plot_notes = plots.all_plots(sweep, rows, out, ref, frames, granbox)
+        for n in plot_notes:
+            print(f"warning: {n}", file=sys.stderr)
+        notes += plot_notes
+
+    lengths = sorted({f"{r['run_length_s']:.3g} s" for r in rows
+                      if isinstance(r.get("run_length_s"), float) and r["run_length_s"] == r["run_length_s"]})
+    md = [f"# Sweep {sweep.name}", "",
+          f"Sweep directory `{sweep.path}`; series `{sweep.manifest.get('source', '?')}`"
+          + (f", overrides {' '.join(sweep.manifest['overrides'])}" if sweep.manifest.get("overrides") else "")
+          + ".", "",
+          f"{len(sweep.cases)} cases; run lengths (simulated time): {', '.join(lengths) or 'none'}.",
+          "Drag: time average over every step after run.drag_skip, ± blocked standard error. "
+          "Z, N, rho: time averages (cell = whole cell, moving_roi = the square that moves with "
+          "the intruders). final_dy_d: final transverse separation / d_int of the pair the "
+          "arrangement is about. Every column: cases.csv.", ""]
+    missing = sweep.incomplete()
+    if missing:
+        md += ["## Cases not complete", ""]
+        for c in missing:
+            attempts = len(c.attempts)
+            md.append(f"- `{c.name}`: {c.status}" + (f" after {attempts} attempt(s)" if attempts else "")
+                      + (f"; log `{c.log}`" if c.log else ""))
+        md.append("")
+    if ref:
+        md += [f"Single-intruder reference (`{reference}`): {ref['drag_mean_N']:.4g} ± "
+               f"{ref['drag_stderr_N']:.2g} N ({ref['engine']}, {ref['run_length_s']:.3g} s).", ""]
+    md += ["## Cases", "", markdown_table(rows, value_keys)]
+    if plot_files:
+        md += ["## Plots", ""] + [f"![{p.stem}]({p.name})" for p in plot_files] + [""]
+    if notes:
+        md += ["## Notes", ""] + [f"- {n}" for n in notes] + [""]
+    (out / "report.md").write_text("\n".join(md))
+    print(f"report of {sweep.name}: {out / 'cases.csv'}, {out / 'report.md'}, "
+          f"{len(plot_files)} plots; {len(missing)} of {len(sweep.cases)} cases not complete",
+          file=sys.stderr)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="granbox report", description=__doc__)
+    p.add_argument("sweep_dir")
+    p.add_argument("-o", "--output", help="report directory (default SWEEP_DIR/report)")
+    p.add_argument("--frames", help="case whose frame strip is drawn (default: the first "
+                                    "completed case)")
+    p.add_argument("--reference", help="run or sweep directory of the single-intruder reference")
+    p.add_argument("--granbox", help="granbox executable, to draw frames from snapshots")
+    a = p.parse_args(argv)
+    try:
+        return write_report(a.sweep_dir, a.output, a.frames, a.reference, a.granbox)
+    except FileNotFoundError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
