@@ -136,7 +136,7 @@ struct CasePlan {
 struct SweepPlan {
   std::string series_name;
   std::string form = "scene";
-  std::vector<std::string> keys;  // parameter / zip: the dotted keys, in file order
+  std::vector<std::string> keys;  // parameter / zip: the dotted keys (zip: in key order)
   std::vector<CasePlan> cases;
 };
 
@@ -175,7 +175,8 @@ SweepPlan plan_sweep(const toml::table& root, const Locator& locator) {
   const bool has_cases = s.has("case");
   if (int(has_parameter) + int(has_zip) + int(has_cases) != 1) {
     const char* key = has_zip ? "zip" : has_cases ? "case" : "parameter";
-    s.fail_at(has_parameter + has_zip + has_cases ? key : "", "sweep." + std::string(key),
+    const bool none = !has_parameter && !has_zip && !has_cases;
+    s.fail_at(none ? "" : key, none ? "sweep" : "sweep." + std::string(key),
               "give exactly one of sweep.parameter (with sweep.values), [sweep.zip] or "
               "[[sweep.case]]");
   }
