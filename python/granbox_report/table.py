@@ -93,7 +93,7 @@ def _text(value, digits: int = 4) -> str:
 def write_csv(rows: list[dict], path: Path) -> None:
     names = _columns(rows)
     with path.open("w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(names)
         for r in rows:
             w.writerow(["" if isinstance(r.get(n), float) and math.isnan(r[n]) else

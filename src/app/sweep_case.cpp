@@ -122,9 +122,12 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
   const std::string self = self_executable();
   json record = {{"case", name}, {"attempts", json::array()}};
   int code = 1;
+  bool resume_failed = false;
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
     std::vector<std::string> argv;
-    if (fs::exists(run_dir / "checkpoint.bin"))
+    // A checkpoint is resumed; when resuming failed, the retry starts the case afresh.
+    const bool resume = fs::exists(run_dir / "checkpoint.bin") && !resume_failed;
+    if (resume)
       argv = {self, "run", "--resume", run_dir.string(), "-q"};
     else
       argv = {self,      "run", (run_dir / "scene.toml").string(), "-o", run_dir.string(),
@@ -149,12 +152,22 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     if (code == 0 && !fs::exists(run_dir / "DONE")) code = 1;  // a run that says so writes DONE
     record["attempts"].push_back(
         {{"command", command}, {"exit_code", code}, {"wall_s", wall}, {"started", started}});
-    const std::string footer =
-        "== exit " + std::to_string(code) + " (" + outcome_name(code) + ")\n";
+    std::string footer = "== exit ";
+    footer.append(std::to_string(code)).append(" (").append(outcome_name(code)).append(")");
+    if (code != 0) {  // runs are quiet (-q): the reason is in their summary
+      try {
+        std::ifstream in(run_dir / "summary.json");
+        const json summary = json::parse(in);
+        footer.append(": ").append(summary.value("end_reason", std::string()));
+      } catch (const std::exception&) {
+      }
+    }
+    footer.append("\n");
     if (::write(log_fd, footer.data(), footer.size()) < 0) {
     }
     // Bad input will not improve, and an interruption asked by the user is not retried.
     if (code == 0 || code == 2 || g_case_signal.load()) break;
+    resume_failed = resume;
   }
   ::close(log_fd);
   record["status"] = outcome_name(code);

@@ -1,0 +1,380 @@
+// End-to-end tests of granbox sweep, sweep-case, --emit and report on tiny series (0.1 m
+// cell, 0.2 s runs): run directories, skipping, resuming, retrying, GNU parallel, reports.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scene/scene_io.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox";
+
+struct Result {
+  int exit_code = -1;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d =
+      fs::temp_directory_path() / ("granbox_sweep_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs a shell command line in `dir`, capturing stderr (stdout to stderr as well).
+Result shell(const std::string& command, const fs::path& dir) {
+  const fs::path err = dir / ".stderr";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && " + command + " >'" + err.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(err);
+  return r;
+}
+
+Result granbox(const std::string& args, const fs::path& dir) {
+  return shell(kGranbox + " " + args, dir);
+}
+
+// Two intruders side by side in a 0.1 m cell for `duration` s: a few seconds of wall time.
+std::string tiny_series(const std::string& duration = "0.2", const std::string& extra = "") {
+  return "name = \"tiny\"\n[cell]\nLx = 0.1\nLy = 0.1\n[intruders]\narrangement = "
+         "\"type_IV\"\ndx = 0.0\ndy_d = 2.0\n[driving]\nvelocity = 7.5e-3\n[run]\nduration = " +
+         duration +
+         "\nsample_interval = 0.05\ndrag_skip = 0.05\n[output]\ncheckpoint_interval "
+         "= 0.05\n" +
+         extra;
+}
+
+const std::string kThreeGaps =
+    "[sweep]\nparameter = \"intruders.dy_d\"\nvalues = [1.5, 2.0, 2.5]\n";
+const std::vector<std::string> kThreeNames = {"dy_d=1.5", "dy_d=2", "dy_d=2.5"};
+
+json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+
+bool have(const std::string& tool) {
+  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
+  const fs::path dir = temp_dir("run");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  const Result r = granbox("sweep series.toml -o out --jobs 2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json manifest = read_json(dir / "out" / "sweep.json");
+  ASSERT_EQ(manifest["cases"].size(), 3u);
+  const double dy_d[] = {1.5, 2.0, 2.5};
+  for (int k = 0; k < 3; ++k) {
+    const fs::path run = dir / "out" / kThreeNames[k];
+    EXPECT_EQ(manifest["cases"][k]["name"], kThreeNames[k]);
+    EXPECT_DOUBLE_EQ(manifest["cases"][k]["values"]["intruders.dy_d"].get<double>(), dy_d[k]);
+    ASSERT_TRUE(fs::exists(run / "DONE")) << run;
+    EXPECT_EQ(read_json(run / "summary.json")["status"], "completed");
+    // The run's resolved scene is the case: its Delta y, the base's duration.
+    const granbox::Scene scene = granbox::read_scene_file((run / "scene.toml").string());
+    EXPECT_DOUBLE_EQ(scene.intruders.dy, dy_d[k] * 0.016);
+    EXPECT_DOUBLE_EQ(scene.run.duration, 0.2);
+  }
+  EXPECT_THAT(r.err, HasSubstr("3 of 3 cases complete"));
+
+  // Again: nothing runs, nothing changes.
+  const std::string summary = slurp(dir / "out" / "dy_d=2" / "summary.json");
+  const std::string record = slurp(dir / "out" / "logs" / "dy_d=2.json");
+  const Result again = granbox("sweep series.toml -o out", dir);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("3 already complete, 0 to run"));
+  EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
+  EXPECT_EQ(slurp(dir / "out" / "logs" / "dy_d=2.json"), record);
+
+  // Another scene for the same cases (here a longer run) is refused, before any work.
+  const Result other = granbox("sweep series.toml -o out --set run.duration=0.3", dir);
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.err, HasSubstr("ran here with a different scene"));
+  EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
+
+  // granbox check lists the cases.
+  const Result check = granbox("check series.toml", dir);
+  EXPECT_EQ(check.exit_code, 0);
+  for (const std::string& name : kThreeNames) EXPECT_THAT(check.err, HasSubstr(name));
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, BadInputIsRefusedBeforeAnyDirectoryIsMade) {
+  const fs::path dir = temp_dir("bad");
+  // Line 20 holds the bad value (the base has 16 lines).
+  const std::string base = tiny_series();
+  ASSERT_EQ(std::count(base.begin(), base.end(), '\n'), 16);
+  spit(dir / "series.toml",
+       base + "[sweep]\nparameter = \"intruders.dy_d\"\nvalues = [2.0,\n-1.0]\n");
+  const Result r = granbox("sweep series.toml -o out", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("series.toml:20: key 'intruders.dy_d': case 'dy_d=-1': "));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const Result check = granbox("check series.toml", dir);
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_THAT(check.err, HasSubstr("series.toml:20: key 'intruders.dy_d'"));
+  const Result emit = granbox("sweep series.toml -o out --emit slurm", dir);
+  EXPECT_EQ(emit.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const Result what = granbox("sweep series.toml -o out2 --emit cluster", dir);
+  EXPECT_EQ(what.exit_code, 2);
+  EXPECT_THAT(what.err, HasSubstr("allowed: parallel, slurm"));
+  fs::remove_all(dir);
+}
+
+// Waits (up to 60 s) until a file holds more than `bytes`.
+bool wait_for_size(const fs::path& path, std::uintmax_t bytes) {
+  std::error_code ec;
+  for (int k = 0; k < 3000; ++k) {
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > bytes) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+TEST(Sweep, AnInterruptedSweepResumesItsCaseFromTheCheckpoint) {
+  const fs::path dir = temp_dir("resume");
+  spit(dir / "series.toml",
+       tiny_series("1.5") + "[sweep]\nparameter = \"run.seed\"\nvalues = [5]\n");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    freopen("sweep.err", "w", stderr);
+    execl(kGranbox.c_str(), kGranbox.c_str(), "sweep", "series.toml", "-o", "out",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path run = dir / "out" / "seed=5";
+  ASSERT_TRUE(wait_for_size(run / "intruders.csv", 1500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(dir / "sweep.err");
+  EXPECT_FALSE(fs::exists(run / "DONE"));
+  ASSERT_TRUE(fs::exists(run / "checkpoint.bin"));
+  const json first = read_json(dir / "out" / "logs" / "seed=5.json");
+  EXPECT_EQ(first["status"], "interrupted");
+  EXPECT_EQ(first["attempts"].size(), 1u);  // an interruption is not retried
+
+  const Result r = granbox("sweep series.toml -o out", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(run / "DONE"));
+  const json record = read_json(dir / "out" / "logs" / "seed=5.json");
+  EXPECT_THAT(record["attempts"][0]["command"].get<std::string>(), HasSubstr("run --resume"));
+  const json summary = read_json(run / "summary.json");
+  EXPECT_EQ(summary["resumed"], true);
+  EXPECT_NEAR(summary["simulated_time_s"].get<double>(), 1.5, 1e-6);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, AFailedCaseIsRetriedOnceAndReported) {
+  const fs::path dir = temp_dir("retry");
+  // Case "broken": its packing has a grain outside the cell (the run fails at step 0, every
+  // time). Case "resumable": a corrupt checkpoint (resuming fails; the retry starts afresh).
+  const std::string series = tiny_series() +
+                             "[[sweep.case]]\nname = \"broken\"\nprep.packing_file = "
+                             "\"bad.packing\"\n[[sweep.case]]\nname = \"resumable\"\n";
+  spit(dir / "series.toml", tiny_series());
+  ASSERT_EQ(granbox("prepare series.toml -o good.packing", dir).exit_code, 0);
+  std::istringstream good(slurp(dir / "good.packing"));
+  std::string line, bad;
+  for (int k = 0; std::getline(good, line); ++k) {
+    if (line.rfind("small ", 0) == 0 && bad.find("small 0.5 ") == std::string::npos) {
+      line = "small 0.5 " + line.substr(line.find(' ', 6) + 1);  // x = 0.5 m: outside
+    }
+    bad += line + "\n";
+  }
+  spit(dir / "bad.packing", bad);
+  spit(dir / "series.toml", series);
+  ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel", dir).exit_code, 0);
+  fs::copy_file(dir / "good.packing", dir / "out" / "resumable" / "packing.txt");
+  spit(dir / "out" / "resumable" / "checkpoint.bin", "not a checkpoint");
+
+  const Result r = granbox("sweep series.toml -o out --jobs 1", dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("broken: failed (exit 1, 2 attempts); log "));
+  EXPECT_THAT(r.err, HasSubstr("resumable: complete in"));
+  EXPECT_THAT(r.err, HasSubstr("(after a retry)"));
+  EXPECT_THAT(r.err, HasSubstr("failed: broken"));
+  const json broken = read_json(dir / "out" / "logs" / "broken.json");
+  EXPECT_EQ(broken["status"], "failed");
+  ASSERT_EQ(broken["attempts"].size(), 2u);
+  EXPECT_EQ(broken["attempts"][1]["exit_code"], 1);
+  EXPECT_THAT(slurp(dir / "out" / "logs" / "broken.log"), HasSubstr("left the cell"));
+  const json resumable = read_json(dir / "out" / "logs" / "resumable.json");
+  ASSERT_EQ(resumable["attempts"].size(), 2u);
+  EXPECT_THAT(resumable["attempts"][0]["command"].get<std::string>(), HasSubstr("--resume"));
+  EXPECT_EQ(resumable["attempts"][0]["exit_code"], 1);
+  EXPECT_THAT(resumable["attempts"][1]["command"].get<std::string>(), HasSubstr("--force"));
+  EXPECT_EQ(resumable["status"], "completed");
+  EXPECT_TRUE(fs::exists(dir / "out" / "resumable" / "DONE"));
+
+  // The report lists the failed case.
+  const Result report = granbox("report out -o rep", dir);
+  EXPECT_EQ(report.exit_code, 0) << report.err;
+  const std::string md = slurp(dir / "rep" / "report.md");
+  EXPECT_THAT(md, HasSubstr("## Cases not complete"));
+  EXPECT_THAT(md, HasSubstr("`broken`: failed after 2 attempt(s)"));
+  EXPECT_THAT(md, Not(HasSubstr("`resumable`:")));
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, EmitParallelJobsRunWithGnuParallelAndItsResume) {
+  if (!have("parallel"))
+    GTEST_SKIP() << "GNU parallel not installed (Debian package parallel; "
+                    "scripts/install-test-tools.sh installs it)";
+  const fs::path dir = temp_dir("parallel");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  const Result emit = granbox("sweep series.toml -o out --emit parallel --jobs 2", dir);
+  ASSERT_EQ(emit.exit_code, 0) << emit.err;
+  EXPECT_THAT(emit.err, HasSubstr("--joblog"));
+  const std::string jobs = slurp(dir / "out" / "jobs.txt");
+  EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 3);
+  for (const std::string& name : kThreeNames) EXPECT_FALSE(fs::exists(dir / "out" / name / "DONE"));
+
+  const std::string run =
+      "parallel --will-cite --jobs 2 --joblog out/joblog --resume < out/jobs.txt";
+  const Result r = shell(run, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string& name : kThreeNames)
+    EXPECT_TRUE(fs::exists(dir / "out" / name / "DONE")) << name;
+  const std::string joblog = slurp(dir / "out" / "joblog");
+  EXPECT_EQ(std::count(joblog.begin(), joblog.end(), '\n'), 4) << joblog;  // header + 3 jobs
+
+  // --resume: the joblog says every job ran, so parallel starts none.
+  const Result again = shell(run, dir);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(slurp(dir / "out" / "joblog"), joblog);
+  // Without the joblog, every job starts and finds its case complete.
+  const std::string summary = slurp(dir / "out" / "dy_d=2" / "summary.json");
+  const Result fresh = shell("parallel --will-cite --jobs 2 < out/jobs.txt", dir);
+  EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_THAT(fresh.err, HasSubstr("dy_d=2: complete (DONE), skipped"));
+  EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, EmitSlurmWritesAJobArrayWhoseTaskRunsItsCase) {
+  const fs::path dir = temp_dir("slurm_script");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  const Result emit = granbox(
+      "sweep series.toml -o out --emit slurm --slurm-time 00:10:00 --slurm-partition short "
+      "--slurm-max-running 2 --slurm-option=--account=granular",
+      dir);
+  ASSERT_EQ(emit.exit_code, 0) << emit.err;
+  const std::string script = slurp(dir / "out" / "sweep.sbatch");
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=1-3%2\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --cpus-per-task=1\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --time=00:10:00\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --partition=short\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --account=granular\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --output=" + (dir / "out" / "logs").string()));
+  // Array task 2 is the second case, and only that one.
+  const Result task = shell("SLURM_ARRAY_TASK_ID=2 bash out/sweep.sbatch", dir);
+  EXPECT_EQ(task.exit_code, 0) << task.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / kThreeNames[0] / "DONE"));
+  EXPECT_TRUE(fs::exists(dir / "out" / kThreeNames[1] / "DONE"));
+  EXPECT_FALSE(fs::exists(dir / "out" / kThreeNames[2] / "DONE"));
+  const Result outside = shell("SLURM_ARRAY_TASK_ID=4 bash out/sweep.sbatch", dir);
+  EXPECT_EQ(outside.exit_code, 2);
+  EXPECT_THAT(outside.err, HasSubstr("case index 4 is outside 1-3"));
+  fs::remove_all(dir);
+}
+
+// Splits a CSV line (granbox's CSV has no quoted fields).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string f;
+  while (std::getline(s, f, ',')) out.push_back(f);
+  return out;
+}
+
+TEST(Sweep, ReportTablesEveryCaseAndListsMissingOnes) {
+  const fs::path dir = temp_dir("report");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  ASSERT_EQ(granbox("sweep series.toml -o out", dir).exit_code, 0);
+  fs::remove_all(dir / "out" / "dy_d=2.5");  // as if never run
+  const Result r = granbox("report out", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(slurp(dir / "out" / "report" / "cases.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = fields(line);
+  const auto column = [&](const std::string& name) -> std::size_t {
+    const auto at = std::find(header.begin(), header.end(), name);
+    if (at == header.end()) ADD_FAILURE() << "no column " << name;
+    return at == header.end() ? 0 : at - header.begin();
+  };
+  EXPECT_GT(column("intruders.dy_d"), 0u);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) rows.push_back(fields(line));
+  ASSERT_EQ(rows.size(), 3u);
+  for (int k = 0; k < 2; ++k) ASSERT_EQ(rows[k].size(), header.size()) << k;
+  for (int k = 0; k < 2; ++k) {
+    const json summary = read_json(dir / "out" / kThreeNames[k] / "summary.json");
+    EXPECT_EQ(rows[k][column("case")], kThreeNames[k]);
+    EXPECT_EQ(rows[k][column("status")], "completed");
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][column("drag_mean_N")]),
+                     summary["drag_mean_over_intruders_N"].get<double>());
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][column("wall_time_s")]),
+                     summary["wall_time_s"].get<double>());
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][column("Z_cell")]),
+                     summary["measures"]["network"]["cell"]["Z"]["mean"].get<double>());
+  }
+  EXPECT_EQ(rows[2][column("status")], "not started");
+  const std::string md = slurp(dir / "out" / "report" / "report.md");
+  EXPECT_THAT(md, HasSubstr("`dy_d=2.5`: not started"));
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+    for (const char* png : {"drag_vs_separation.png", "network_vs_separation.png",
+                            "drag_time_series.png", "frames_dy_d=1.5.png"})
+      EXPECT_GT(fs::file_size(dir / "out" / "report" / png), 10000u) << png;
+  }
+  // Without matplotlib: the tables, a warning, no failure.
+  fs::create_directories(dir / "nompl" / "matplotlib");
+  spit(dir / "nompl" / "matplotlib" / "__init__.py", "raise ImportError('blocked by the test')\n");
+  const Result blocked = shell("PYTHONPATH=nompl " + kGranbox + " report out -o bare", dir);
+  EXPECT_EQ(blocked.exit_code, 0) << blocked.err;
+  EXPECT_THAT(blocked.err, HasSubstr("warning: no plots: matplotlib is not importable"));
+  EXPECT_TRUE(fs::exists(dir / "bare" / "cases.csv"));
+  EXPECT_FALSE(fs::exists(dir / "bare" / "drag_vs_separation.png"));
+  // Not a sweep: refused.
+  const Result none = granbox("report series.toml", dir);
+  EXPECT_EQ(none.exit_code, 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
