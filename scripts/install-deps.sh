@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything granbox needs to build, run and test, from Debian 12 packages only.
 # Usage (as root): bash scripts/install-deps.sh
+# python3 runs `granbox report` (python/granbox_report); python3-matplotlib draws its plots.
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -10,6 +11,7 @@ pkgs=(
   libbox2d-dev libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libstb-dev zlib1g-dev
+  python3 python3-matplotlib
 )
 missing=()
 for p in "${pkgs[@]}"; do

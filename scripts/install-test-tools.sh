@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Optional, independent readers the tests check our files with (Debian packages):
-# LAMMPS (read_dump of our dump files), VTK's Python bindings (our .vtp files), ffmpeg (movies).
+# LAMMPS (read_dump of our dump files), VTK's Python bindings (our .vtp files), ffmpeg (movies),
+# and the sweep engines the sweep tests drive for real: GNU parallel, Slurm (slurm-wlm: slurmctld,
+# slurmd, sbatch) with munge.
 # A test whose reader is absent skips with a message; this script makes them run.
 set -uo pipefail
 SUDO=""
@@ -11,6 +13,11 @@ command -v lmp >/dev/null 2>&1 || command -v lmp_serial >/dev/null 2>&1 || want+
 command -v ffmpeg >/dev/null 2>&1 || want+=(ffmpeg)
 if ! command -v pvpython >/dev/null 2>&1 && ! python3 -c "import vtk" >/dev/null 2>&1; then
   want+=(python3-vtk9)
+fi
+command -v parallel >/dev/null 2>&1 || want+=(parallel)
+command -v munged >/dev/null 2>&1 || want+=(munge)
+if ! command -v slurmctld >/dev/null 2>&1 || ! command -v slurmd >/dev/null 2>&1; then
+  want+=(slurm-wlm)
 fi
 if [ ${#want[@]} -gt 0 ]; then
   $SUDO apt-get update -qq || true

@@ -5,3 +5,18 @@ add_dependencies(cli_test granbox)
 granbox_add_test(NAME sweep_cli_test SOURCES sweep_test.cpp
   LIBS granbox_scene nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(sweep_cli_test granbox)
+
+# A real one-node Slurm (munged + slurmctld + slurmd on localhost) runs a 3-case sweep;
+# skipped (exit 77, with the reason) where Slurm cannot start.
+add_test(NAME slurm_sweep_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:granbox>)
+set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 LABELS "unit;slurm"
+  TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The Python reader of run and sweep directories (python/granbox_report), on real runs.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME python_report_test
+    COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/python -v)
+  set_tests_properties(python_report_test PROPERTIES LABELS "unit" TIMEOUT 300
+    ENVIRONMENT "GRANBOX=$<TARGET_FILE:granbox>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
+endif()
