@@ -33,9 +33,9 @@ def describe(sweep: Sweep, rows: list[dict]) -> str:
     return f"series {sweep.name}, engine {'/'.join(engines) or '?'}, {length}"
 
 
-def _save(fig, path: Path, written: list[Path]) -> None:
+def _save(fig, path: Path, written: list[Path], dpi: int = 110) -> None:
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
     written.append(path)
 
@@ -134,7 +134,8 @@ def thrust_drag_per_intruder(sweep, rows, out, written):
 
 
 def drag_time_series(sweep, rows, out, written, max_cases=12):
-    cases = [c for c in sweep.cases if len(c.run.intruders())][:max_cases]
+    cases = [c for c in sweep.cases if c.status == "completed" and len(c.run.intruders())]
+    cases = cases[:max_cases]
     if not cases:
         return
     fig, ax = plt.subplots(figsize=(7.5, 4.4))
@@ -168,7 +169,7 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
         length = (case.run.summary or {}).get("simulated_time_s", 0) or 0
         every = max(length / (count - 1), 1e-9) if length else 0
         cmd = [granbox, "render", str(case.run.path), "-o", str(target), "--size", "480x480",
-               "--force"] + (["--every", repr(every)] if every else [])
+               "--follow", "--force"] + (["--every", repr(every)] if every else [])
         done = subprocess.run(cmd, capture_output=True, text=True)
         if done.returncode != 0:
             return f"granbox render failed for {case.name}: {done.stderr.strip()[-300:]}"
@@ -186,7 +187,7 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
     fig.suptitle(f"case {case.name}: frames\n" + describe(sweep, [r for r in rows
                                                                   if r["case"] == case.name]),
                  fontsize=9)
-    _save(fig, out / f"frames_{case.name}.png", written)
+    _save(fig, out / f"frames_{case.name}.png", written, dpi=60)
     return None
 
 
@@ -195,6 +196,11 @@ def all_plots(sweep: Sweep, rows: list[dict], out: Path, reference=None, frames=
     """Draws every plot that the sweep has cases for; returns (files, notes)."""
     written: list[Path] = []
     notes: list[str] = []
+    # Plots show completed runs only; the others are listed in the table and report.md.
+    rows = [r for r in rows if r.get("status") == "completed"]
+    left_out = len(sweep.cases) - len(rows)
+    if left_out:
+        notes.append(f"{left_out} case(s) not completed are left out of the plots")
     drag_vs_separation(sweep, rows, out, written, reference)
     network_vs_separation(sweep, rows, out, written)
     final_vs_initial_separation(sweep, rows, out, written)

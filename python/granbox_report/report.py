@@ -41,7 +41,7 @@ def write_report(sweep_dir: str, out_dir: str | None = None, frames: str | None 
     else:
         plot_files, plot_notes = plots.all_plots(sweep, rows, out, ref, frames, granbox)
         for n in plot_notes:
-            print(f"warning: {n}", file=sys.stderr)
+            print(f"note: {n}", file=sys.stderr)
         notes += plot_notes
 
     lengths = sorted({f"{r['run_length_s']:.3g} s" for r in rows

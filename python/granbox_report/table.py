@@ -125,6 +125,8 @@ def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
                             math.nan)
                 cells.append(_text(v) + ("" if _text(err) == "" or _text(v) == "" else
                                          " ± " + _text(err, 2)))
+            elif n == "end_reason" and len(str(v)) > 48:
+                cells.append(str(v)[:47] + "…")  # the whole reason is in cases.csv
             else:
                 cells.append(_text(v))
         lines.append("| " + " | ".join(cells) + " |")

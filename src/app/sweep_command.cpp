@@ -219,10 +219,16 @@ class LocalSweep {
     std::size_t next = 0;
     bool forwarded = false;
     auto last_line = start_;
+    bool finished_one = false;
     while (next < pending.size() || !running_.empty()) {
       while (!g_sweep_signal.load() && next < pending.size() &&
              static_cast<int>(running_.size()) < jobs_)
         start_case(pending[next++]);
+      if (finished_one) {  // after the freed workers took their next cases
+        progress(pending.size() - next);
+        last_line = std::chrono::steady_clock::now();
+        finished_one = false;
+      }
       if (g_sweep_signal.load() && !forwarded) {
         for (const auto& [pid, k] : running_) kill(pid, SIGTERM);
         forwarded = true;
@@ -232,8 +238,7 @@ class LocalSweep {
       const pid_t pid = waitpid(-1, &status, WNOHANG);
       if (pid > 0) {
         finish_case(pid, status);
-        progress(pending.size() - next);
-        last_line = std::chrono::steady_clock::now();
+        finished_one = true;
         continue;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
