@@ -2,6 +2,7 @@
 // the local sweep, GNU parallel job lines and Slurm array tasks all run.
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,6 +30,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 constexpr int kMaxAttempts = 2;  // a failed case is retried once
+constexpr int kCaseBusy = 3;     // another process holds the case's lock
 
 std::atomic<int> g_case_signal{0};
 void on_case_signal(int sig) { g_case_signal.store(sig); }
@@ -113,6 +115,15 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
 
   const fs::path logs = fs::path(sweep_dir) / "logs";
   fs::create_directories(logs);
+  // One process per case at a time (a local sweep and a Slurm array on the same directory,
+  // say). The lock is inherited by the run, so it holds while the run does.
+  const std::string lock_path = (logs / (name + ".lock")).string();
+  const int lock_fd = ::open(lock_path.c_str(), O_WRONLY | O_CREAT, 0644);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    std::cerr << name << ": " << (lock_fd < 0 ? "cannot open " + lock_path : "running elsewhere")
+              << " (" << lock_path << "), not started here\n";
+    return kCaseBusy;
+  }
   const std::string log_path = (logs / (name + ".log")).string();
   const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log_fd < 0) {
@@ -141,6 +152,7 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     }
     const auto start = std::chrono::steady_clock::now();
     const std::string started = utc_now();
+    const fs::file_time_type before = fs::file_time_type::clock::now();
     try {
       code = run_child(argv, log_fd);
     } catch (const std::exception& e) {
@@ -156,7 +168,9 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     footer.append(std::to_string(code)).append(" (").append(outcome_name(code)).append(")");
     if (code != 0) {  // runs are quiet (-q): the reason is in their summary
       try {
-        std::ifstream in(run_dir / "summary.json");
+        const fs::path summary_path = run_dir / "summary.json";
+        if (fs::last_write_time(summary_path) < before) throw std::runtime_error("stale");
+        std::ifstream in(summary_path);
         const json summary = json::parse(in);
         footer.append(": ").append(summary.value("end_reason", std::string()));
       } catch (const std::exception&) {

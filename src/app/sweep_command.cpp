@@ -291,6 +291,9 @@ class LocalSweep {
       ++completed_;
       wall_total_ += wall;
       line = "complete in " + format_duration(wall) + (attempts > 1 ? " (after a retry)" : "");
+    } else if (code == 3) {
+      busy_.push_back(name);
+      line = "running elsewhere (another process holds " + name + ".lock), not started here";
     } else if (code > 128) {
       interrupted_.push_back(name);
       line = "interrupted (exit " + std::to_string(code) + "); the next sweep resumes it";
@@ -334,11 +337,12 @@ class LocalSweep {
       std::cerr << "; failed:";
       for (const std::string& n : failed_) std::cerr << " " << n;
     }
+    if (!busy_.empty()) std::cerr << "; running elsewhere: " << busy_.size();
     if (!interrupted_.empty() || unstarted > 0)
       std::cerr << "; interrupted: " << interrupted_.size() << ", not started: " << unstarted;
     std::cerr << "\n";
     if (const int sig = g_sweep_signal.load()) return 128 + sig;
-    return failed_.empty() && interrupted_.empty() ? 0 : 1;
+    return failed_.empty() && interrupted_.empty() && busy_.empty() ? 0 : 1;
   }
 
   const Series& series_;
@@ -350,7 +354,7 @@ class LocalSweep {
   std::chrono::steady_clock::time_point start_;
   std::size_t skipped_ = 0, completed_ = 0;
   double wall_total_ = 0;
-  std::vector<std::string> failed_, interrupted_;
+  std::vector<std::string> failed_, interrupted_, busy_;
 };
 
 }  // namespace

@@ -24,6 +24,7 @@ std::string shell_quote(const std::string& text);
 // Runs one case of a sweep directory (granbox sweep-case): nothing when it is complete
 // (DONE), `granbox run --resume` when it has a checkpoint, else a fresh `granbox run` of its
 // scene.toml; a failed attempt is retried once. Returns 0 complete, 1 failed, 2 bad input,
+// 3 the case is being run by another process (its lock, logs/<case>.lock, is held),
 // 128+signal interrupted. `index` is 1-based (Slurm array task id) when case_name is empty.
 int sweep_case_command(const std::string& sweep_dir, const std::string& case_name, int index);
 

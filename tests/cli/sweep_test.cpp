@@ -1,8 +1,10 @@
 // End-to-end tests of granbox sweep, sweep-case, --emit and report on tiny series (0.1 m
 // cell, 0.2 s runs): run directories, skipping, resuming, retrying, GNU parallel, reports.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -284,6 +286,30 @@ TEST(Sweep, EmitParallelJobsRunWithGnuParallelAndItsResume) {
   EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
   EXPECT_THAT(fresh.err, HasSubstr("dy_d=2: complete (DONE), skipped"));
   EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, ACaseRunsInOneProcessAtATime) {
+  const fs::path dir = temp_dir("lock");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel", dir).exit_code, 0);
+  // Another process (here: this test) holds the case's lock.
+  fs::create_directories(dir / "out" / "logs");
+  const int fd = ::open((dir / "out" / "logs" / "dy_d=2.lock").c_str(), O_WRONLY | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const Result busy = granbox("sweep-case out dy_d=2", dir);
+  EXPECT_EQ(busy.exit_code, 3);
+  EXPECT_THAT(busy.err, HasSubstr("dy_d=2: running elsewhere"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "dy_d=2" / "summary.json"));
+  const Result sweep = granbox("sweep series.toml -o out --jobs 2", dir);
+  EXPECT_EQ(sweep.exit_code, 1);
+  EXPECT_THAT(sweep.err, HasSubstr("dy_d=2: running elsewhere"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=1.5" / "DONE"));
+  ::close(fd);  // released: the case runs
+  const Result after = granbox("sweep-case out dy_d=2", dir);
+  EXPECT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=2" / "DONE"));
   fs::remove_all(dir);
 }
 
