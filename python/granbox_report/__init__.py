@@ -16,11 +16,12 @@ only (``tomllib`` needs Python >= 3.11, Debian 12's python3)::
     for case in sweep.cases:                # in the order of the series
         print(case.name, case.values, case.run.status)
     rows = sweep.table()                    # one dict per case: the report's table
+    both = load_sweeps(["runs/thrust_I", "runs/thrust_II"])  # one table, "series/case" names
 
 A ``Table`` holds the columns of a CSV file (``table.columns``: name -> list of floats).
 Reference: docs/sweep.md, "Reading runs from Python".
 """
 
-from .load import Case, Run, Sweep, Table, load_run, load_sweep, read_csv
+from .load import Case, Run, Sweep, Table, load_run, load_sweep, load_sweeps, read_csv
 
-__all__ = ["Case", "Run", "Sweep", "Table", "load_run", "load_sweep", "read_csv"]
+__all__ = ["Case", "Run", "Sweep", "Table", "load_run", "load_sweep", "load_sweeps", "read_csv"]

@@ -6,7 +6,7 @@ import csv
 import json
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 
@@ -187,3 +187,20 @@ def load_sweep(path: str | Path) -> Sweep:
                           attempts=list(record.get("attempts", [])),
                           log=log if log.exists() else None))
     return Sweep(path=path, manifest=manifest, cases=cases)
+
+
+def load_sweeps(paths: list[str | Path]) -> Sweep:
+    """Several sweep (or run) directories as one sweep whose case names are prefixed by
+    their series ("thrust_type_I/dx_d=5_dy_d=1.88"), e.g. every thrust type in one table."""
+    sweeps = [load_sweep(p) for p in paths]
+    if len(sweeps) == 1:
+        return sweeps[0]
+    cases = []
+    for sweep in sweeps:
+        for case in sweep.cases:
+            cases.append(replace(case, index=len(cases) + 1, name=f"{sweep.name}/{case.name}"))
+    manifest = {"series": " + ".join(s.name for s in sweeps),
+                "source": ", ".join(str(s.manifest.get("source", s.path)) for s in sweeps),
+                "overrides": sorted({o for s in sweeps for o in s.manifest.get("overrides", [])}),
+                "cases": [{"index": c.index, "name": c.name, "values": c.values} for c in cases]}
+    return Sweep(path=sweeps[0].path, manifest=manifest, cases=cases)

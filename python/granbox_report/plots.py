@@ -165,7 +165,7 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
         return f"no case {case_name!r} to draw" if case_name else None
     frames = case.run.frames()
     if not frames and granbox and (case.run.path / "snapshots").is_dir():
-        target = out / "frames" / case.name
+        target = out / "frames" / case.name.replace("/", "__")
         length = (case.run.summary or {}).get("simulated_time_s", 0) or 0
         every = max(length / (count - 1), 1e-9) if length else 0
         cmd = [granbox, "render", str(case.run.path), "-o", str(target), "--size", "480x480",
@@ -187,7 +187,7 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
     fig.suptitle(f"case {case.name}: frames\n" + describe(sweep, [r for r in rows
                                                                   if r["case"] == case.name]),
                  fontsize=9)
-    _save(fig, out / f"frames_{case.name}.png", written, dpi=60)
+    _save(fig, out / f"frames_{case.name.replace('/', '__')}.png", written, dpi=60)
     return None
 
 

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .load import load_sweep
+from .load import load_sweep, load_sweeps
 from .table import case_row, markdown_table, write_csv
 
 
@@ -19,9 +19,9 @@ def reference_row(path: str) -> dict | None:
     return None
 
 
-def write_report(sweep_dir: str, out_dir: str | None = None, frames: str | None = None,
+def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str | None = None,
                  reference: str | None = None, granbox: str | None = None) -> int:
-    sweep = load_sweep(sweep_dir)
+    sweep = load_sweeps(sweep_dirs)
     out = Path(out_dir) if out_dir else sweep.path / "report"
     out.mkdir(parents=True, exist_ok=True)
     rows = sweep.table()
@@ -47,10 +47,11 @@ def write_report(sweep_dir: str, out_dir: str | None = None, frames: str | None 
     lengths = sorted({f"{r['run_length_s']:.3g} s" for r in rows
                       if isinstance(r.get("run_length_s"), float) and r["run_length_s"] == r["run_length_s"]})
     md = [f"# Sweep {sweep.name}", "",
-          f"Sweep directory `{sweep.path}`; series `{sweep.manifest.get('source', '?')}`"
+          f"Sweep director{'ies' if len(sweep_dirs) > 1 else 'y'} "
+          f"{', '.join(f'`{d}`' for d in sweep_dirs)}; series `{sweep.manifest.get('source', '?')}`"
           + (f", overrides {' '.join(sweep.manifest['overrides'])}" if sweep.manifest.get("overrides") else "")
           + ".", "",
-          f"{len(sweep.cases)} cases; run lengths (simulated time): {', '.join(lengths) or 'none'}.",
+          f"{len(sweep.cases)} cases; run lengths reached (simulated time): {', '.join(lengths) or 'none'}.",
           "Drag: time average over every step after run.drag_skip, ± blocked standard error. "
           "Z, N, rho: time averages (cell = whole cell, moving_roi = the square that moves with "
           "the intruders). final_dy_d: final transverse separation / d_int of the pair the "
@@ -80,7 +81,7 @@ def write_report(sweep_dir: str, out_dir: str | None = None, frames: str | None 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="granbox report", description=__doc__)
-    p.add_argument("sweep_dir")
+    p.add_argument("sweep_dirs", nargs="+", help="sweep or run directories (one table)")
     p.add_argument("-o", "--output", help="report directory (default SWEEP_DIR/report)")
     p.add_argument("--frames", help="case whose frame strip is drawn (default: the first "
                                     "completed case)")
@@ -88,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--granbox", help="granbox executable, to draw frames from snapshots")
     a = p.parse_args(argv)
     try:
-        return write_report(a.sweep_dir, a.output, a.frames, a.reference, a.granbox)
+        return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox)
     except FileNotFoundError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

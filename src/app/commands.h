@@ -45,9 +45,9 @@ struct SweepArgs {
 };
 
 struct ReportArgs {
-  std::string sweep_dir;  // the sweep (or a single run directory)
-  std::string out_dir;    // -o DIR; default SWEEP_DIR/report
-  std::string frames;     // --frames CASE: the case whose frame strip is drawn
+  std::vector<std::string> sweep_dirs;  // sweeps (or single run directories), one table
+  std::string out_dir;                  // -o DIR; default SWEEP_DIR/report
+  std::string frames;                   // --frames CASE: the case whose frame strip is drawn
   std::string reference;  // --reference DIR: single-intruder run or sweep (the drag level)
 };
 

@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
   granbox::ReportArgs report_args;
   CLI::App* report = app.add_subcommand(
       "report", "tables (CSV, Markdown) and plots (PNG) of every case of a sweep directory");
-  report->add_option("sweep_dir", report_args.sweep_dir, "sweep directory")->required();
+  report
+      ->add_option("sweep_dirs", report_args.sweep_dirs,
+                   "sweep directories (several: one table and plots over all their cases)")
+      ->required();
   report->add_option("-o,--output", report_args.out_dir,
                      "report directory (default "
                      "SWEEP_DIR/report)");

@@ -20,12 +20,14 @@ namespace granbox {
 
 int report_command(const ReportArgs& args) {
   namespace fs = std::filesystem;
-  const fs::path dir(args.sweep_dir);
-  if (!fs::is_directory(dir) ||
-      (!fs::exists(dir / "sweep.json") && !fs::exists(dir / "scene.toml"))) {
-    std::cerr << "error: " << args.sweep_dir
-              << ": not a sweep directory (no sweep.json) nor a run directory (no scene.toml)\n";
-    return 2;
+  for (const std::string& d : args.sweep_dirs) {
+    const fs::path dir(d);
+    if (!fs::is_directory(dir) ||
+        (!fs::exists(dir / "sweep.json") && !fs::exists(dir / "scene.toml"))) {
+      std::cerr << "error: " << d
+                << ": not a sweep directory (no sweep.json) nor a run directory (no scene.toml)\n";
+      return 2;
+    }
   }
   const char* python_env = std::getenv("GRANBOX_PYTHON");
   const std::string python = python_env && *python_env ? python_env : "/usr/bin/python3";
@@ -41,11 +43,12 @@ int report_command(const ReportArgs& args) {
   if (old_path && *old_path) python_path.append(":").append(old_path);
   setenv("PYTHONPATH", python_path.c_str(), 1);
 
-  std::vector<std::string> argv = {python,         "-m",        "granbox_report",
-                                   args.sweep_dir, "--granbox", self_executable()};
+  std::vector<std::string> argv = {python, "-m", "granbox_report", "--granbox", self_executable()};
   if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
   if (!args.reference.empty()) argv.insert(argv.end(), {"--reference", args.reference});
+  argv.push_back("--");
+  argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
   std::vector<char*> c_args;
   for (const std::string& a : argv) c_args.push_back(const_cast<char*>(a.c_str()));
   c_args.push_back(nullptr);

@@ -13,7 +13,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from granbox_report import load_run, load_sweep
+from granbox_report import load_run, load_sweep, load_sweeps
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -123,6 +123,16 @@ name = "never"
         sweep = load_sweep(self.tmp / "sw" / "narrow")
         self.assertEqual(len(sweep.cases), 1)
         self.assertEqual(sweep.cases[0].status, "completed")
+
+    def test_several_sweeps_make_one_table(self):
+        both = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"])
+        self.assertEqual([c.name for c in both.cases],
+                         ["pytiny/narrow", "pytiny/wide", "pytiny/broken", "pytiny/never",
+                          "pytiny/wide"])
+        self.assertEqual([c.index for c in both.cases], [1, 2, 3, 4, 5])
+        rows = both.table()
+        self.assertEqual(rows[1]["drag_mean_N"], rows[4]["drag_mean_N"])
+        self.assertEqual(load_sweeps([self.tmp / "sw"]).cases[0].name, "narrow")
 
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
