@@ -29,6 +29,42 @@ int main(int argc, char** argv) {
   add_scene_options(check, check_args);
   check->add_option("--case", check_case, "with a series: print this case's resolved scene");
 
+  granbox::RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
+  add_scene_options(run, run_args.scene, false);
+  run->add_option("--resume", run_args.resume,
+                  "continue the run in RUN_DIR from its last checkpoint (no scene, no --set)");
+  run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
+  run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
+  run->add_flag("-q,--quiet", run_args.quiet, "no progress line");
+
+  granbox::SceneArgs prepare_args;
+  std::string packing_path;
+  bool prepare_force = false;
+  CLI::App* prepare = app.add_subcommand("prepare", "prepare a packing and save it for reuse");
+  add_scene_options(prepare, prepare_args);
+  prepare->add_option("-o,--output", packing_path, "packing file to write")->required();
+  prepare->add_flag("--force", prepare_force, "overwrite an existing packing file");
+
+  std::string analyze_dir, analyze_out;
+  bool analyze_force = false;
+  CLI::App* analyze =
+      app.add_subcommand("analyze", "recompute every measure from a run's saved snapshots");
+  analyze->add_option("run_dir", analyze_dir, "run directory")->required();
+  analyze->add_option("-o,--output", analyze_out, "output directory (default RUN_DIR/analysis)");
+  analyze->add_flag("--force", analyze_force, "replace an earlier analysis");
+
+  granbox::RenderArgs render_args;
+  CLI::App* render = app.add_subcommand("render", "draw movie frames from a run's snapshots");
+  render->add_option("run_dir", render_args.run_dir, "run directory")->required();
+  render->add_option("-o,--output", render_args.out_dir,
+                     "frame directory (default RUN_DIR/render)");
+  render->add_option("--every", render_args.every, "simulated seconds between frames");
+  render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
+  render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");
+  render->add_flag("--follow", render_args.follow, "a window that follows the intruders");
+  render->add_flag("--force", render_args.force, "replace earlier frames");
+
   granbox::SweepArgs sweep_args;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "run every case of a series (a scene with [sweep]) in a sweep directory");
@@ -71,42 +107,6 @@ int main(int argc, char** argv) {
                      "case whose frame strip is drawn (default: the first complete case)");
   report->add_option("--reference", report_args.reference,
                      "run or sweep directory of the single-intruder reference (drag level)");
-
-  granbox::RunArgs run_args;
-  CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
-  add_scene_options(run, run_args.scene, false);
-  run->add_option("--resume", run_args.resume,
-                  "continue the run in RUN_DIR from its last checkpoint (no scene, no --set)");
-  run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
-  run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
-  run->add_flag("-q,--quiet", run_args.quiet, "no progress line");
-
-  granbox::SceneArgs prepare_args;
-  std::string packing_path;
-  bool prepare_force = false;
-  CLI::App* prepare = app.add_subcommand("prepare", "prepare a packing and save it for reuse");
-  add_scene_options(prepare, prepare_args);
-  prepare->add_option("-o,--output", packing_path, "packing file to write")->required();
-  prepare->add_flag("--force", prepare_force, "overwrite an existing packing file");
-
-  std::string analyze_dir, analyze_out;
-  bool analyze_force = false;
-  CLI::App* analyze =
-      app.add_subcommand("analyze", "recompute every measure from a run's saved snapshots");
-  analyze->add_option("run_dir", analyze_dir, "run directory")->required();
-  analyze->add_option("-o,--output", analyze_out, "output directory (default RUN_DIR/analysis)");
-  analyze->add_flag("--force", analyze_force, "replace an earlier analysis");
-
-  granbox::RenderArgs render_args;
-  CLI::App* render = app.add_subcommand("render", "draw movie frames from a run's snapshots");
-  render->add_option("run_dir", render_args.run_dir, "run directory")->required();
-  render->add_option("-o,--output", render_args.out_dir,
-                     "frame directory (default RUN_DIR/render)");
-  render->add_option("--every", render_args.every, "simulated seconds between frames");
-  render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
-  render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");
-  render->add_flag("--follow", render_args.follow, "a window that follows the intruders");
-  render->add_flag("--force", render_args.force, "replace earlier frames");
 
   try {
     app.parse(argc, argv);
