@@ -242,8 +242,9 @@ class LocalSweep {
         continue;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (isatty(STDERR_FILENO) && !quiet_ &&
-          std::chrono::steady_clock::now() - last_line > std::chrono::seconds(1)) {
+      // A terminal gets the line redrawn every second; a log file one line a minute.
+      const auto every = std::chrono::seconds(isatty(STDERR_FILENO) ? 1 : 60);
+      if (!quiet_ && std::chrono::steady_clock::now() - last_line > every) {
         progress(pending.size() - next);
         last_line = std::chrono::steady_clock::now();
       }
@@ -270,6 +271,7 @@ class LocalSweep {
     if (rc != 0) throw std::runtime_error("cannot start " + self + ": " + std::strerror(rc));
     running_[pid] = k;
     started_at_[k] = std::chrono::steady_clock::now();
+    start_fraction_[k] = simulated_fraction(k);  // a resumed run starts part way
   }
 
   void finish_case(pid_t pid, int status) {
@@ -312,20 +314,65 @@ class LocalSweep {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const std::size_t done = skipped_ + completed_ + failed_.size();
+    // Remaining wall time: each running case from its simulated-time rate since it started,
+    // each unstarted case at the mean wall time of a whole case; spread over the workers.
+    // Runs that end early (far wall, stalled) make it an upper bound.
+    double per_case = completed_ > 0 ? wall_total_ / static_cast<double>(completed_) : 0.0;
+    double remaining = 0.0, whole_sum = 0.0;
+    int rated = 0;
+    std::string percents;
+    for (const auto& [pid, k] : running_) {
+      const double f = simulated_fraction(k);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_[k]).count();
+      if (percents.size() < 24)
+        percents.append(percents.empty() ? "" : ", ").append(std::to_string(int(100 * f)) + "%");
+      const double rate = (f - start_fraction_[k]) / std::max(wall, 1e-9);  // per second
+      if (rate > 0) {
+        remaining += (1.0 - f) / rate;
+        whole_sum += 1.0 / rate;
+        ++rated;
+      }
+    }
+    if (per_case == 0.0 && rated > 0) per_case = whole_sum / rated;
     std::string eta = "?";
-    if (completed_ > 0) {
-      const double per_case = wall_total_ / static_cast<double>(completed_);
-      const double left = static_cast<double>(unstarted + running_.size());
-      eta = format_duration(per_case * std::ceil(left / jobs_));
+    if (per_case > 0.0 && (rated == static_cast<int>(running_.size()) || completed_ > 0)) {
+      if (rated < static_cast<int>(running_.size()))
+        remaining += per_case * static_cast<double>(running_.size() - rated);
+      remaining += per_case * static_cast<double>(unstarted);
+      eta = format_duration(remaining / jobs_);
     }
     std::ostringstream s;
     s << "sweep " << series_.name << ": " << done << "/" << series_.cases.size() << " done ("
-      << skipped_ << " skipped, " << failed_.size() << " failed), " << running_.size()
-      << " running; elapsed " << format_duration(elapsed) << ", ETA " << eta;
+      << skipped_ << " skipped, " << failed_.size() << " failed), " << running_.size() << " running"
+      << (percents.empty() ? "" : " (" + percents + ")") << "; elapsed " << format_duration(elapsed)
+      << ", ETA " << eta;
     if (isatty(STDERR_FILENO))
       std::cerr << "\r\033[K" << s.str() << std::flush;
     else
       std::cerr << s.str() << "\n";
+  }
+
+  // How far case k's run is: the last sample time in its intruders.csv / its duration.
+  double simulated_fraction(std::size_t k) const {
+    std::ifstream in(dir_ / series_.cases[k].name / "intruders.csv", std::ios::binary);
+    if (!in) return 0.0;
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    const std::streamoff back = std::min<std::streamoff>(size, 512);
+    in.seekg(size - back);
+    std::string tail(static_cast<std::size_t>(back), '\0');
+    in.read(tail.data(), back);
+    const std::size_t end = tail.find_last_of('\n');
+    if (end == std::string::npos || end == 0) return 0.0;
+    const std::size_t begin = tail.find_last_of('\n', end - 1);
+    const std::string line = tail.substr(begin == std::string::npos ? 0 : begin + 1);
+    try {
+      const double t = std::stod(line);
+      return std::clamp(t / series_.cases[k].scene.run.duration, 0.0, 1.0);
+    } catch (const std::exception&) {  // the header: no sample yet
+      return 0.0;
+    }
   }
 
   int summarize(std::size_t unstarted) {
@@ -351,6 +398,7 @@ class LocalSweep {
   bool quiet_;
   std::map<pid_t, std::size_t> running_;
   std::map<std::size_t, std::chrono::steady_clock::time_point> started_at_;
+  std::map<std::size_t, double> start_fraction_;
   std::chrono::steady_clock::time_point start_;
   std::size_t skipped_ = 0, completed_ = 0;
   double wall_total_ = 0;
