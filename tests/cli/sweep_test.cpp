@@ -108,6 +108,7 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
     EXPECT_DOUBLE_EQ(scene.run.duration, 0.2);
   }
   EXPECT_THAT(r.err, HasSubstr("3 of 3 cases complete"));
+  EXPECT_THAT(r.err, HasSubstr("sweep tiny: 1/3 done (0 skipped, 0 failed)"));  // progress
 
   // Again: nothing runs, nothing changes.
   const std::string summary = slurp(dir / "out" / "dy_d=2" / "summary.json");
@@ -128,6 +129,17 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
   const Result check = granbox("check series.toml", dir);
   EXPECT_EQ(check.exit_code, 0);
   for (const std::string& name : kThreeNames) EXPECT_THAT(check.err, HasSubstr(name));
+  // --engine and --set reach every case.
+  const Result dem = granbox("check series.toml --engine dem --set run.seed=9", dir);
+  EXPECT_EQ(dem.exit_code, 0) << dem.err;
+  std::size_t cases = 0;
+  for (std::size_t at = 0;
+       (at = dem.err.find("[engine dem, duration 0.2 s, seed 9]", at)) != std::string::npos; ++at)
+    ++cases;
+  EXPECT_EQ(cases, 3u) << dem.err;
+  const Result one = granbox("check series.toml --case dy_d=2.5", dir);
+  EXPECT_EQ(one.exit_code, 0);
+  EXPECT_THAT(one.err, HasSubstr("dy = 0.04 "));
   fs::remove_all(dir);
 }
 
