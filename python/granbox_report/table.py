@@ -102,8 +102,9 @@ def write_csv(rows: list[dict], path: Path) -> None:
 
 
 MARKDOWN_COLUMNS = ["case", "status", "engine", "run_length_s", "end_reason", "drag_mean_N",
-                    "Z_cell", "N_cell", "rho_cell", "Z_moving_roi", "rho_moving_roi",
-                    "final_dy_d", "pattern", "time_to_final_s", "wall_time_s"]
+                    "Z_cell", "N_cell", "rho_cell", "Z_moving_roi", "N_moving_roi",
+                    "rho_moving_roi", "final_dx_d", "final_dy_d", "pattern", "time_to_final_s",
+                    "wall_time_s"]
 
 
 def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
