@@ -1,5 +1,5 @@
-// libFuzzer target: the scene reader and validator must answer any input with a Scene or an
-// InputError, never a crash, a hang or another exception. Build: scripts/fuzz.sh.
+// libFuzzer target: the scene and series readers and the validator must answer any input with a
+// Scene or an InputError, never a crash, a hang or another exception. Build: scripts/fuzz.sh.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
+#include "scene/sweep.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -16,6 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)granbox::write_scene_toml(scene);
   } catch (const granbox::InputError&) {
     // The expected answer to bad input.
+  }
+  try {  // the same text as a series ([sweep] expands into cases)
+    (void)granbox::read_series_string(text, "fuzz.toml");
+  } catch (const granbox::InputError&) {
   }
   return 0;
 }

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <random>
+#include <sstream>
 
 #include "scene/scene_io.h"
 
@@ -251,6 +254,41 @@ TEST(Series, PaperSeriesHaveThePapersCases) {
   const Series iii = read_series_file(dir + "thrust_type_III.toml");
   EXPECT_NE(iii.cases[0].scene.run.seed, iii.cases[1].scene.run.seed);
   EXPECT_NE(iii.cases[1].scene.run.seed, iii.cases[2].scene.run.seed);
+}
+
+// Damaged series files read or raise InputError: never another exception, never a crash.
+TEST(SeriesFuzz, DamagedSeriesReadOrRaiseInputError) {
+  const std::string alphabet = "=[]\"'.,#0123456789eE-+ \nabcxyz_{}";
+  std::mt19937 rng(2026);
+  int refused = 0, read = 0;
+  for (const char* file : {"sensitivity.toml", "thrust_type_I.toml", "duo_velocity_dy.toml"}) {
+    std::ifstream in(std::string(GRANBOX_SOURCE_DIR) + "/scenes/paper/" + file);
+    std::ostringstream original;
+    original << in.rdbuf();
+    ASSERT_FALSE(original.str().empty()) << file;
+    for (int trial = 0; trial < 400; ++trial) {
+      std::string text = original.str();
+      for (int e = 0, edits = 1 + static_cast<int>(rng() % 3); e < edits; ++e) {
+        const std::size_t at = rng() % text.size();
+        if (rng() % 2)
+          text.erase(at, 1);
+        else
+          text[at] = alphabet[rng() % alphabet.size()];
+      }
+      try {
+        const Series series = read_series_string(text, "fuzz.toml");
+        EXPECT_FALSE(series.cases.empty());
+        ++read;
+      } catch (const InputError& e) {
+        ++refused;
+        EXPECT_GE(e.line(), 0);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "not an InputError: " << e.what() << "\n" << text;
+      }
+    }
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(read, 100);
 }
 
 }  // namespace
