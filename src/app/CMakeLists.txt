@@ -1,7 +1,8 @@
 # granbox_app: the commands and the run loop, as a library so tests can link them.
 add_library(granbox_app STATIC scene_commands.cpp run_command.cpp run_loop.cpp runaway.cpp
   checkpoint.cpp analyze_command.cpp frames.cpp
-  render_command.cpp sweep_command.cpp sweep_case.cpp report_command.cpp)
+  render_command.cpp sweep_command.cpp sweep_local.cpp sweep_case.cpp sweep_dir.cpp
+  report_command.cpp)
 target_include_directories(granbox_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granbox_app PUBLIC granbox_scene granbox_prep granbox_engines granbox_measure
   granbox_output granbox_dumps nlohmann_json::nlohmann_json Threads::Threads)

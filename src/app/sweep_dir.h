@@ -7,6 +7,8 @@
 
 namespace granbox {
 
+struct Series;
+
 struct SweepDirCase {
   std::string name;  // case name = run directory name under the sweep directory
   int threads = 1;   // run.threads of the case
@@ -14,6 +16,13 @@ struct SweepDirCase {
 
 // The cases of DIR/sweep.json in order. Throws InputError when it is missing or unreadable.
 std::vector<SweepDirCase> read_sweep_cases(const std::string& sweep_dir);
+
+// The whole file (empty when it cannot be read).
+std::string read_text_file(const std::string& path);
+
+// The local pool of `granbox sweep` (sweep_local.cpp): every case of `series` not yet complete
+// in `dir`, `jobs` `granbox sweep-case` processes at a time. Returns the sweep's exit code.
+int run_local_sweep(const Series& series, const std::string& dir, int jobs, bool quiet);
 
 // Path of this granbox executable (/proc/self/exe), for the commands a sweep starts or emits.
 std::string self_executable();
