@@ -1,0 +1,227 @@
+// granbox sweep SERIES: expand a series into a sweep directory (docs/sweep.md), then run its
+// cases locally (sweep_local.cpp) or emit them for GNU parallel or a Slurm job array. Also the
+// series side of `granbox check`.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/sweep_dir.h"
+#include "core/error.h"
+#include "output/atomic_file.h"
+#include "prep/packing_prep.h"
+#include "scene/scene_io.h"
+#include "scene/sweep.h"
+
+namespace granbox {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string read_text(const fs::path& path) { return read_text_file(path.string()); }
+json value_json(const SweepValue& v) {
+  try {
+    switch (v.kind) {
+      case SweepValue::Kind::number:
+        return std::stod(v.toml);
+      case SweepValue::Kind::integer:
+        return std::stoll(v.toml);
+      case SweepValue::Kind::boolean:
+        return v.toml == "true";
+      case SweepValue::Kind::string:
+        return v.label;
+      case SweepValue::Kind::other:
+        return v.toml;
+    }
+  } catch (const std::exception&) {  // inf, nan: keep the TOML text
+  }
+  return v.toml;
+}
+
+std::string values_text(const SweepCase& c) {
+  std::string text;
+  for (const SweepValue& v : c.values) text += (text.empty() ? "" : ", ") + v.key + "=" + v.toml;
+  return text.empty() ? "(the base scene)" : text;
+}
+
+// A resolved scene without its comment lines (they name the file it was read from).
+std::string without_comments(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.empty() || line.front() != '#') out.append(line).append("\n");
+  return out;
+}
+
+int max_threads(const Series& series) {
+  int threads = 1;
+  for (const SweepCase& c : series.cases) threads = std::max(threads, c.scene.run.threads);
+  return threads;
+}
+
+// Writes (or checks against an earlier expansion) the sweep directory of a series.
+void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& dir) {
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw InputError(dir.string(), 0, "", "exists and is not a directory");
+  if (fs::exists(dir) && !fs::is_empty(dir) && !fs::exists(dir / "sweep.json"))
+    throw InputError(dir.string(), 0, "",
+                     "directory is not empty and holds no sweep (no sweep.json); choose another "
+                     "with -o");
+  std::vector<std::string> texts;
+  for (const SweepCase& c : series.cases) {
+    texts.push_back(write_scene_toml(c.scene));
+    const fs::path scene_file = dir / c.name / "scene.toml";
+    if (fs::exists(scene_file) &&
+        without_comments(read_text(scene_file)) != without_comments(texts.back()))
+      throw InputError(scene_file.string(), 0, "",
+                       "case '" + c.name +
+                           "' ran here with a different scene (another engine, "
+                           "--set or an edited series?); choose another -o, or remove " +
+                           (dir / c.name).string() + " to run it again");
+  }
+  fs::create_directories(dir / "logs");
+  json manifest = {{"format", "granbox-sweep 1"},
+                   {"series", series.name},
+                   {"source", fs::absolute(series.source_path).lexically_normal().string()},
+                   {"form", series.form},
+                   {"overrides", args.series.overrides},
+                   {"engine", args.series.engine},
+                   {"granbox", self_executable()},
+                   {"cases", json::array()}};
+  for (std::size_t k = 0; k < series.cases.size(); ++k) {
+    const SweepCase& c = series.cases[k];
+    json values = json::object();
+    for (const SweepValue& v : c.values) values[v.key] = value_json(v);
+    manifest["cases"].push_back({{"index", k + 1},
+                                 {"name", c.name},
+                                 {"values", values},
+                                 {"engine", c.scene.run.engine},
+                                 {"threads", c.scene.run.threads},
+                                 {"run_dir", c.name}});
+    const fs::path scene_file = dir / c.name / "scene.toml";
+    if (!fs::exists(scene_file) && !fs::exists(dir / c.name / "checkpoint.bin")) {
+      fs::create_directories(dir / c.name);
+      write_file_atomic(scene_file.string(), texts[k]);
+    }
+  }
+  write_file_atomic((dir / "sweep.json").string(), manifest.dump(2) + "\n");
+}
+
+int emit_parallel(const Series& series, const SweepArgs& args, const fs::path& dir, int jobs) {
+  std::string lines;
+  const std::string self = self_executable();
+  for (const SweepCase& c : series.cases)
+    lines += shell_quote(self) + " sweep-case " + shell_quote(dir.string()) + " " +
+             shell_quote(c.name) + "\n";
+  write_file_atomic((dir / "jobs.txt").string(), lines);
+  std::cerr << "wrote " << (dir / "jobs.txt").string() << ": " << series.cases.size()
+            << " jobs, one `granbox sweep-case` per case. Run them with\n  parallel --jobs " << jobs
+            << " --joblog " << shell_quote((dir / "logs" / "parallel.joblog").string())
+            << " --resume < " << shell_quote((dir / "jobs.txt").string())
+            << "\n(--resume-failed also reruns failed jobs; complete cases are skipped either "
+               "way)\n";
+  (void)args;
+  return 0;
+}
+
+int emit_slurm(const Series& series, const SweepArgs& args, const fs::path& dir) {
+  const int threads = max_threads(series);
+  std::string script = "#!/bin/bash\n";
+  script += "# granbox sweep " + series.name + ": one Slurm array task per case of " +
+            (dir / "sweep.json").string() + ".\n";
+  script += "# Submit: sbatch " + (dir / "sweep.sbatch").string() +
+            "   (resubmitting skips complete cases, resumes interrupted ones)\n";
+  script += "#SBATCH --job-name=granbox-" + series.name + "\n";
+  std::string array = "1-";
+  array.append(std::to_string(series.cases.size()));
+  if (args.slurm_max_running > 0) array.append("%").append(std::to_string(args.slurm_max_running));
+  script += "#SBATCH --array=" + array + "\n";
+  script += "#SBATCH --ntasks=1\n";
+  script += "#SBATCH --cpus-per-task=" + std::to_string(threads) + "\n";
+  script += "#SBATCH --output=" + (dir / "logs" / "slurm-%A_%a.out").string() + "\n";
+  if (!args.slurm_time.empty()) script += "#SBATCH --time=" + args.slurm_time + "\n";
+  if (!args.slurm_partition.empty()) script += "#SBATCH --partition=" + args.slurm_partition + "\n";
+  if (!args.slurm_mem.empty()) script += "#SBATCH --mem=" + args.slurm_mem + "\n";
+  for (const std::string& option : args.slurm_options) script += "#SBATCH " + option + "\n";
+  script += "exec " + shell_quote(self_executable()) + " sweep-case " + shell_quote(dir.string()) +
+            " --index \"$SLURM_ARRAY_TASK_ID\"\n";
+  const std::string path = (dir / "sweep.sbatch").string();
+  write_file_atomic(path, script);
+  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+  std::cerr << "wrote " << path << ": a " << series.cases.size()
+            << "-task Slurm job array; submit it with\n  sbatch " << shell_quote(path) << "\n";
+  return 0;
+}
+
+// The local pool: N `granbox sweep-case` processes at a time.
+}  // namespace
+
+Series load_series(const SceneArgs& args) {
+  std::vector<std::string> overrides = args.overrides;
+  if (!args.engine.empty()) overrides.push_back("run.engine=\"" + args.engine + "\"");
+  Series series = read_series_file(args.scene_path, overrides);
+  for (const SweepCase& c : series.cases) {
+    try {
+      validate_packing_request(c.scene);
+    } catch (const InputError& e) {
+      if (series.form == "scene") throw;
+      throw InputError(e.file(), e.line(), e.key(), "case '" + c.name + "': " + e.message());
+    }
+  }
+  return series;
+}
+
+void print_series(const Series& series) {
+  std::cout << "series " << series.name << " (" << series.source_path
+            << "): " << series.cases.size() << " cases, form " << series.form << "\n";
+  for (std::size_t k = 0; k < series.cases.size(); ++k) {
+    const SweepCase& c = series.cases[k];
+    std::cout << "  " << k + 1 << "  " << c.name << "  " << values_text(c) << "  [engine "
+              << c.scene.run.engine << ", duration " << c.scene.run.duration << " s, seed "
+              << c.scene.run.seed << "]\n";
+  }
+}
+
+int sweep_command(const SweepArgs& args) {
+  Series series;
+  fs::path dir;
+  int jobs = args.jobs;
+  try {
+    if (!args.emit.empty() && args.emit != "parallel" && args.emit != "slurm")
+      throw InputError("", 0, "", "--emit '" + args.emit + "': allowed: parallel, slurm");
+    if (args.jobs < 0) throw InputError("", 0, "", "--jobs must be >= 1 (0: automatic)");
+    series = load_series(args.series);
+    for (const std::string& w : scene_warnings(series.cases.front().scene))
+      std::cerr << "warning: " << w << "\n";
+    dir = fs::absolute(args.out_dir.empty() ? "runs/" + series.name : args.out_dir)
+              .lexically_normal();
+    if (jobs == 0) {
+      const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      jobs = std::max(1, cores / max_threads(series));
+    }
+    expand_sweep(series, args, dir);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  try {
+    if (args.emit == "parallel") return emit_parallel(series, args, dir, jobs);
+    if (args.emit == "slurm") return emit_slurm(series, args, dir);
+    return run_local_sweep(series, dir.string(), jobs, args.quiet);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace granbox
