@@ -41,9 +41,14 @@ Packing obtain_packing(const Scene& scene, bool quiet) {
   std::function<void(double)> progress;
   if (!quiet)
     progress = [](double f) { std::fprintf(stderr, "\rpreparing packing: %3.0f%%", 100.0 * f); };
-  Packing packing = prepare_packing(scene, progress);
-  if (!quiet) std::fprintf(stderr, "\n");
-  return packing;
+  try {
+    Packing packing = prepare_packing(scene, progress);
+    if (!quiet) std::fprintf(stderr, "\n");
+    return packing;
+  } catch (...) {
+    if (!quiet) std::fprintf(stderr, "\n");  // the error starts its own line
+    throw;
+  }
 }
 
 // A loaded packing must fit the scene it is used with.
@@ -114,9 +119,13 @@ int run_command(const RunArgs& args) {
   try {
     scene = load_scene(args.scene);
     out_dir = args.out_dir.empty() ? default_out_dir(scene) : args.out_dir;
+    check_run_directory(out_dir, args.force);
+    for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     if (!scene.prep.packing_file.empty()) {
       packing = load_packing(scene.prep.packing_file);
       check_packing_matches(scene, packing);
+    } else {
+      packing = obtain_packing(scene, args.quiet);  // may refuse (grains jam): nothing written
     }
     prepare_run_directory(out_dir, args.force);
   } catch (const InputError& e) {
@@ -129,12 +138,10 @@ int run_command(const RunArgs& args) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
 
   install_signal_handlers();
   try {
     write_file_atomic(out_dir + "/scene.toml", write_scene_toml(scene));
-    if (packing.disks.empty()) packing = obtain_packing(scene, args.quiet);
     save_packing(packing, out_dir + "/packing.txt");
     RunLoop loop(scene, packing, out_dir, args.quiet, &g_signal);
     const RunOutcome outcome = loop.run();

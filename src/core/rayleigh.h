@@ -10,6 +10,11 @@
 
 namespace granbox {
 
+// The explicit-step rule, written once: a step above kStepLimitFraction of the Rayleigh time
+// is refused, one above kStepAdviceFraction is warned about (the paper used under 10%).
+inline constexpr double kStepLimitFraction = 0.2;   // non-dimensional
+inline constexpr double kStepAdviceFraction = 0.1;  // non-dimensional
+
 // Rayleigh time of a particle of radius r (m) made of material m, s.
 inline double rayleigh_time(const Material& m, double radius) {
   const double pi = 3.14159265358979323846;

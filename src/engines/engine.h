@@ -1,6 +1,7 @@
 #pragma once
 // The engine interface. An engine owns the dynamics of one run; everything downstream sees
-// only Snapshot / BodyState / ContactRecord. make_engine picks an engine by name.
+// only Snapshot / BodyState / ContactRecord. make_engine picks an engine by name from the
+// registry (engines/registry.h).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -35,11 +36,8 @@ class Engine {
   virtual void restore_state(const std::string& bytes);
 };
 
-// Names of the registered engines, in registry order.
-std::vector<std::string> engine_names();
-
-// Builds the engine named scene.run.engine on the given packing. Throws std::invalid_argument
-// for an unknown name.
+// Builds the engine named scene.run.engine on the given packing (its registry row's factory).
+// Throws std::invalid_argument for an unknown name.
 std::unique_ptr<Engine> make_engine(const Scene& scene, const Packing& packing);
 
 }  // namespace granbox

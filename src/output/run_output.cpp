@@ -13,23 +13,27 @@ namespace granbox {
 
 namespace fs = std::filesystem;
 
-void prepare_run_directory(const std::string& dir, bool force) {
+void check_run_directory(const std::string& dir, bool force) {
   std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      throw std::invalid_argument(dir + ": output path exists and is not a directory");
-    if (!fs::is_empty(dir, ec)) {
-      if (!force)
-        throw std::invalid_argument(dir +
-                                    ": output directory is not empty; choose another with -o "
-                                    "or pass --force to replace an earlier run there");
-      if (!fs::exists(fs::path(dir) / "scene.toml"))
-        throw std::invalid_argument(dir +
-                                    ": output directory is not empty and holds no earlier "
-                                    "granbox run (no scene.toml); --force only replaces runs");
-      for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
-    }
-  }
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec))
+    throw std::invalid_argument(dir + ": output path exists and is not a directory");
+  if (fs::is_empty(dir, ec)) return;
+  if (!force)
+    throw std::invalid_argument(dir +
+                                ": output directory is not empty; choose another with -o "
+                                "or pass --force to replace an earlier run there");
+  if (!fs::exists(fs::path(dir) / "scene.toml"))
+    throw std::invalid_argument(dir +
+                                ": output directory is not empty and holds no earlier "
+                                "granbox run (no scene.toml); --force only replaces runs");
+}
+
+void prepare_run_directory(const std::string& dir, bool force) {
+  check_run_directory(dir, force);
+  std::error_code ec;
+  if (fs::is_directory(dir, ec))
+    for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
 }

@@ -7,9 +7,13 @@
 
 namespace granbox {
 
-// Creates `dir` for a new run. Refuses (std::invalid_argument, message for the user) an
-// existing non-empty directory unless `force`; with `force` an earlier granbox run directory
-// (one holding scene.toml) is emptied, anything else is still refused.
+// Whether `dir` may hold a new run; touches nothing. Refuses (std::invalid_argument, message
+// for the user) an existing non-empty directory unless `force`, and with `force` anything but
+// an earlier granbox run directory (one holding scene.toml).
+void check_run_directory(const std::string& dir, bool force);
+
+// Creates `dir` for a new run after check_run_directory; with `force` an earlier run there
+// is emptied.
 void prepare_run_directory(const std::string& dir, bool force);
 
 // A CSV file written row by row; the header names every column with its unit (t_s, x_m, ...).

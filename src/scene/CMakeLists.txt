@@ -6,4 +6,7 @@ add_library(granbox_scene STATIC
   scene_reader.cpp
   scene_writer.cpp
   toml_access.cpp)
-target_link_libraries(granbox_scene PUBLIC granbox_core PRIVATE tomlplusplus::tomlplusplus)
+# The reader takes engine and law names and the engines' scene checks from the engine registry
+# (engines/registry.h names no engine type; the rows link the engines in).
+target_link_libraries(granbox_scene PUBLIC granbox_core PRIVATE granbox_engines
+  tomlplusplus::tomlplusplus)

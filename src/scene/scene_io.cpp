@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/rayleigh.h"
+#include "engines/registry.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
 #include "scene/toml_access.h"
@@ -16,8 +16,6 @@ namespace {
 
 using scene_detail::kOverrideSource;
 using scene_detail::Locator;
-
-constexpr double kDemStepWarningFraction = 0.1;  // warn above this share of T_R
 
 toml::table parse_document(const std::string& text, const Locator& locator) {
   try {
@@ -89,16 +87,11 @@ Scene read_scene_file(const std::string& path, const std::vector<std::string>& o
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
   std::vector<std::string> warnings;
-  const double dt = scene.run.engine == "dem" ? scene.run.dem.dt : scene.run.box2d.dt;
-  if (scene.run.engine == "dem") {
-    const double rayleigh = scene_rayleigh_time(scene);
-    if (dt > kDemStepWarningFraction * rayleigh) {
-      warnings.push_back("run.dem.dt = " + scene_detail::format_plain(dt) +
-                         " s is above 10% of the Rayleigh time " +
-                         scene_detail::format_short(rayleigh) +
-                         " s; contacts may be poorly resolved");
-    }
-  }
+  const EngineRow* row = find_engine(scene.run.engine);
+  if (!row) return warnings;  // the reader refuses unknown engines; a scene built in code
+  for (const SceneFinding& f : check_scene_for_engine(scene).warnings)
+    warnings.push_back(f.message);
+  const double dt = row->time_step(scene);
   if (scene.run.sample_interval < dt) {
     warnings.push_back(
         "run.sample_interval = " + scene_detail::format_plain(scene.run.sample_interval) +

@@ -1,6 +1,7 @@
 #pragma once
 // The names of the scene format's enumerated values, in the order of the enums of
-// core/scene.h (index = enum value).
+// core/scene.h (index = enum value). Engine and law names are not here: the scene reader
+// takes them from the registries (engines/registry.h).
 #include <string_view>
 #include <vector>
 
@@ -17,14 +18,6 @@ inline const std::vector<std::string_view>& arrangement_names() {
 }
 inline const std::vector<std::string_view>& driving_mode_names() {
   static const std::vector<std::string_view> names = {"velocity", "thrust"};
-  return names;
-}
-inline const std::vector<std::string_view>& engine_names() {
-  static const std::vector<std::string_view> names = {"box2d", "dem"};
-  return names;
-}
-inline const std::vector<std::string_view>& normal_law_names() {
-  static const std::vector<std::string_view> names = {"hertz", "hertz_disk"};
   return names;
 }
 

@@ -4,14 +4,13 @@
 #include <filesystem>
 #include <limits>
 
-#include "core/rayleigh.h"
+#include "engines/registry.h"
 #include "scene/scene_materials.h"
 #include "scene/scene_names.h"
 
 namespace granbox::scene_detail {
 namespace {
 
-constexpr double kMaxDemStepFraction = 0.2;  // dt refused above this share of T_R
 constexpr int kMaxThreads = 4096;
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxFrameSide = 16384;  // px
@@ -27,6 +26,14 @@ void read_name_choice(const Section& s, std::string_view key,
                       const std::vector<std::string_view>& names, std::string& out) {
   std::size_t index = 0;
   if (s.choice(key, names, index)) out = std::string(names[index]);
+}
+
+// The values of run.<engine>.normal_law: the names of that engine's law registry.
+std::vector<std::string_view> law_names(std::string_view engine) {
+  const EngineRow* row = find_engine(engine);
+  if (!row || !row->normal_laws) return {};
+  const std::span<const std::string_view> names = row->normal_laws();
+  return {names.begin(), names.end()};
 }
 
 void read_cell(const Section& s, const MaterialTable& materials, Scene& scene) {
@@ -152,7 +159,7 @@ void read_box2d(const Section& s, Box2dSettings& b) {
 
 void read_dem(const Section& s, DemSettings& d) {
   s.number("dt", d.dt, positive());
-  read_name_choice(s, "normal_law", normal_law_names(), d.normal_law);
+  read_name_choice(s, "normal_law", law_names("dem"), d.normal_law);
   s.number("skin", d.skin, non_negative());
   s.number("inertia_factor", d.inertia_factor, interval(0.0, false, 1.0, true));
 }
@@ -178,18 +185,21 @@ void check_run_times(const Section& s, const RunSpec& r) {
   }
 }
 
-// The dem engine integrates explicitly: refuse steps that cannot resolve a contact.
-void check_dem_step(const Section& run, const Scene& scene) {
-  if (scene.run.engine != "dem") return;
-  const double rayleigh = scene_rayleigh_time(scene);
-  const double limit = kMaxDemStepFraction * rayleigh;
-  if (scene.run.dem.dt <= limit) return;
-  const Section dem = run.sub("dem");
-  const std::string message = "run.dem.dt = " + format_plain(scene.run.dem.dt) +
-                              " s is above 20% of the Rayleigh time " + format_short(rayleigh) +
-                              " s (limit " + format_short(limit) + " s; the paper used under 10%)";
-  if (dem.has("dt")) dem.fail("dt", message);
-  run.fail_at("engine", "run.dem.dt", message + "; the default dt applies: set run.dem.dt");
+// The chosen engine's checks (engines/registry.h: periodic support, its own rules such as the
+// dem time step), refused at the line of the key at fault; a key the file does not give is
+// refused at run.engine, since the engine choice makes its default wrong.
+void check_engine(const Section& doc, const Scene& scene) {
+  const SceneFindings findings = check_scene_for_engine(scene);
+  if (findings.refusals.empty()) return;
+  const SceneFinding& f = findings.refusals.front();
+  Section table = doc;
+  std::string_view rest = f.key;
+  for (std::size_t dot; (dot = rest.find('.')) != std::string_view::npos;
+       rest.remove_prefix(dot + 1))
+    table = table.sub(rest.substr(0, dot));
+  if (table.has(rest)) table.fail(rest, f.message);
+  doc.sub("run").fail_at(
+      "engine", f.key, f.message + "; the default " + std::string(rest) + " applies: set " + f.key);
 }
 
 void read_run(const Section& s, RunSpec& r) {
@@ -270,7 +280,7 @@ Scene scene_from_table(const toml::table& root, const Locator& locator,
   read_pairs(doc.sub("pairs"), scene.pairs);
   read_basal(doc.sub("basal"), scene.basal);
   read_run(doc.sub("run"), scene.run);
-  check_dem_step(doc.sub("run"), scene);
+  check_engine(doc, scene);
   read_prep(doc.sub("prep"), base_directory, scene.prep);
   read_measure(doc.sub("measure"), scene.cell, scene.measure);
   read_output(doc.sub("output"), scene.output);

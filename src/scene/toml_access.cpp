@@ -41,19 +41,6 @@ Range positive() { return interval(0.0, false, std::numeric_limits<double>::infi
 Range non_negative() { return interval(0.0, true, std::numeric_limits<double>::infinity(), true); }
 Range interval(double lo, bool lo_in, double hi, bool hi_in) { return {lo, lo_in, hi, hi_in}; }
 
-std::string format_plain(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
-std::string format_short(double v) {
-  char buffer[64];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 4);
-  return std::string(buffer, result.ptr);
-}
-
 std::string format_number(double v) {
   std::string text = format_plain(v);
   if (text.find_first_of(".eni") == std::string::npos) text += ".0";  // keep it a TOML float

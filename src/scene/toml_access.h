@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/vec2.h"
 
 namespace granbox::scene_detail {
@@ -45,11 +46,11 @@ Range positive();      // (0, inf)
 Range non_negative();  // [0, inf)
 Range interval(double lo, bool lo_in, double hi, bool hi_in);
 
-// Shortest text that reads back to the same double (std::to_chars), TOML float syntax
-// ("1.0", "2e-05"); format_plain leaves integral values bare ("1"), for messages.
+// Shortest text that reads back to the same double, in TOML float syntax ("1.0", "2e-05");
+// format_plain (core/number_text.h) leaves integral values bare ("1"), for messages.
 std::string format_number(double v);
-std::string format_plain(double v);
-std::string format_short(double v);  // 4 significant digits, for derived values in messages
+using granbox::format_plain;
+using granbox::format_short;
 
 // One table of the document (possibly absent: then every getter finds nothing).
 class Section {

@@ -80,6 +80,13 @@ const Case kCases[] = {
      "key 'grains.packing_fraction'"},
     {"unstable_dt", "[run]\nengine = \"dem\"\n[run.dem]\ndt = 1e-4\n", "",
      "scene.toml:4: key 'run.dem.dt'.*Rayleigh time"},
+    {"periodic_box2d", "", "--set cell.periodic_x=true",
+     "scene.toml: key 'cell.periodic_x': the box2d engine has no periodic boundaries.*given by "
+     "--set"},
+    {"periodic_box2d_in_file", "[cell]\nperiodic_x = true\n", "",
+     "scene.toml:2: key 'cell.periodic_x'.*use walls"},
+    {"packing_fraction_jams", "[cell]\nLx = 0.1\nLy = 0.1\n[grains]\npacking_fraction = 0.84\n",
+     "--quiet", "scene.toml: key 'grains.packing_fraction': the grains jam"},
     {"unknown_engine", "[run]\nengine = \"bullet\"\n", "",
      "scene.toml:2: key 'run.engine'.*box2d.*dem"},
     {"bad_override", "", "--set grains.packing_fraction=high", "--set"},

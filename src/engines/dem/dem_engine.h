@@ -2,15 +2,25 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <string_view>
 
 #include "engines/engine.h"
+#include "engines/registry.h"
 
 namespace granbox {
 
 // The reference engine: soft-disk Hertz-Mindlin DEM with tangential history, basal friction
 // with a static regime, velocity-Verlet integration (docs/dem-engine.md). Throws InputError
-// for a time step above 20% of the Rayleigh time or an unknown run.dem.normal_law.
+// for a scene that check_dem_scene refuses or an unknown run.dem.normal_law.
 std::unique_ptr<Engine> make_dem_engine(const Scene& scene, const Packing& packing);
+
+// The dem row's scene check: the explicit-step rule of core/rayleigh.h (run.dem.dt refused
+// above kStepLimitFraction of the Rayleigh time, warned about above kStepAdviceFraction).
+void check_dem_scene(const Scene& scene, SceneFindings& findings);
+
+// The names of the normal-law registry (law_registry.cpp), for run.dem.normal_law.
+std::span<const std::string_view> dem_normal_law_names();
 
 // Facts about a running dem engine, for reports and benchmarks.
 struct DemEngineInfo {

@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iostream>
 #include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/rayleigh.h"
 #include "engines/dem/contact_laws.h"
+#include "engines/dem/dem_engine.h"
+#include "engines/dem/law_registry.h"
 
 namespace granbox::dem {
 namespace {
@@ -36,16 +38,10 @@ const Material& class_material(const Scene& scene, int c) {
 void check_dem_settings(const Scene& scene) {
   const DemSettings& s = scene.run.dem;
   if (!(s.dt > 0.0)) throw dem_error(scene, "run.dem.dt", "time step must be positive");
-  const double tr = scene_rayleigh_time(scene);
-  const std::string ratio = std::to_string(100.0 * s.dt / tr);
-  if (s.dt > 0.2 * tr)
-    throw dem_error(scene, "run.dem.dt",
-                    "time step " + std::to_string(s.dt) + " s is " + ratio +
-                        "% of the Rayleigh time " + std::to_string(tr) +
-                        " s; the dem engine refuses more than 20%");
-  if (s.dt > 0.1 * tr)
-    std::cerr << "warning: dem time step is " << ratio << "% of the Rayleigh time " << tr
-              << " s (above 10%)\n";
+  SceneFindings findings;
+  check_dem_scene(scene, findings);
+  if (!findings.refusals.empty())
+    throw dem_error(scene, findings.refusals.front().key, findings.refusals.front().message);
   if (!(s.skin >= 0.0)) throw dem_error(scene, "run.dem.skin", "skin must be >= 0");
   if (!(s.inertia_factor > 0.0))
     throw dem_error(scene, "run.dem.inertia_factor", "inertia factor must be positive");
@@ -105,3 +101,29 @@ void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {
 }
 
 }  // namespace granbox::dem
+
+namespace granbox {
+
+void check_dem_scene(const Scene& scene, SceneFindings& findings) {
+  const double dt = scene.run.dem.dt;
+  const double rayleigh = scene_rayleigh_time(scene);
+  const auto share = [&](double fraction) {
+    return format_short(100.0 * fraction) + "% of the Rayleigh time " + format_short(rayleigh) +
+           " s";
+  };
+  if (dt > kStepLimitFraction * rayleigh) {
+    findings.refusals.push_back(
+        {"run.dem.dt",
+         "run.dem.dt = " + format_plain(dt) + " s is above " + share(kStepLimitFraction) +
+             " (limit " + format_short(kStepLimitFraction * rayleigh) +
+             " s; the paper used under " + format_short(100.0 * kStepAdviceFraction) + "%)"});
+  } else if (dt > kStepAdviceFraction * rayleigh) {
+    findings.warnings.push_back({"run.dem.dt", "run.dem.dt = " + format_plain(dt) + " s is above " +
+                                                   share(kStepAdviceFraction) +
+                                                   "; contacts may be poorly resolved"});
+  }
+}
+
+std::span<const std::string_view> dem_normal_law_names() { return dem::normal_law_names(); }
+
+}  // namespace granbox

@@ -1,6 +1,6 @@
 #pragma once
 // Turning a Scene and a Packing into the dem engine's arrays and constants, and checking the
-// time step against the Rayleigh time.
+// scene's dem settings (the time step against the Rayleigh time).
 #include <vector>
 
 #include "core/packing.h"
@@ -10,8 +10,9 @@
 
 namespace granbox::dem {
 
-// Throws InputError (key run.dem.dt) when dt is not positive or above 20% of the Rayleigh
-// time; writes a warning to stderr above 10%. Also checks skin, inertia factor, threads.
+// Throws InputError (the key at fault) for settings the engine cannot run: dt not positive or
+// refused by check_dem_scene (the registry's check, which the scene reader already ran for a
+// scene read from a file), skin, inertia factor, threads.
 void check_dem_settings(const Scene& scene);
 
 // The order the engine keeps the disks in (internal index -> packing index): intruders first as

@@ -1,5 +1,8 @@
 #include "engines/dem/law_registry.h"
 
+#include <array>
+#include <iterator>
+
 namespace granbox::dem {
 namespace {
 
@@ -25,9 +28,18 @@ constexpr NormalLawEntry kNormalLaws[] = {
     entry<HertzDiskLaw>("hertz_disk"),
 };
 
+// The rows' names, for the scene reader (through the engine registry).
+constexpr auto kNormalLawNames = [] {
+  std::array<std::string_view, std::size(kNormalLaws)> names{};
+  for (std::size_t k = 0; k < names.size(); ++k) names[k] = kNormalLaws[k].name;
+  return names;
+}();
+
 }  // namespace
 
 std::span<const NormalLawEntry> normal_laws() { return kNormalLaws; }
+
+std::span<const std::string_view> normal_law_names() { return kNormalLawNames; }
 
 const NormalLawEntry* find_normal_law(std::string_view name) {
   for (const NormalLawEntry& e : kNormalLaws)

@@ -19,6 +19,9 @@ struct NormalLawEntry {
 
 std::span<const NormalLawEntry> normal_laws();
 
+// The rows' names, in the same order (the values run.dem.normal_law accepts).
+std::span<const std::string_view> normal_law_names();
+
 // nullptr if no law has that name.
 const NormalLawEntry* find_normal_law(std::string_view name);
 
