@@ -1,5 +1,11 @@
+# The engine by role (dem_engine_class.h lists them), its set-up, contact list and law registry.
 add_library(granbox_dem STATIC
   dem_engine.cpp
+  dem_integrator.cpp
+  dem_threading.cpp
+  dem_readout.cpp
+  dem_checkpoint.cpp
+  dem_test_hooks.cpp
   dem_setup.cpp
   contact_list.cpp
   law_registry.cpp)

@@ -34,8 +34,8 @@ struct SlotConstants {
 };
 
 struct ContactList {
-  std::vector<int> first;                // body id i
-  std::vector<int> second;               // body id j > i, or a WallId (< 0)
+  std::vector<int> first;                // internal index i (particles.h), ascending
+  std::vector<int> second;               // internal index j > i, or a WallId (< 0)
   std::vector<double> spring;            // tangential history s along t, m
   std::vector<SlotConstants> constants;  // per slot
   // Body p's entries: contrib[offsets[p] .. offsets[p+1]), first those of the slots where p is

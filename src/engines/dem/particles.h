@@ -1,6 +1,7 @@
 #pragma once
 // Structure-of-arrays state of the dem engine's disks, laid out for the step loop.
-// Index = body id; intruders first.
+// Index = the engine's internal index: intruders first (as in the packing), then the grains in
+// locality order (dem_setup.h locality_order), not the body id; the engine maps the two.
 #include <cstdint>
 #include <vector>
 

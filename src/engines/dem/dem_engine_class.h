@@ -1,0 +1,98 @@
+#pragma once
+// The dem engine's class, shared by the files that implement it by role
+// (internal to this folder; the rest of granbox sees engines/dem/dem_engine.h):
+//   dem_engine.cpp      construction, the step, the Verlet-list rebuild, facts,
+//   factory dem_integrator.cpp  forces, kicks and drifts (velocity Verlet), the
+//   two parallel loops dem_threading.cpp   how those loops share the disks and
+//   slots between threads dem_readout.cpp     Snapshot / BodyState /
+//   ContactRecord for the rest of granbox dem_checkpoint.cpp  save_state /
+//   restore_state dem_test_hooks.cpp  set_dem_body_velocity,
+//   set_dem_basal_torque, dem_engine_info
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/basal.h"
+#include "core/packing.h"
+#include "core/scene.h"
+#include "engines/dem/contact_list.h"
+#include "engines/dem/dem_engine.h"
+#include "engines/dem/force_kernel.h"
+#include "engines/dem/law_registry.h"
+#include "engines/dem/particles.h"
+
+namespace granbox::dem {
+
+class DemEngine final : public Engine {
+public:
+  DemEngine(const Scene &scene, const Packing &packing);
+  std::string_view name() const override { return "dem"; }
+  double dt() const override { return dt_; }
+  double time() const override { return time_; }
+  std::int64_t steps() const override { return steps_; }
+  void step() override;
+  void snapshot(Snapshot &out, bool with_contacts) const override;
+  void intruders(std::vector<BodyState> &out) const override;
+  bool supports_checkpoints() const override { return true; }
+  std::string save_state() const override;
+  void restore_state(const std::string &bytes) override;
+  DemEngineInfo info() const;
+  void set_basal_torque(bool enabled) { basal_torque_ = enabled; }
+  // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
+  void set_velocity(int body_id, const Vec2 &velocity, double omega);
+
+private:
+  bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
+  double predict(int i); // next position of disk i; returns its squared move
+                         // since the rebuild
+  void predict_all();
+  void rebuild();
+  void evaluate_forces(double history_dt, double kick, double angle_dt);
+  void split_slots(); // slot_split_ from body_split_ and the current list
+  void rebalance();
+  void gather_contacts(int i, double &fx, double &fy, double &torque) const;
+  double update_body(int i, double kick, double angle_dt);
+  BodyState body_state(int i) const;
+  void append_contact(int k, std::vector<ContactRecord> &out) const;
+
+  double dt_ = 0.0;
+  double inverse_dt_ = 0.0; // 1/s
+  double skin_ = 0.0;       // m
+  int threads_ = 1;
+  int intruder_count_ = 0;
+  bool velocity_mode_ = true;
+  double imposed_velocity_ = 0.0; // m/s
+  double thrust_ = 0.0;           // N
+  bool fix_rotation_ = true;
+  bool basal_torque_ = true; // false: no plate torque (peer comparisons only)
+  BasalFriction basal_[2];   // per PartnerClass (grain, intruder)
+  double gravity_ = 0.0;     // m/s^2
+  double threshold_speed_ = 0.0; // m/s
+  double rayleigh_time_ = 0.0;   // s
+  const NormalLawEntry *law_ = nullptr;
+  PairConstants table_[9]; // [3 * class_i + class_j]
+  Box box_;
+  Particles p_;               // in locality order (locality_order)
+  std::vector<int> order_;    // internal index -> body id (packing index)
+  std::vector<int> index_of_; // body id -> internal index
+  ContactList list_;
+  std::vector<double> ref_x_, ref_y_;   // positions at the last rebuild, m
+  std::vector<double> next_x_, next_y_; // x_{n+1} = x_n + dt v_{n+1/2}, m
+  double next_move2_ =
+      0.0; // largest squared move of next_ since the rebuild, m^2
+  std::vector<Vec2> drive_force_; // per intruder, N
+  std::int64_t rebuilds_ = 0;
+  // Work sharing (work_split.h, dem_threading.cpp): thread t takes the disks
+  // [body_split_[t], body_split_[t+1]) and the slots whose first disk is among
+  // them, a contiguous, spatially compact range each; the split follows the
+  // threads' measured speed every 32 steps.
+  std::vector<int> body_split_;
+  std::vector<int> slot_split_;
+  std::vector<double> busy_; // per thread, s of work since the last rebalance
+  int balance_steps_ = 0;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+} // namespace granbox::dem

@@ -1,0 +1,151 @@
+// Velocity Verlet with the closing half kick of a step and the opening half
+// kick of the next merged into one kick of dt (update_body): between steps vx,
+// vy, omega hold the half-step values v_{n+1/2} and fx, fy, torque the forces
+// F_n; the reported velocity is v_n = v_{n+1/2} - (dt/2) F_n / m. Drift:
+// x_{n+1} = x_n + dt v_{n+1/2}, computed by the same pass as the kick (into
+// next_x_, next_y_; the step starts by swapping them in) and the angle at the
+// start of that pass, so that a step runs two parallel loops: contacts, then
+// bodies.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engines/dem/basal_force.h"
+#include "engines/dem/dem_engine_class.h"
+
+namespace granbox::dem {
+namespace {
+
+// Plate friction on a disk whose velocity is imposed: the drive keeps the
+// velocity, so there is nothing to stop within a step. Sliding: the full mu_d N
+// against v; static (V below v'): the plate holds against the in-plane force up
+// to mu_s N.
+Vec2 imposed_basal_force(const Vec2 &velocity, const Vec2 &other_force,
+                         const BasalLimits &limits) {
+  if (limits.sliding && velocity.squaredNorm() > 0.0)
+    return -limits.max_force * velocity.normalized();
+  return basal_friction_force(Vec2(0.0, 0.0), other_force, 1.0, 0.0, limits);
+}
+
+} // namespace
+
+inline double DemEngine::predict(int i) {
+  const Particles &p = p_;
+  double x = p.x[i] + dt_ * p.vx[i];
+  if (box_.periodic_x)
+    x -= box_.length_x * std::floor(x / box_.length_x);
+  const double y = p.y[i] + dt_ * p.vy[i];
+  next_x_[i] = x, next_y_[i] = y;
+  const double mx = box_.wrap_dx(x - ref_x_[i]), my = y - ref_y_[i];
+  return mx * mx + my * my;
+}
+
+// After the velocities changed outside a step (set_velocity, restore_state):
+// the same arithmetic as the fused pass, so the continuation is bit for bit the
+// same.
+void DemEngine::predict_all() {
+  next_move2_ = 0.0;
+  for (int i = 0; i < p_.count; ++i)
+    next_move2_ = std::max(next_move2_, predict(i));
+}
+
+// Contact forces at x_{n+1} with the half-step velocities, then every body's
+// resultant, its kick by `kick` (dt inside a step, dt/2 at the start) and its
+// next position; the angle advances by angle_dt with the velocity before the
+// kick (dt inside a step, 0 at the start). Each loop runs over the threads'
+// ranges (dem_threading.cpp).
+void DemEngine::evaluate_forces(double history_dt, double kick,
+                                double angle_dt) {
+  const KernelContext ctx{&p_, box_, table_, history_dt};
+  const int ranges = threads_;
+  split_slots();
+  using Clock = std::chrono::steady_clock;
+  double max_move2 = 0.0;
+#pragma omp parallel num_threads(ranges) if (ranges > 1)                       \
+    reduction(max                                                              \
+              : max_move2)
+  {
+    // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
+    // threads).
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < ranges;
+         t += team) { // busy_[t] is written by its thread only
+      const auto begin = Clock::now();
+      law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1]);
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+#pragma omp barrier
+    for (int t = me; t < ranges; t += team) {
+      const auto begin = Clock::now();
+      for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
+        max_move2 = std::max(max_move2, update_body(i, kick, angle_dt));
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+  }
+  next_move2_ = max_move2;
+  if (ranges > 1 && ++balance_steps_ == 32)
+    rebalance();
+}
+
+// Sums disk i's contact slots in list order (the same order whoever calls it).
+void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out,
+                                double &tq_out) const {
+  double fx = 0.0, fy = 0.0,
+         tq = 0.0; // locals: no store per term through the references
+  const BodyForce *entries = list_.contrib.data();
+  const int end = list_.offsets[i + 1];
+  for (int r = list_.offsets[i]; r < end; ++r) {
+    const BodyForce &f = entries[r];
+    fx += f.fx, fy += f.fy, tq += f.torque;
+  }
+  fx_out = fx, fy_out = fy, tq_out = tq;
+}
+
+// Sums disk i's contact slots, adds basal friction and driving, kicks the
+// velocity and predicts the next position (returns its squared move since the
+// last rebuild).
+double DemEngine::update_body(int i, double kick, double angle_dt) {
+  Particles &p = p_;
+  if (angle_dt != 0.0)
+    p.angle[i] += angle_dt * p.omega[i];
+  double fx, fy, tq;
+  gather_contacts(i, fx, fy, tq);
+  const bool intruder = i < intruder_count_;
+  if (intruder && !velocity_mode_)
+    fx += thrust_;
+  const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i],
+               r = p.radius[i];
+  const BasalFriction &mu = basal_[p.partner_class[i]];
+  // One regime for force and torque, chosen by the slip speed |v| + |omega| r
+  // (the fastest point of the face relative to the plate), as the box2d engine
+  // does.
+  const double speed = std::sqrt(vx * vx + vy * vy);
+  const BasalLimits limits = basal_limits(
+      mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
+  const Vec2 basal =
+      imposed(i) ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
+                 : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m,
+                                        inverse_dt_, limits);
+  const double basal_torque =
+      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
+  const double plate_torque = basal_torque_ ? basal_torque : 0.0;
+  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(),
+  p.basal_torque[i] = plate_torque;
+  fx += basal.x(), fy += basal.y(), tq += plate_torque;
+  p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
+  if (intruder)
+    drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+  if (imposed(i)) {
+    if (!fix_rotation_)
+      p.omega[i] += kick * tq * p.inv_inertia[i];
+  } else {
+    p.vx[i] += kick * fx * p.inv_mass[i];
+    p.vy[i] += kick * fy * p.inv_mass[i];
+    p.omega[i] += kick * tq * p.inv_inertia[i];
+  }
+  return predict(i);
+}
+
+} // namespace granbox::dem

@@ -1,0 +1,103 @@
+// What the dem engine shows the rest of granbox: BodyState per disk and
+// ContactRecord per touching pair, by body id (packing order), whatever order
+// the engine keeps the disks in.
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "engines/dem/dem_engine_class.h"
+
+namespace granbox::dem {
+
+BodyState DemEngine::body_state(int i) const {
+  const Particles &p = p_;
+  BodyState b;
+  b.id = order_[i];
+  b.kind = static_cast<BodyKind>(p.kind[i]);
+  b.radius = p.radius[i];
+  b.mass = p.mass[i];
+  b.inertia = p.inertia[i];
+  b.position = Vec2(p.x[i], p.y[i]);
+  b.angle = p.angle[i];
+  const double back =
+      imposed(i) ? 0.0 : 0.5 * dt_; // v_n = v_{n+1/2} - (dt/2) F_n / m
+  b.velocity = Vec2(p.vx[i] - back * p.fx[i] * p.inv_mass[i],
+                    p.vy[i] - back * p.fy[i] * p.inv_mass[i]);
+  const double spin_back = imposed(i) && fix_rotation_ ? 0.0 : 0.5 * dt_;
+  b.omega = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
+  double fx, fy, tq;
+  gather_contacts(i, fx, fy, tq);
+  b.contact_force = Vec2(fx, fy);
+  b.contact_torque = tq;
+  b.basal_force = Vec2(p.basal_fx[i], p.basal_fy[i]);
+  b.basal_torque = p.basal_torque[i];
+  if (i < intruder_count_)
+    b.drive_force = drive_force_[i];
+  return b;
+}
+
+void DemEngine::append_contact(int k, std::vector<ContactRecord> &out) const {
+  const Particles &p = p_;
+  const int i = list_.first[k], j = list_.second[k];
+  ContactRecord c;
+  c.i = order_[i], c.j = j >= 0 ? order_[j] : j;
+  double nx, ny;
+  if (j >= 0) {
+    const double dx = box_.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
+    const double reach = p.radius[i] + p.radius[j], d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach)
+      return;
+    const double d = std::sqrt(d2);
+    nx = dx / d, ny = dy / d, c.overlap = reach - d;
+  } else {
+    double gap;
+    wall_geometry(j, box_, p.x[i], p.y[i], gap, nx, ny);
+    if (gap >= p.radius[i])
+      return;
+    c.overlap = p.radius[i] - gap;
+  }
+  const double arm = p.radius[i] - 0.5 * c.overlap;
+  c.normal = Vec2(nx, ny);
+  c.point = Vec2(p.x[i] + arm * nx, p.y[i] + arm * ny);
+  // The damping can make the applied normal force slightly attractive at the
+  // end of a fast collision (LIGGGHTS without limitForce); the record keeps its
+  // repulsive part only.
+  const SlotForce f = list_.slot_force(k);
+  c.normal_force = std::max(0.0, f.fx * nx + f.fy * ny);
+  c.tangential_force = -f.fx * ny + f.fy * nx;
+  if (c.j >= 0 &&
+      c.i >
+          c.j) { // as body ids i < j: the same contact seen from the other side
+    std::swap(c.i, c.j);
+    c.normal = -c.normal; // t flips with n and so does the force on "j": N and
+                          // T are unchanged
+  }
+  out.push_back(c);
+}
+
+void DemEngine::snapshot(Snapshot &out, bool with_contacts) const {
+  out.time = time_;
+  out.step = steps_;
+  out.intruder_count = intruder_count_;
+  out.bodies.resize(p_.count);
+  for (int i = 0; i < p_.count; ++i)
+    out.bodies[order_[i]] = body_state(i);
+  out.contacts.clear();
+  if (!with_contacts)
+    return;
+  for (int k = 0; k < list_.size(); ++k)
+    append_contact(k, out.contacts);
+  // Body-id order, whatever order the engine keeps the disks in.
+  std::sort(out.contacts.begin(), out.contacts.end(),
+            [](const ContactRecord &a, const ContactRecord &b) {
+              return a.i != b.i ? a.i < b.i : a.j < b.j;
+            });
+}
+
+void DemEngine::intruders(std::vector<BodyState> &out) const {
+  out.resize(intruder_count_);
+  for (int i = 0; i < intruder_count_; ++i)
+    out[i] = body_state(i);
+}
+
+} // namespace granbox::dem

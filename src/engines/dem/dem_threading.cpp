@@ -1,0 +1,27 @@
+// How the dem engine's two parallel loops share a step (work_split.h): thread t
+// takes the disks [body_split_[t], body_split_[t+1]) and the pair slots whose
+// first disk is among them. The list is sorted by first disk, so each thread's
+// slots are one contiguous range; results do not depend on the split (every
+// slot and every disk is written by one thread only).
+#include <algorithm>
+
+#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/work_split.h"
+
+namespace granbox::dem {
+
+void DemEngine::split_slots() {
+  for (int t = 0; t <= threads_; ++t)
+    slot_split_[t] =
+        static_cast<int>(std::lower_bound(list_.first.begin(),
+                                          list_.first.end(), body_split_[t]) -
+                         list_.first.begin());
+}
+
+void DemEngine::rebalance() {
+  rebalance_split(body_split_, busy_);
+  std::fill(busy_.begin(), busy_.end(), 0.0);
+  balance_steps_ = 0;
+}
+
+} // namespace granbox::dem
