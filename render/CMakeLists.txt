@@ -5,7 +5,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(ZLIB REQUIRED)
 
 add_library(granbox_render STATIC
-  chains.cpp
   palette.cpp
   view.cpp
   world_layers.cpp

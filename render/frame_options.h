@@ -47,7 +47,8 @@ struct FrameOptions {
   std::optional<Rect> roi;  // region-of-interest outline, m
   std::optional<ScalarGrid> heat_map;  // e.g. packing fraction, drawn translucent over grains
   double heat_map_opacity = 0.55;      // opacity of the heat map, 0-1
-  std::optional<std::vector<bool>> load_bearing;  // per contact; unset: |f| > mean |f|
+  std::optional<std::vector<char>> load_bearing;  // per contact (1: load-bearing); unset:
+                                                  // |f| > mean |f| (core/contact_forces.h)
   double force_ratio_max = 4.0;  // |f| / mean |f| at the top of the force colour bar, -
 };
 

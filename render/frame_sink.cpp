@@ -141,7 +141,7 @@ void FrameSink::write_frame(const Image& image, int index) {
     const std::vector<std::uint8_t> bytes = encode_png(image, options_.zlib_level);
     const double encode_ms = ms_since(start);
     start = Clock::now();
-    write_file_atomically(frame_path(index), bytes);
+    write_bytes_atomic(frame_path(index), bytes);
     std::lock_guard lock(mutex_);
     stats_.encode_ms += encode_ms;
     stats_.write_ms += ms_since(start);

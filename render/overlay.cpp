@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "render/chains.h"
+#include "core/contact_forces.h"
 #include "render/world_layers.h"
 
 #pragma GCC diagnostic push

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/atomic_file.h"
+
 namespace granbox::render {
 namespace {
 
@@ -85,26 +87,13 @@ std::vector<std::uint8_t> encode_png(const Image& image, int zlib_level) {
   return out;
 }
 
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::vector<std::uint8_t>& bytes) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f)
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno) +
-                             " (choose a writable frames directory)");
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+void write_bytes_atomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
+  write_file_atomic(path.string(),
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void write_png(const Image& image, const std::filesystem::path& path, int zlib_level) {
-  write_file_atomically(path, encode_png(image, zlib_level));
+  write_bytes_atomic(path, encode_png(image, zlib_level));
 }
 
 }  // namespace granbox::render

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/chains.h"
+#include "core/contact_forces.h"
 
 namespace granbox::render {
 namespace {
@@ -134,7 +134,7 @@ void add_chains(const Snapshot& snapshot, const FrameOptions& options, const Vie
                 FrameGeometry& out) {
   const std::vector<ContactRecord>& contacts = snapshot.contacts;
   if (contacts.empty()) return;
-  const std::vector<bool> flags =
+  const std::vector<char> flags =
       options.load_bearing && options.load_bearing->size() == contacts.size()
           ? *options.load_bearing
           : load_bearing_flags(contacts);
@@ -144,7 +144,7 @@ void add_chains(const Snapshot& snapshot, const FrameOptions& options, const Vie
   out.chains.reserve(out.chains.size() + contacts.size());
   for (bool pass_load_bearing : {false, true}) {
     for (std::size_t k = 0; k < contacts.size(); ++k) {
-      if (flags[k] != pass_load_bearing) continue;
+      if ((flags[k] != 0) != pass_load_bearing) continue;
       const double ratio = mean > 0 ? contact_force_magnitude(contacts[k]) / mean : 0.0;
       const ChainStyle style = chain_style(ratio, flags[k], options.force_ratio_max);
       const double half_width = std::max(style.half_width * radius, min_half_width);

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "measure/measures.h"
-#include "output/atomic_file.h"
 #include "output/snapshot_io.h"
 #include "scene/scene_io.h"
 
@@ -32,7 +32,15 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
   }
   try {
     fs::create_directories(out_dir);
-    nlohmann::json summary = analyze_run(scene, files, out_dir);
+    std::size_t next = 0;
+    nlohmann::json summary = analyze_snapshots(
+        scene,
+        [&](Snapshot& s) {
+          if (next == files.size()) return false;
+          s = read_snapshot_file(files[next++]);
+          return true;
+        },
+        out_dir);
     summary["run_dir"] = run_dir;
     summary["snapshots_analyzed"] = files.size();
     write_file_atomic(out_dir + "/summary.json", summary.dump(2) + "\n");

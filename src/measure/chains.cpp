@@ -5,25 +5,6 @@
 
 namespace granbox {
 
-double contact_force_magnitude(const ContactRecord& c) {
-  return std::hypot(c.normal_force, c.tangential_force);
-}
-
-double mean_contact_force(const std::vector<ContactRecord>& contacts) {
-  if (contacts.empty()) return 0.0;
-  double sum = 0.0;
-  for (const ContactRecord& c : contacts) sum += contact_force_magnitude(c);
-  return sum / static_cast<double>(contacts.size());
-}
-
-std::vector<char> load_bearing_flags(const std::vector<ContactRecord>& contacts) {
-  const double mean = mean_contact_force(contacts);
-  std::vector<char> flags(contacts.size());
-  for (std::size_t k = 0; k < contacts.size(); ++k)
-    flags[k] = contact_force_magnitude(contacts[k]) > mean ? 1 : 0;
-  return flags;
-}
-
 UnionFind::UnionFind(int n) : parent_(n), size_(n, 1) {
   for (int k = 0; k < n; ++k) parent_[k] = k;
 }

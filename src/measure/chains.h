@@ -1,23 +1,15 @@
 #pragma once
-// Force chains (Radjai et al., PRL 80, 61 (1998)): at each instant the contacts whose force
-// magnitude |f| = sqrt(fn^2 + ft^2) exceeds the mean |f| over all contacts of that instant
-// are load-bearing ("strong"), the others dissipative ("weak"); and whether the load-bearing
-// network connects the intruders to each other and to each wall. docs/measurements.md.
+// Force chains (Radjai et al., PRL 80, 61 (1998)): the load-bearing split of the contacts
+// (core/contact_forces.h: |f| above the mean |f| of that instant) and whether the
+// load-bearing network connects the intruders to each other and to each wall.
+// docs/measurements.md.
 #include <array>
 #include <vector>
 
+#include "core/contact_forces.h"
 #include "core/snapshot.h"
 
 namespace granbox {
-
-// |f| of a contact, N.
-double contact_force_magnitude(const ContactRecord& c);
-
-// Mean |f| over the snapshot's contacts (0 if none), N.
-double mean_contact_force(const std::vector<ContactRecord>& contacts);
-
-// Per contact: 1 if load-bearing (|f| > mean |f|), else 0.
-std::vector<char> load_bearing_flags(const std::vector<ContactRecord>& contacts);
 
 struct ChainStats {
   int contacts = 0;                          // all contacts

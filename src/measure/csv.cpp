@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace granbox {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace granbox {
 namespace {

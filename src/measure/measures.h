@@ -5,6 +5,7 @@
 // Definitions, rules and thresholds: docs/measurements.md.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -97,10 +98,12 @@ class MeasureObserver {
   std::vector<SampleRecord> records_;
 };
 
-// `granbox analyze`: recomputes every measure from saved snapshot files (in time order),
-// writes the same files as a run into out_dir (fields under out_dir/fields) and returns the
-// summary object with its "measures" entry.
-nlohmann::json analyze_run(const Scene& scene, const std::vector<std::string>& snapshot_files,
-                           const std::string& out_dir);
+// `granbox analyze`: recomputes every measure from a run's snapshots in time order
+// (next_snapshot fills the next one, false after the last; the app reads them from the
+// snapshot files), writes the same files as a run into out_dir (fields under out_dir/fields)
+// and returns the summary object with its "measures" entry.
+nlohmann::json analyze_snapshots(const Scene& scene,
+                                 const std::function<bool(Snapshot&)>& next_snapshot,
+                                 const std::string& out_dir);
 
 }  // namespace granbox

@@ -1,12 +1,4 @@
 #pragma once
-// Files that are either complete or absent: write to a temporary file beside the target,
-// fsync, rename over the target. A full disk or an unwritable directory throws
-// std::runtime_error naming the path and the system error; the old file (if any) stays.
-#include <string>
-#include <string_view>
-
-namespace granbox {
-
-void write_file_atomic(const std::string& path, std::string_view contents);
-
-}  // namespace granbox
+// The atomic write lives in core (core/atomic_file.h), so that every layer uses the same one;
+// this header stays for the app files that still include it by this name.
+#include "core/atomic_file.h"

@@ -1,4 +1,4 @@
 # Viewer dumps: LAMMPS/LIGGGHTS dump custom + dump local (OVITO), VTK XML PolyData (ParaView).
 add_library(granbox_dumps STATIC
   ${CMAKE_CURRENT_LIST_DIR}/lammps_dump.cpp ${CMAKE_CURRENT_LIST_DIR}/vtk_dump.cpp)
-target_link_libraries(granbox_dumps PUBLIC granbox_core granbox_measure PRIVATE granbox_output)
+target_link_libraries(granbox_dumps PUBLIC granbox_core PRIVATE granbox_output)

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "measure/chains.h"
+#include "core/contact_forces.h"
 
 namespace granbox {
 namespace {

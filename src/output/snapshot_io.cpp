@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace granbox {
 namespace {

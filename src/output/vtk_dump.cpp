@@ -3,8 +3,8 @@
 #include <charconv>
 #include <cstdio>
 
-#include "measure/chains.h"
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
+#include "core/contact_forces.h"
 
 namespace granbox {
 namespace {

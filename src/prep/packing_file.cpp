@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "prep/packing_prep.h"
 
 namespace granbox {
@@ -166,10 +167,7 @@ void save_packing(const Packing& p, const std::string& path) {
   for (const Disk& d : p.disks)
     out << kind_name(d.kind) << ' ' << number(d.position.x()) << ' ' << number(d.position.y())
         << ' ' << number(d.radius) << '\n';
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << out.str();
-  file.close();
-  if (!file) throw std::runtime_error("cannot write packing file '" + path + "'");
+  write_file_atomic(path, out.str());  // complete or absent, never half a packing
 }
 
 Packing load_packing(const std::string& path) {

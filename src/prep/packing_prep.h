@@ -44,7 +44,8 @@ Packing prepare_packing(const Scene& scene, const std::function<void(double)>& p
 
 // Saves / loads a packing file (text: a header line "granbox-packing 1 Lx Ly periodic_x seed
 // intruders small large", then "kind x y radius" per disk, doubles as %.17g, lossless).
-// save throws std::runtime_error when the file cannot be written; load throws InputError
+// save writes atomically (core/atomic_file.h: the file is complete or absent) and throws
+// std::runtime_error when it cannot be written; load throws InputError
 // (file, line, no key) for an unreadable or malformed file.
 void save_packing(const Packing& packing, const std::string& path);
 Packing load_packing(const std::string& path);

@@ -1,4 +1,4 @@
-// MeasureObserver and analyze_run end to end on a small synthetic run.
+// MeasureObserver and analyze_snapshots end to end on a small synthetic run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -109,7 +109,15 @@ TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
     files.push_back((dir / "snapshots" / snapshot_file_name(s.step)).string());
     write_snapshot_file(s, files.back());
   }
-  const nlohmann::json summary = analyze_run(duo_scene(), files, (dir / "out").string());
+  std::size_t next = 0;
+  const nlohmann::json summary = analyze_snapshots(
+      duo_scene(),
+      [&](Snapshot& s) {
+        if (next == files.size()) return false;
+        s = read_snapshot_file(files[next++]);
+        return true;
+      },
+      (dir / "out").string());
   EXPECT_EQ(summary["measures"], live.summary_json());
   const std::vector<CsvTable> tables = live.tables();
   const std::vector<std::string> names = MeasureObserver::table_names();

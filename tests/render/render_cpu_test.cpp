@@ -1,7 +1,7 @@
 // Renderer pieces that need no GL context: chain split, frame schedule, view, labels, colours.
 #include <gtest/gtest.h>
 
-#include "render/chains.h"
+#include "core/contact_forces.h"
 #include "render/frame_schedule.h"
 #include "render/overlay.h"
 #include "render/palette.h"
@@ -20,11 +20,11 @@ TEST(ChainSplit, LoadBearingAboveMeanForceMagnitude) {
                                          contact(2, 3, {0, 0}, 3.0), contact(3, -1, {0, 0}, 6.0)};
   // mean |f| = 3 N: only the 6 N contact is above it; 3 N is not strictly above.
   EXPECT_DOUBLE_EQ(mean_contact_force(contacts), 3.0);
-  EXPECT_EQ(load_bearing_flags(contacts), (std::vector<bool>{false, false, false, true}));
+  EXPECT_EQ(load_bearing_flags(contacts), (std::vector<char>{0, 0, 0, 1}));
   contacts[0].normal_force = 3.0;
   contacts[0].tangential_force = -4.0;  // |f| = 5 N; mean becomes 4 N
   EXPECT_DOUBLE_EQ(contact_force_magnitude(contacts[0]), 5.0);
-  EXPECT_EQ(load_bearing_flags(contacts), (std::vector<bool>{true, false, false, true}));
+  EXPECT_EQ(load_bearing_flags(contacts), (std::vector<char>{1, 0, 0, 1}));
   EXPECT_TRUE(load_bearing_flags({}).empty());
 }
 

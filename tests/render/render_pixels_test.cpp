@@ -126,7 +126,7 @@ TEST_F(RenderPixels, LoadBearingChainBrightAndThickDissipativeDarkAndThin) {
 TEST_F(RenderPixels, CallerFlagsOverrideTheSplit) {
   FrameOptions options = bare(0.05, 400);
   options.chains = true;
-  options.load_bearing = std::vector<bool>{false, false, true};
+  options.load_bearing = std::vector<char>{0, 0, 1};
   const Image image = renderer_->render(chain_scene(), options);
   auto px = [](double m) { return static_cast<int>(200 + (m - 0.025) * 7680); };
   EXPECT_LT(luminance(image.pixel(px(0.01 + 0.5 * 0.00225), 199)), 90);

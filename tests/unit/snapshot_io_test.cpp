@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 using namespace granbox;
 

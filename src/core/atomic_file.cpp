@@ -1,4 +1,4 @@
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>

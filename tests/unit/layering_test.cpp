@@ -1,0 +1,61 @@
+// The layers of ARCHITECTURE.md, read from the sources: core depends on nothing of ours;
+// measure, output and render on core only (helpers they share live in core); prep on core;
+// the scene reader on core and the engine registry's small header only.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every `#include "dir/..."` of the files under `folder` whose dir (or, for a header named in
+// allowed_headers, whose whole path) is not allowed.
+std::vector<std::string> foreign_includes(const std::string& folder,
+                                          const std::set<std::string>& allowed_dirs,
+                                          const std::set<std::string>& allowed_headers = {}) {
+  const std::regex include_line("^#include \"([a-z_0-9]+)/([^\"]+)\"");
+  std::vector<std::string> found;
+  const fs::path root = fs::path(GRANBOX_SOURCE_DIR) / folder;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".h" && ext != ".cpp") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    std::smatch m;
+    while (std::getline(in, line)) {
+      if (!std::regex_search(line, m, include_line)) continue;
+      const std::string dir = m[1], header = m[1].str() + "/" + m[2].str();
+      if (allowed_dirs.count(dir) || allowed_headers.count(header)) continue;
+      found.push_back(fs::relative(entry.path(), GRANBOX_SOURCE_DIR).string() + ": " + header);
+    }
+  }
+  return found;
+}
+
+void expect_none(const std::vector<std::string>& found) {
+  for (const std::string& f : found) ADD_FAILURE() << "layer crossed: " << f;
+}
+
+TEST(Layering, CoreDependsOnNothingElse) { expect_none(foreign_includes("src/core", {"core"})); }
+
+TEST(Layering, MeasureOutputAndRenderDependOnCoreOnly) {
+  expect_none(foreign_includes("src/measure", {"core", "measure"}));
+  expect_none(foreign_includes("src/output", {"core", "output"}));
+  expect_none(foreign_includes("render", {"core", "render"}));
+}
+
+TEST(Layering, PrepAndSceneDependOnCoreAndTheRegistryHeaderOnly) {
+  expect_none(foreign_includes("src/prep", {"core", "prep"}));
+  expect_none(foreign_includes("src/scene", {"core", "scene"}, {"engines/registry.h"}));
+}
+
+TEST(Layering, TheCheckSeesAForeignInclude) {  // the scan itself works
+  EXPECT_FALSE(foreign_includes("src/app", {"core", "app"}).empty());
+}
+
+}  // namespace
