@@ -5,6 +5,7 @@ function(granbox_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})  # support/
   target_compile_definitions(${T_NAME} PRIVATE
     GRANBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GRANBOX_BINARY_DIR="${PROJECT_BINARY_DIR}")

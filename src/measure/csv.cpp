@@ -1,24 +1,13 @@
 #include "measure/csv.h"
 
-#include <cstdio>
-
 #include "core/atomic_file.h"
+#include "core/csv.h"
 
 namespace granbox {
 
 std::string CsvTable::text() const {
-  std::string out;
-  for (std::size_t k = 0; k < header.size(); ++k) out += (k ? "," : "") + header[k];
-  out += '\n';
-  char buf[32];
-  for (const std::vector<double>& row : rows) {
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      std::snprintf(buf, sizeof(buf), "%.10g", row[k]);
-      if (k) out += ',';
-      out += buf;
-    }
-    out += '\n';
-  }
+  std::string out = csv_header_line(header);
+  for (const std::vector<double>& row : rows) append_csv_row(out, row);
   return out;
 }
 

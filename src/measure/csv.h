@@ -1,6 +1,6 @@
 #pragma once
-// A small numeric table written as CSV: one header line (names carry units, e.g. t_s), then
-// one line per row, values with 10 significant digits.
+// A small numeric table written whole (atomically) in the one CSV format (core/csv.h: header
+// names carry units, e.g. t_s; values with 10 significant digits).
 #include <string>
 #include <vector>
 

@@ -2,10 +2,10 @@
 
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "core/contact_forces.h"
+#include "output/append_file.h"
 
 namespace granbox {
 namespace {
@@ -38,13 +38,6 @@ std::string header(const char* count_label, std::size_t count, const Snapshot& s
                 static_cast<long long>(s.step), count_label, count, cell.periodic_x ? "pp" : "ff",
                 cell.length_x, cell.length_y, -kHalfThickness, kHalfThickness);
   return buf;
-}
-
-void append(const std::string& path, const std::string& text, bool truncate) {
-  std::ofstream out(path, truncate ? std::ios::trunc : std::ios::app);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 }  // namespace
@@ -97,10 +90,15 @@ std::string lammps_contact_frame(const Snapshot& s, const CellSpec& cell) {
 LammpsDumpWriter::LammpsDumpWriter(std::string dir, CellSpec cell)
     : dir_(std::move(dir)), cell_(cell) {}
 
+LammpsDumpWriter::~LammpsDumpWriter() = default;
+
 void LammpsDumpWriter::write(const Snapshot& s) {
-  append(particles_path(), lammps_particle_frame(s, cell_), !started_);
-  append(contacts_path(), lammps_contact_frame(s, cell_), !started_);
-  started_ = true;
+  if (!particles_) {
+    particles_ = std::make_unique<AppendFile>(particles_path());
+    contacts_ = std::make_unique<AppendFile>(contacts_path());
+  }
+  particles_->append(lammps_particle_frame(s, cell_));
+  contacts_->append(lammps_contact_frame(s, cell_));
 }
 
 }  // namespace granbox

@@ -11,10 +11,12 @@
 //     contact point; n from id1 to id2; fn >= 0; ft signed on id2 along t = (-ny, nx); load_bearing
 //     1 when |f| exceeds the instant's mean |f|).
 // Box: x and y from the cell (ff, or pp along x when periodic), z in [-0.01, 0.01] m, pp.
+#include <memory>
 #include <string>
 
 #include "core/scene.h"
 #include "core/snapshot.h"
+#include "output/append_file.h"
 
 namespace granbox {
 
@@ -31,6 +33,10 @@ inline int lammps_partner_id(int j) { return j < 0 ? j : j + 1; }
 class LammpsDumpWriter {
  public:
   LammpsDumpWriter(std::string dir, CellSpec cell);
+  ~LammpsDumpWriter();
+  // Appends one frame to each file (the first call creates them). Frames are written whole:
+  // on a failed write the file is cut back to its last whole frame and std::runtime_error
+  // names it (output/append_file.h).
   void write(const Snapshot& snapshot);
   std::string particles_path() const { return dir_ + "/particles.dump"; }
   std::string contacts_path() const { return dir_ + "/contacts.dump"; }
@@ -38,7 +44,7 @@ class LammpsDumpWriter {
  private:
   std::string dir_;
   CellSpec cell_;
-  bool started_ = false;
+  std::unique_ptr<AppendFile> particles_, contacts_;  // created by the first write
 };
 
 }  // namespace granbox

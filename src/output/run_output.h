@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "output/append_file.h"
+
 namespace granbox {
 
 // Whether `dir` may hold a new run; touches nothing. Refuses (std::invalid_argument, message
@@ -16,7 +18,8 @@ void check_run_directory(const std::string& dir, bool force);
 // is emptied.
 void prepare_run_directory(const std::string& dir, bool force);
 
-// A CSV file written row by row; the header names every column with its unit (t_s, x_m, ...).
+// A CSV file written row by row in the one CSV format (core/csv.h); the header names every
+// column with its unit (t_s, x_m, ...).
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
@@ -24,25 +27,20 @@ class CsvWriter {
   // recorded earlier with bytes_written()) and appends from there.
   CsvWriter(const std::string& path, std::size_t column_count, long long valid_bytes);
   ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
 
-  // Appends one row to the buffer (values formatted with %.9g).
+  // Appends one row to the buffer.
   void row(const std::vector<double>& values);
   // Writes the buffered rows. On failure the file is cut back to its last complete row and
-  // std::runtime_error names the file and the system error.
+  // std::runtime_error names the file and the system error (output/append_file.h).
   void flush();
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
   // Bytes written to the file so far (always a whole number of rows).
-  long long bytes_written() const { return committed_; }
+  long long bytes_written() const { return file_.bytes(); }
 
  private:
-  void write_all(const std::string& bytes);
-  std::string path_;
-  int fd_ = -1;
+  AppendFile file_;
   std::size_t columns_ = 0;
-  std::string pending_;      // complete rows not yet written
-  long long committed_ = 0;  // bytes of the file known to end on a row boundary
+  std::string pending_;  // complete rows not yet written
 };
 
 }  // namespace granbox

@@ -11,6 +11,7 @@
 #include "lattices.h"
 #include "output/lammps_dump.h"
 #include "output/vtk_dump.h"
+#include "support/file_size_limit.h"
 
 namespace granbox {
 namespace {
@@ -69,6 +70,37 @@ TEST(Dumps, LammpsFramesHaveTheDocumentedLayout) {
             std::string::npos);
   EXPECT_NE(local.find("\n5 -4 0.3 0.4 0 0 1 0 6 0 1\n"), std::string::npos);  // wall, strong
   EXPECT_NE(local.find("\n2 3 0 0 0 1 0 0 2 0 0\n"), std::string::npos);       // weak
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A dump grows by whole frames: a frame that cannot be written (full disk) is cut back, and
+// the files hold the earlier frames exactly.
+TEST(Dumps, LammpsFrameThatFailsIsCutBackToTheLastWholeFrame) {
+  const fs::path dir = fresh_dir("measure_lammps_full_disk_test");
+  LammpsDumpWriter writer(dir.string(), CellSpec{});
+  Snapshot s = small_snapshot();
+  writer.write(s);
+  const std::string particles = read_file(writer.particles_path());
+  const std::string contacts = read_file(writer.contacts_path());
+  ASSERT_EQ(particles, lammps_particle_frame(s, CellSpec{}));
+  s.step += 100;
+  try {
+    const test::FileSizeLimit full_disk(particles.size() + 100);  // less than a frame
+    writer.write(s);
+    ADD_FAILURE() << "the frame was written past the limit";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particles.dump"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_file(writer.particles_path()), particles);
+  EXPECT_EQ(read_file(writer.contacts_path()), contacts);
+  writer.write(s);  // room again: the next frame follows the last whole one
+  EXPECT_EQ(read_file(writer.particles_path()), particles + lammps_particle_frame(s, CellSpec{}));
 }
 
 TEST(Dumps, LammpsReadDumpReadsTheParticles) {

@@ -7,6 +7,7 @@
 
 #include "prep/packing_prep.h"
 #include "prep_checks.h"
+#include "support/file_size_limit.h"
 
 namespace granbox {
 namespace {
@@ -38,6 +39,30 @@ Packing awkward_packing() {
              {Vec2(5e-324, 0.09999999999999999), 0.002, BodyKind::small_grain},
              {Vec2(3.141592653589793e-2, 2.0 / 3.0 * 0.1), 0.0025, BodyKind::large_grain}};
   return p;
+}
+
+// A packing file is complete or absent: a write that fails half way (full disk) leaves the
+// earlier file as it was and no temporary file beside it.
+TEST(PackingFile, FailedSaveLeavesTheEarlierFileWhole) {
+  const std::string path = temp_path("atomic.txt");
+  Packing small = awkward_packing();
+  save_packing(small, path);
+  const std::string before = read_all(path);
+  Packing big = small;
+  for (int k = 0; k < 200; ++k)
+    big.disks.push_back({Vec2(0.01 + 0.0004 * k, 0.2), 0.002, BodyKind::small_grain});
+  try {
+    const test::FileSizeLimit full_disk(before.size() + 100);
+    save_packing(big, path);
+    ADD_FAILURE() << "the save did not fail";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_all(path), before);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  save_packing(big, path);  // and with room it is written
+  EXPECT_EQ(load_packing(path).disks.size(), big.disks.size());
+  std::filesystem::remove(path);
 }
 
 TEST(PackingFile, RoundTripIsBitExact) {

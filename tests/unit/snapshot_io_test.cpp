@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "measure/csv.h"
+#include "support/file_size_limit.h"
 
 using namespace granbox;
 
@@ -139,6 +141,47 @@ TEST(CsvWriter, ContinuesFromARecordedRowBoundary) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "t_s,x_m\n0,1.5\n0.1,9.5\n");
+  std::filesystem::remove(path);
+}
+
+// One CSV format (core/csv.h): the run's rows and the measures' tables print a value alike,
+// with 10 significant digits.
+TEST(CsvFormat, RunRowsAndMeasureTablesAreTheSameFormat) {
+  const auto path = std::filesystem::temp_directory_path() / "granbox_csv_format_test.csv";
+  const std::vector<double> row = {0.1, 1.0 / 3.0, 12345.6789012345, -2e-7};
+  {
+    CsvWriter w(path.string(), {"a_s", "b_m", "c_N", "d_1"});
+    w.row(row);
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string expected = "a_s,b_m,c_N,d_1\n0.1,0.3333333333,12345.6789,-2e-07\n";
+  EXPECT_EQ(text.str(), expected);
+  EXPECT_EQ((CsvTable{{"a_s", "b_m", "c_N", "d_1"}, {row}}.text()), expected);
+  std::filesystem::remove(path);
+}
+
+// On a full disk the file is cut back to its last complete row, not only reported.
+TEST(CsvWriter, FullDiskCutsTheFileBackToTheLastCompleteRow) {
+  const auto path = std::filesystem::temp_directory_path() / "granbox_csv_full_disk_test.csv";
+  std::string written;
+  {
+    CsvWriter w(path.string(), {"t_s", "x_m"});
+    w.row({0.0, 1.5});
+    w.flush();
+    {
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      written = text.str();
+    }
+    for (int k = 0; k < 50; ++k) w.row({0.1 * k, 2.5});
+    const test::FileSizeLimit full_disk(written.size() + 20);  // room for part of the rows
+    EXPECT_THROW(w.flush(), std::runtime_error);
+    EXPECT_EQ(w.bytes_written(), static_cast<long long>(written.size()));
+    EXPECT_EQ(std::filesystem::file_size(path), written.size());
+  }  // with room again, the writer's destructor writes the rows it still holds
   std::filesystem::remove(path);
 }
 
