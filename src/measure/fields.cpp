@@ -7,27 +7,13 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/byte_codec.h"
 
 namespace granbox {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr char kMagic[8] = {'G', 'B', 'F', 'I', 'E', 'L', 'D', '1'};
-
-template <typename T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-template <typename T>
-T take(const std::string& in, std::size_t& pos, const std::string& source) {
-  if (pos + sizeof(T) > in.size())
-    throw std::runtime_error("field file '" + source + "' is truncated");
-  T v;
-  std::memcpy(&v, in.data() + pos, sizeof(T));
-  pos += sizeof(T);
-  return v;
-}
 
 }  // namespace
 
@@ -81,38 +67,34 @@ CoarseField coarse_grain(const Snapshot& s, const CellSpec& cell, const FieldOpt
 }
 
 std::string encode_field(const CoarseField& f) {
-  std::string out(kMagic, sizeof(kMagic));
-  put(out, f.time);
-  put<std::int64_t>(out, f.step);
-  put<std::int32_t>(out, f.nx);
-  put<std::int32_t>(out, f.ny);
-  for (double v : {f.x0, f.y0, f.hx, f.hy}) put(out, v);
-  for (const std::vector<float>* a : {&f.packing, &f.vx, &f.vy})
-    out.append(reinterpret_cast<const char*>(a->data()), a->size() * sizeof(float));
-  return out;
+  ByteWriter out;
+  out.raw(std::string_view(kMagic, sizeof(kMagic)));
+  out.value(f.time);
+  out.value<std::int64_t>(f.step);
+  out.value<std::int32_t>(f.nx);
+  out.value<std::int32_t>(f.ny);
+  for (double v : {f.x0, f.y0, f.hx, f.hy}) out.value(v);
+  for (const std::vector<float>* a : {&f.packing, &f.vx, &f.vy}) out.elements(*a);
+  return out.take();
 }
 
 CoarseField decode_field(const std::string& in, const std::string& source) {
-  if (in.size() < sizeof(kMagic) || std::memcmp(in.data(), kMagic, sizeof(kMagic)) != 0)
+  ByteReader r(in, "field file '" + source + "' is truncated");
+  if (!r.skip_prefix(std::string_view(kMagic, sizeof(kMagic))))
     throw std::runtime_error("'" + source + "' is not a granbox field file");
-  std::size_t pos = sizeof(kMagic);
   CoarseField f;
-  f.time = take<double>(in, pos, source);
-  f.step = take<std::int64_t>(in, pos, source);
-  f.nx = take<std::int32_t>(in, pos, source);
-  f.ny = take<std::int32_t>(in, pos, source);
-  f.x0 = take<double>(in, pos, source);
-  f.y0 = take<double>(in, pos, source);
-  f.hx = take<double>(in, pos, source);
-  f.hy = take<double>(in, pos, source);
+  f.time = r.value<double>();
+  f.step = r.value<std::int64_t>();
+  f.nx = r.value<std::int32_t>();
+  f.ny = r.value<std::int32_t>();
+  f.x0 = r.value<double>();
+  f.y0 = r.value<double>();
+  f.hx = r.value<double>();
+  f.hy = r.value<double>();
   const std::size_t nodes = static_cast<std::size_t>(f.nx) * f.ny;
-  if (f.nx < 0 || f.ny < 0 || in.size() != pos + 3 * nodes * sizeof(float))
+  if (f.nx < 0 || f.ny < 0 || r.left() != 3 * nodes * sizeof(float))
     throw std::runtime_error("field file '" + source + "' has the wrong size");
-  for (std::vector<float>* a : {&f.packing, &f.vx, &f.vy}) {
-    a->resize(nodes);
-    std::memcpy(a->data(), in.data() + pos, nodes * sizeof(float));
-    pos += nodes * sizeof(float);
-  }
+  for (std::vector<float>* a : {&f.packing, &f.vx, &f.vy}) r.elements(*a, nodes);
   return f;
 }
 

@@ -10,94 +10,70 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/byte_codec.h"
 
 namespace granbox {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'B', 'S', 'N', 'A', 'P', '1', '\n'};
 
-template <typename T>
-void put(std::string& out, T value) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  out.append(bytes, sizeof(T));
-}
-
-class Reader {
- public:
-  Reader(const std::string& bytes, const std::string& source) : bytes_(bytes), source_(source) {}
-  template <typename T>
-  T get() {
-    if (pos_ + sizeof(T) > bytes_.size())
-      throw std::runtime_error("snapshot file '" + source_ + "' is truncated");
-    T value;
-    std::memcpy(&value, bytes_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return value;
-  }
-  void expect_magic() {
-    if (bytes_.size() < sizeof(kMagic) || std::memcmp(bytes_.data(), kMagic, sizeof(kMagic)) != 0)
-      throw std::runtime_error("'" + source_ + "' is not a granbox snapshot file");
-    pos_ = sizeof(kMagic);
-  }
-  bool at_end() const { return pos_ == bytes_.size(); }
-
- private:
-  const std::string& bytes_;
-  const std::string& source_;
-  std::size_t pos_ = 0;
-};
+// Bytes per body and per contact record in the file.
+constexpr std::size_t kBodyBytes = 2 * sizeof(std::int32_t) + 17 * sizeof(double);
+constexpr std::size_t kContactBytes = 2 * sizeof(std::int32_t) + 7 * sizeof(double);
 
 }  // namespace
 
 std::string encode_snapshot(const Snapshot& s) {
-  std::string out;
-  out.reserve(40 + s.bodies.size() * 144 + s.contacts.size() * 64);
-  out.append(kMagic, sizeof(kMagic));
-  put(out, s.time);
-  put<std::int64_t>(out, s.step);
-  put<std::int32_t>(out, s.intruder_count);
-  put<std::int32_t>(out, static_cast<std::int32_t>(s.bodies.size()));
-  put<std::int32_t>(out, static_cast<std::int32_t>(s.contacts.size()));
+  ByteWriter out;
+  out.raw(std::string_view(kMagic, sizeof(kMagic)));
+  out.value(s.time);
+  out.value<std::int64_t>(s.step);
+  out.value<std::int32_t>(s.intruder_count);
+  out.value<std::int32_t>(static_cast<std::int32_t>(s.bodies.size()));
+  out.value<std::int32_t>(static_cast<std::int32_t>(s.contacts.size()));
   for (const BodyState& b : s.bodies) {
-    put<std::int32_t>(out, b.id);
-    put<std::int32_t>(out, static_cast<std::int32_t>(b.kind));
+    out.value<std::int32_t>(b.id);
+    out.value<std::int32_t>(static_cast<std::int32_t>(b.kind));
     for (double v : {b.radius, b.mass, b.inertia, b.position.x(), b.position.y(), b.angle,
                      b.velocity.x(), b.velocity.y(), b.omega, b.contact_force.x(),
                      b.contact_force.y(), b.basal_force.x(), b.basal_force.y(), b.contact_torque,
                      b.basal_torque, b.drive_force.x(), b.drive_force.y()})
-      put(out, v);
+      out.value(v);
   }
   for (const ContactRecord& c : s.contacts) {
-    put<std::int32_t>(out, c.i);
-    put<std::int32_t>(out, c.j);
+    out.value<std::int32_t>(c.i);
+    out.value<std::int32_t>(c.j);
     for (double v : {c.point.x(), c.point.y(), c.normal.x(), c.normal.y(), c.normal_force,
                      c.tangential_force, c.overlap})
-      put(out, v);
+      out.value(v);
   }
-  return out;
+  return out.take();
 }
 
 Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
-  Reader r(bytes, source);
-  r.expect_magic();
+  ByteReader r(bytes, "snapshot file '" + source + "' is truncated");
+  if (!r.skip_prefix(std::string_view(kMagic, sizeof(kMagic))))
+    throw std::runtime_error("'" + source + "' is not a granbox snapshot file");
   Snapshot s;
-  s.time = r.get<double>();
-  s.step = r.get<std::int64_t>();
-  s.intruder_count = r.get<std::int32_t>();
-  const std::int32_t body_count = r.get<std::int32_t>();
-  const std::int32_t contact_count = r.get<std::int32_t>();
+  s.time = r.value<double>();
+  s.step = r.value<std::int64_t>();
+  s.intruder_count = r.value<std::int32_t>();
+  const std::int32_t body_count = r.value<std::int32_t>();
+  const std::int32_t contact_count = r.value<std::int32_t>();
   if (body_count < 0 || contact_count < 0 || s.intruder_count < 0 || s.intruder_count > body_count)
     throw std::runtime_error("snapshot file '" + source + "' has an invalid header");
+  if (static_cast<std::size_t>(body_count) > r.left() / kBodyBytes ||
+      static_cast<std::size_t>(contact_count) > r.left() / kContactBytes)
+    throw std::runtime_error("snapshot file '" + source + "' is truncated");
   s.bodies.resize(static_cast<std::size_t>(body_count));
   for (BodyState& b : s.bodies) {
-    b.id = r.get<std::int32_t>();
-    const std::int32_t kind = r.get<std::int32_t>();
+    b.id = r.value<std::int32_t>();
+    const std::int32_t kind = r.value<std::int32_t>();
     if (kind < 0 || kind > 2)
       throw std::runtime_error("snapshot file '" + source + "' has an invalid body kind");
     b.kind = static_cast<BodyKind>(kind);
     double v[17];
-    for (double& x : v) x = r.get<double>();
+    for (double& x : v) x = r.value<double>();
     b.radius = v[0];
     b.mass = v[1];
     b.inertia = v[2];
@@ -113,17 +89,17 @@ Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
   }
   s.contacts.resize(static_cast<std::size_t>(contact_count));
   for (ContactRecord& c : s.contacts) {
-    c.i = r.get<std::int32_t>();
-    c.j = r.get<std::int32_t>();
+    c.i = r.value<std::int32_t>();
+    c.j = r.value<std::int32_t>();
     double v[7];
-    for (double& x : v) x = r.get<double>();
+    for (double& x : v) x = r.value<double>();
     c.point = {v[0], v[1]};
     c.normal = {v[2], v[3]};
     c.normal_force = v[4];
     c.tangential_force = v[5];
     c.overlap = v[6];
   }
-  if (!r.at_end()) throw std::runtime_error("snapshot file '" + source + "' has trailing bytes");
+  if (!r.done()) throw std::runtime_error("snapshot file '" + source + "' has trailing bytes");
   return s;
 }
 

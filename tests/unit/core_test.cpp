@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include "core/basal.h"
+#include "core/byte_codec.h"
 #include "core/packing.h"
 #include "core/scene.h"
 #include "measure/drag.h"
@@ -59,3 +63,47 @@ TEST(Core, DragDefinitions) {
   f.mode = DrivingMode::thrust;
   EXPECT_NEAR(intruder_drag(b, f), std::sqrt(0.16 + 0.16), 1e-15);
 }
+
+namespace granbox {
+namespace {
+
+// The one byte codec (core/byte_codec.h): a value is its bytes, a vector a uint64 count then
+// its elements; a short input or an impossible count throws the reader's message.
+TEST(ByteCodec, LayoutRoundTripAndTruncation) {
+  ByteWriter w;
+  w.value<std::int32_t>(7);
+  w.vector(std::vector<double>{1.5, -2.0});
+  w.vector(std::vector<Vec2>{Vec2(0.25, 0.5)});
+  const std::string bytes = w.take();
+  ASSERT_EQ(bytes.size(), 4u + (8 + 16) + (8 + 16));
+  std::uint64_t count = 0;
+  std::memcpy(&count, bytes.data() + 4, 8);
+  EXPECT_EQ(count, 2u);
+  ByteReader r(bytes, "short");
+  EXPECT_EQ(r.value<std::int32_t>(), 7);
+  std::vector<double> d;
+  r.vector(d);
+  EXPECT_EQ(d, (std::vector<double>{1.5, -2.0}));
+  std::vector<Vec2> v;
+  r.vector(v);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0], Vec2(0.25, 0.5));
+  EXPECT_TRUE(r.done());
+  ByteReader cut(std::string_view(bytes).substr(0, bytes.size() - 1), "cut short");
+  cut.value<std::int32_t>();
+  cut.vector(d);
+  try {
+    cut.vector(v);
+    ADD_FAILURE() << "a truncated vector was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "cut short");
+  }
+  ByteWriter huge;
+  huge.value<std::uint64_t>(std::uint64_t(1) << 60);  // a count no input can hold
+  const std::string h = huge.take();
+  ByteReader hr(h, "too many");
+  EXPECT_THROW(hr.vector(d), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace granbox
