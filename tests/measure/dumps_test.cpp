@@ -12,6 +12,7 @@
 #include "output/lammps_dump.h"
 #include "output/vtk_dump.h"
 #include "support/file_size_limit.h"
+#include "support/readers.h"
 
 namespace granbox {
 namespace {
@@ -105,7 +106,7 @@ TEST(Dumps, LammpsFrameThatFailsIsCutBackToTheLastWholeFrame) {
 
 TEST(Dumps, LammpsReadDumpReadsTheParticles) {
   if (std::system("command -v lmp > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "LAMMPS (lmp) not installed: apt-get install lammps";
+    GRANBOX_READER_MISSING("LAMMPS (lmp) not installed: apt-get install lammps");
   const fs::path dir = fresh_dir("measure_lammps_test");
   LammpsDumpWriter writer(dir.string(), CellSpec{});
   Snapshot s = small_snapshot();
@@ -142,7 +143,8 @@ TEST(Dumps, VtkReaderReadsParticlesAndContacts) {
                         .c_str()) == 0)
       python = candidate;
   if (python.empty())
-    GTEST_SKIP() << "no VTK reader: apt-get install python3-vtk9 (or paraview for pvpython)";
+    GRANBOX_READER_MISSING(
+        "no VTK reader: apt-get install python3-vtk9 (or paraview for pvpython)");
   const fs::path dir = fresh_dir("measure_vtk_test");
   VtkDumpWriter writer(dir.string());
   writer.write(small_snapshot());

@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "render/ffmpeg_pipe.h"
+#include "support/readers.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -155,7 +156,7 @@ TEST(FrameSink, FfmpegDyingIsAnErrorNotACrash) {
 }
 
 TEST(FrameSink, RealFfmpegWritesAnMp4) {
-  if (find_executable("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  if (find_executable("ffmpeg").empty()) GRANBOX_READER_MISSING("ffmpeg is not installed");
   const fs::path dir = fresh_directory("mp4");
   {
     FrameSink sink({.directory = dir / "frames", .png = false, .movie = dir / "out.mp4"});
