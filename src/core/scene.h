@@ -116,10 +116,20 @@ struct PrepSpec {
   std::string packing_file;     // load a saved packing instead of generating (empty: generate)
 };
 
+// Thresholds of the trajectory pattern classifier (measure/trajectories.h), in units of the
+// intruder diameter d_int; scene keys measure.pattern.*. Rules: docs/measurements.md.
+struct PatternThresholds {
+  double contact_gap = 0.25;       // clump: final distance <= d_int (1 + contact_gap), 1
+  double kept_tolerance = 0.25;    // kept: |final - initial distance| <= this d_int, 1
+  double settle_tolerance = 0.10;  // settled: final window stays within this d_int of its mean, 1
+  double final_fraction = 0.10;    // final window: this fraction of the samples (>= 1 sample), 1
+};
+
 struct MeasureSpec {
   Vec2 roi_centre{0.2, 0.2};  // centre of the fixed square region of interest, m; the reader
                               // resolves the default to the cell centre
   double roi_side = 0.16;     // side of the fixed region of interest, m (the paper's 160 mm)
+  PatternThresholds pattern;  // trajectory pattern classifier (measure.pattern.*)
 };
 
 struct OutputSpec {

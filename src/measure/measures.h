@@ -37,11 +37,12 @@ struct MeasureOptions {
   int field_every = 10;              // fields every this many samples (0: never)
   std::string field_dir;             // fields are written there as they come; created if
                                      // missing ("": not written)
-  PatternThresholds pattern;         // pattern classifier thresholds
+  PatternThresholds pattern;         // pattern classifier thresholds (measure.pattern.*)
 };
 
 // Options resolved from a scene: window from run.drag_skip, fixed ROI of side 0.16 m at the
-// cell centre, moving-ROI Dy = intruders.dy, d_int = intruders.diameter.
+// cell centre, moving-ROI Dy = intruders.dy, d_int = intruders.diameter, classifier
+// thresholds from measure.pattern.
 MeasureOptions default_measure_options(const Scene& scene);
 
 // Everything measured at one sample.

@@ -14,6 +14,7 @@ MeasureOptions default_measure_options(const Scene& scene) {
   o.roi_side = scene.measure.roi_side;
   o.moving_roi_dy = scene.intruders.dy;
   o.intruder_diameter = scene.intruders.diameter;
+  o.pattern = scene.measure.pattern;
   return o;
 }
 

@@ -34,13 +34,7 @@ struct PairSeparation {
 
 PairSeparation pair_separation(const Snapshot& snapshot, const IntruderPair& pair);
 
-// Thresholds of the pattern classifier, in units of the intruder diameter d_int.
-struct PatternThresholds {
-  double contact_gap = 0.25;       // touching: final distance <= d_int (1 + contact_gap)
-  double kept_tolerance = 0.25;    // kept: |final - initial distance| <= this d_int
-  double settle_tolerance = 0.10;  // settled: final window stays within this d_int of its mean
-  double final_fraction = 0.10;    // final window: this fraction of the samples (>= 1 sample)
-};
+// The classifier's thresholds: PatternThresholds (core/scene.h, scene keys measure.pattern.*).
 
 enum class Pattern { none, clump, attraction, separation_kept, divergence, undetermined };
 const char* pattern_name(Pattern p);

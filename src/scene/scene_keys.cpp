@@ -50,7 +50,10 @@ const std::vector<TableSchema>& scene_schema() {
         "frame_follow", "frame_window", "frame_chains", "frame_velocity", "frame_packing_map",
         "frame_roi", "movie", "dump_interval", "dump_lammps", "dump_vtk", "checkpoint_interval"},
        {}},
-      {"measure", {"roi_centre", "roi_side"}, {}},
+      {"measure", {"roi_centre", "roi_side"}, {"pattern"}},
+      {"measure.pattern",
+       {"contact_gap", "kept_tolerance", "settle_tolerance", "final_fraction"},
+       {}},
   };
   return schema;
 }

@@ -258,6 +258,11 @@ void read_measure(const Section& s, const CellSpec& cell, MeasureSpec& m) {
   if (!s.point("roi_centre", m.roi_centre))
     m.roi_centre = Vec2(cell.length_x / 2.0, cell.length_y / 2.0);
   s.number("roi_side", m.roi_side, positive());
+  const Section pattern = s.sub("pattern");
+  pattern.number("contact_gap", m.pattern.contact_gap, non_negative());
+  pattern.number("kept_tolerance", m.pattern.kept_tolerance, non_negative());
+  pattern.number("settle_tolerance", m.pattern.settle_tolerance, non_negative());
+  pattern.number("final_fraction", m.pattern.final_fraction, interval(0.0, false, 1.0, true));
 }
 
 void read_name(const Section& root, std::string& name) {

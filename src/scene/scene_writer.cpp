@@ -238,6 +238,12 @@ std::string write_scene_toml(const Scene& s) {
   w.table("measure");
   w.line("roi_centre", point(s.measure.roi_centre), "centre of the fixed region of interest, m");
   w.number("roi_side", s.measure.roi_side, "side of the fixed region of interest, m");
+  const PatternThresholds& p = s.measure.pattern;
+  w.table("measure.pattern");
+  w.number("contact_gap", p.contact_gap, "clump: final distance <= d_int (1 + gap), d_int");
+  w.number("kept_tolerance", p.kept_tolerance, "kept: |final - initial distance| <= this, d_int");
+  w.number("settle_tolerance", p.settle_tolerance, "settled: final window within this, d_int");
+  w.number("final_fraction", p.final_fraction, "final window: this share of the samples");
   write_prep_output(w, s.prep, s.output);
   return w.str();
 }

@@ -97,6 +97,21 @@ TEST(Observer, EmptyContactListsCountOnlyWhenContactsWereAskedFor) {
   EXPECT_TRUE(not_asked.summary_json()["network"].empty());
 }
 
+// The classifier reads its thresholds from the scene (measure.pattern): the duo keeps 2.5 d_int
+// between centres, separation_kept by default, a clump once contact_gap allows 3 d_int.
+TEST(Observer, PatternThresholdsComeFromTheScene) {
+  Scene scene = duo_scene();
+  MeasureObserver by_default(scene);
+  scene.measure.pattern.contact_gap = 2.0;
+  MeasureObserver wide_gap(scene);
+  for (int k = 0; k < 12; ++k) {
+    by_default.on_sample(sample(k));
+    wide_gap.on_sample(sample(k));
+  }
+  EXPECT_EQ(by_default.summary_json()["pattern"], "separation_kept");
+  EXPECT_EQ(wide_gap.summary_json()["pattern"], "clump");
+}
+
 TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
   const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_analyze_test";
   fs::remove_all(dir);

@@ -107,6 +107,10 @@ inline void expect_same_io(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.output.dump_vtk, b.output.dump_vtk);
   EXPECT_EQ(a.measure.roi_centre, b.measure.roi_centre);
   EXPECT_EQ(a.measure.roi_side, b.measure.roi_side);
+  EXPECT_EQ(a.measure.pattern.contact_gap, b.measure.pattern.contact_gap);
+  EXPECT_EQ(a.measure.pattern.kept_tolerance, b.measure.pattern.kept_tolerance);
+  EXPECT_EQ(a.measure.pattern.settle_tolerance, b.measure.pattern.settle_tolerance);
+  EXPECT_EQ(a.measure.pattern.final_fraction, b.measure.pattern.final_fraction);
   EXPECT_EQ(a.output.checkpoint_interval, b.output.checkpoint_interval);
 }
 

@@ -15,6 +15,23 @@ TEST(SceneDefaults, EmptyFileGivesTheStructDefaults) {
   EXPECT_EQ(read.source_path, "empty.toml");
 }
 
+// The pattern classifier's thresholds (docs/measurements.md), as scene keys.
+TEST(SceneDefaults, PatternThresholdsAreTheDocumentedOnesAndAreSceneKeys) {
+  const Scene s = read_scene_string("", "empty.toml");
+  EXPECT_EQ(s.measure.pattern.contact_gap, 0.25);
+  EXPECT_EQ(s.measure.pattern.kept_tolerance, 0.25);
+  EXPECT_EQ(s.measure.pattern.settle_tolerance, 0.10);
+  EXPECT_EQ(s.measure.pattern.final_fraction, 0.10);
+  const Scene set = read_scene_string(
+      "[measure.pattern]\ncontact_gap = 0.5\nkept_tolerance = 0.1\nsettle_tolerance = 0.2\n"
+      "final_fraction = 0.3\n",
+      "pattern.toml");
+  EXPECT_EQ(set.measure.pattern.contact_gap, 0.5);
+  EXPECT_EQ(set.measure.pattern.kept_tolerance, 0.1);
+  EXPECT_EQ(set.measure.pattern.settle_tolerance, 0.2);
+  EXPECT_EQ(set.measure.pattern.final_fraction, 0.3);
+}
+
 TEST(SceneDefaults, GeometryIsThePapers) {
   const Scene s = read_scene_string("", "empty.toml");
   EXPECT_EQ(s.cell.length_x, 0.4);

@@ -147,6 +147,7 @@ Scene everything_changed() {
   s.output.dump_vtk = true;
   s.measure.roi_centre = {0.11, 0.13};
   s.measure.roi_side = 0.05;
+  s.measure.pattern = {0.3, 0.2, 0.05, 0.2};
   s.output.checkpoint_interval = 2.5;
   return s;
 }
