@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -18,7 +17,7 @@ namespace fs = std::filesystem;
 std::vector<std::string> foreign_includes(const std::string& folder,
                                           const std::set<std::string>& allowed_dirs,
                                           const std::set<std::string>& allowed_headers = {}) {
-  const std::regex include_line("^#include \"([a-z_0-9]+)/([^\"]+)\"");
+  const std::string prefix = "#include \"";
   std::vector<std::string> found;
   const fs::path root = fs::path(GRANBOX_SOURCE_DIR) / folder;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -26,10 +25,13 @@ std::vector<std::string> foreign_includes(const std::string& folder,
     if (ext != ".h" && ext != ".cpp") continue;
     std::ifstream in(entry.path());
     std::string line;
-    std::smatch m;
     while (std::getline(in, line)) {
-      if (!std::regex_search(line, m, include_line)) continue;
-      const std::string dir = m[1], header = m[1].str() + "/" + m[2].str();
+      if (line.rfind(prefix, 0) != 0) continue;
+      const std::string header =
+          line.substr(prefix.size(), line.find('"', prefix.size()) - prefix.size());
+      const std::size_t slash = header.find('/');
+      if (slash == std::string::npos) continue;  // a header beside the file
+      const std::string dir = header.substr(0, slash);
       if (allowed_dirs.count(dir) || allowed_headers.count(header)) continue;
       found.push_back(fs::relative(entry.path(), GRANBOX_SOURCE_DIR).string() + ": " + header);
     }
