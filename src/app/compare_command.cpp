@@ -35,13 +35,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Scene checks of an engine that the scene reader does not make (the reader checks dt).
-void check_scene_for_engine(const Scene& scene) {
-  if (scene.run.engine == "box2d" && scene.cell.periodic_x)
-    throw InputError(scene.source_path, 0, "cell.periodic_x",
-                     "compare runs the box2d engine, which has no periodic boundaries; use walls");
-}
-
 std::atomic<int> g_compare_signal{0};
 void on_compare_signal(int sig) { g_compare_signal.store(sig); }
 
@@ -267,8 +260,7 @@ int compare_command(const CompareArgs& args) {
     for (const char* engine : {"dem", "box2d"}) {
       SceneArgs a = args.scene;
       a.engine = engine;
-      scene = load_scene(a);
-      check_scene_for_engine(scene);
+      scene = load_scene(a);  // the reader applies the engine's scene checks (registry)
     }
     dir = args.out_dir.empty() ? "runs/" + scene.name + "-compare" : args.out_dir;
     if (!scene.prep.packing_file.empty()) load_packing(scene.prep.packing_file);

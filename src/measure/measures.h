@@ -5,6 +5,7 @@
 // Definitions, rules and thresholds: docs/measurements.md.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -36,11 +37,12 @@ struct MeasureOptions {
   int field_every = 10;              // fields every this many samples (0: never)
   std::string field_dir;             // fields are written there as they come; created if
                                      // missing ("": not written)
-  PatternThresholds pattern;         // pattern classifier thresholds
+  PatternThresholds pattern;         // pattern classifier thresholds (measure.pattern.*)
 };
 
 // Options resolved from a scene: window from run.drag_skip, fixed ROI of side 0.16 m at the
-// cell centre, moving-ROI Dy = intruders.dy, d_int = intruders.diameter.
+// cell centre, moving-ROI Dy = intruders.dy, d_int = intruders.diameter, classifier
+// thresholds from measure.pattern.
 MeasureOptions default_measure_options(const Scene& scene);
 
 // Everything measured at one sample.
@@ -97,10 +99,12 @@ class MeasureObserver {
   std::vector<SampleRecord> records_;
 };
 
-// `granbox analyze`: recomputes every measure from saved snapshot files (in time order),
-// writes the same files as a run into out_dir (fields under out_dir/fields) and returns the
-// summary object with its "measures" entry.
-nlohmann::json analyze_run(const Scene& scene, const std::vector<std::string>& snapshot_files,
-                           const std::string& out_dir);
+// `granbox analyze`: recomputes every measure from a run's snapshots in time order
+// (next_snapshot fills the next one, false after the last; the app reads them from the
+// snapshot files), writes the same files as a run into out_dir (fields under out_dir/fields)
+// and returns the summary object with its "measures" entry.
+nlohmann::json analyze_snapshots(const Scene& scene,
+                                 const std::function<bool(Snapshot&)>& next_snapshot,
+                                 const std::string& out_dir);
 
 }  // namespace granbox

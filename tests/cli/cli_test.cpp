@@ -277,7 +277,7 @@ TEST(Cli, QuietRunStillPrintsWhyItFailed) {
   const fs::path out = temp_dir("quiet_failure");
   const Result r = granbox("run " + kScenes +
                            "/small.toml --set driving.mode='\"thrust\"' --set driving.thrust=1e4 "
-                           "--set run.duration=0.05 --set output.frames_interval=0 --quiet -o " +
+                           "--set run.duration=0.05 --set run.drag_skip=0 --set output.frames_interval=0 --quiet -o " +
                            out.string() + " --force");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("run failed: runaway"), std::string::npos) << r.err;

@@ -11,6 +11,8 @@
 #include "lattices.h"
 #include "output/lammps_dump.h"
 #include "output/vtk_dump.h"
+#include "support/file_size_limit.h"
+#include "support/readers.h"
 
 namespace granbox {
 namespace {
@@ -71,9 +73,40 @@ TEST(Dumps, LammpsFramesHaveTheDocumentedLayout) {
   EXPECT_NE(local.find("\n2 3 0 0 0 1 0 0 2 0 0\n"), std::string::npos);       // weak
 }
 
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A dump grows by whole frames: a frame that cannot be written (full disk) is cut back, and
+// the files hold the earlier frames exactly.
+TEST(Dumps, LammpsFrameThatFailsIsCutBackToTheLastWholeFrame) {
+  const fs::path dir = fresh_dir("measure_lammps_full_disk_test");
+  LammpsDumpWriter writer(dir.string(), CellSpec{});
+  Snapshot s = small_snapshot();
+  writer.write(s);
+  const std::string particles = read_file(writer.particles_path());
+  const std::string contacts = read_file(writer.contacts_path());
+  ASSERT_EQ(particles, lammps_particle_frame(s, CellSpec{}));
+  s.step += 100;
+  try {
+    const test::FileSizeLimit full_disk(particles.size() + 100);  // less than a frame
+    writer.write(s);
+    ADD_FAILURE() << "the frame was written past the limit";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particles.dump"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_file(writer.particles_path()), particles);
+  EXPECT_EQ(read_file(writer.contacts_path()), contacts);
+  writer.write(s);  // room again: the next frame follows the last whole one
+  EXPECT_EQ(read_file(writer.particles_path()), particles + lammps_particle_frame(s, CellSpec{}));
+}
+
 TEST(Dumps, LammpsReadDumpReadsTheParticles) {
   if (std::system("command -v lmp > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "LAMMPS (lmp) not installed: apt-get install lammps";
+    GRANBOX_READER_MISSING("LAMMPS (lmp) not installed: apt-get install lammps");
   const fs::path dir = fresh_dir("measure_lammps_test");
   LammpsDumpWriter writer(dir.string(), CellSpec{});
   Snapshot s = small_snapshot();
@@ -110,7 +143,8 @@ TEST(Dumps, VtkReaderReadsParticlesAndContacts) {
                         .c_str()) == 0)
       python = candidate;
   if (python.empty())
-    GTEST_SKIP() << "no VTK reader: apt-get install python3-vtk9 (or paraview for pvpython)";
+    GRANBOX_READER_MISSING(
+        "no VTK reader: apt-get install python3-vtk9 (or paraview for pvpython)");
   const fs::path dir = fresh_dir("measure_vtk_test");
   VtkDumpWriter writer(dir.string());
   writer.write(small_snapshot());

@@ -1,4 +1,4 @@
-// MeasureObserver and analyze_run end to end on a small synthetic run.
+// MeasureObserver and analyze_snapshots end to end on a small synthetic run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -97,6 +97,21 @@ TEST(Observer, EmptyContactListsCountOnlyWhenContactsWereAskedFor) {
   EXPECT_TRUE(not_asked.summary_json()["network"].empty());
 }
 
+// The classifier reads its thresholds from the scene (measure.pattern): the duo keeps 2.5 d_int
+// between centres, separation_kept by default, a clump once contact_gap allows 3 d_int.
+TEST(Observer, PatternThresholdsComeFromTheScene) {
+  Scene scene = duo_scene();
+  MeasureObserver by_default(scene);
+  scene.measure.pattern.contact_gap = 2.0;
+  MeasureObserver wide_gap(scene);
+  for (int k = 0; k < 12; ++k) {
+    by_default.on_sample(sample(k));
+    wide_gap.on_sample(sample(k));
+  }
+  EXPECT_EQ(by_default.summary_json()["pattern"], "separation_kept");
+  EXPECT_EQ(wide_gap.summary_json()["pattern"], "clump");
+}
+
 TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
   const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_analyze_test";
   fs::remove_all(dir);
@@ -109,7 +124,15 @@ TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
     files.push_back((dir / "snapshots" / snapshot_file_name(s.step)).string());
     write_snapshot_file(s, files.back());
   }
-  const nlohmann::json summary = analyze_run(duo_scene(), files, (dir / "out").string());
+  std::size_t next = 0;
+  const nlohmann::json summary = analyze_snapshots(
+      duo_scene(),
+      [&](Snapshot& s) {
+        if (next == files.size()) return false;
+        s = read_snapshot_file(files[next++]);
+        return true;
+      },
+      (dir / "out").string());
   EXPECT_EQ(summary["measures"], live.summary_json());
   const std::vector<CsvTable> tables = live.tables();
   const std::vector<std::string> names = MeasureObserver::table_names();
