@@ -49,6 +49,8 @@ void decode_checkpoint(const std::string& bytes, const std::string& source, RunL
   for (auto& series : s.drag_series) r.vector(series);
   s.stalled_since = r.value<double>();
   s.snapshots_written = r.value<std::int32_t>();
+  s.energy.initial = r.value<double>();
+  s.energy.drive_work = r.value<double>();
   engine_state = std::string(r.raw(r.value<std::uint64_t>()));
   if (!r.done()) throw std::runtime_error("checkpoint '" + source + "' has trailing bytes");
 }

@@ -103,10 +103,14 @@ TEST(Checkpoint, RoundTripIsLossless) {
   s.drag_series = {{1, 2, 3}, {4, 5}};
   s.stalled_since = 0.25;
   s.snapshots_written = 9;
+  s.energy.initial = 1.5e-4;
+  s.energy.drive_work = 0.0375;
   const std::string engine_state("\0\1binary engine bytes", 21);
   RunLoopState r;
   std::string e;
   decode_checkpoint(encode_checkpoint(s, engine_state), "mem", r, e);
+  EXPECT_EQ(r.energy.initial, s.energy.initial);
+  EXPECT_EQ(r.energy.drive_work, s.energy.drive_work);
   EXPECT_EQ(r.step, s.step);
   EXPECT_EQ(r.time, s.time);
   EXPECT_EQ(r.intruder_csv_bytes, s.intruder_csv_bytes);
