@@ -44,7 +44,7 @@ double number_at(const json& j, std::initializer_list<const char*> path, double 
 
 class Builder {
  public:
-  explicit Builder(Comparison& c) : c_(c) {}
+  Builder(Comparison& c, double noise) : c_(c), noise_(noise) {}
   void add(const std::string& name, const std::string& unit, double test, double reference,
            double tolerance, bool absolute, double test_se = -1, double ref_se = -1) {
     ComparedQuantity q;
@@ -62,7 +62,10 @@ class Builder {
       q.difference =
           reference != 0 ? (test - reference) / std::abs(reference) : (test == 0 ? 0.0 : INFINITY);
     q.judged = tolerance >= 0 && std::isfinite(test) && std::isfinite(reference);
-    q.agrees = !q.judged || std::abs(q.difference) <= tolerance;
+    const double noise =
+        test_se >= 0 && ref_se >= 0 ? noise_ * std::sqrt(test_se * test_se + ref_se * ref_se) : 0.0;
+    q.allowed = (absolute ? tolerance : tolerance * std::abs(reference)) + noise;
+    q.agrees = !q.judged || std::abs(test - reference) <= q.allowed;
     if (q.judged && !q.agrees) {
       std::ostringstream o;
       o.precision(4);
@@ -72,7 +75,8 @@ class Builder {
         o << (q.difference >= 0 ? "+" : "") << q.difference << ", tolerance " << tolerance << ")";
       else
         o << (q.difference >= 0 ? "+" : "") << 100 * q.difference << " %, tolerance "
-          << 100 * tolerance << " %)";
+          << 100 * tolerance << " %, allowed with the noise "
+          << 100 * q.allowed / std::abs(reference) << " %)";
       c_.disagreements.push_back(o.str());
     }
     c_.quantities.push_back(q);
@@ -85,6 +89,7 @@ class Builder {
 
  private:
   Comparison& c_;
+  double noise_;  // standard errors allowed beyond the tolerance
 };
 
 // Load-bearing contacts / all contacts, from the chain counts' time averages.
@@ -128,7 +133,7 @@ Comparison compare_runs(const EngineRun& test, const EngineRun& reference, const
   }
   const json& t = test.summary;
   const json& r = reference.summary;
-  Builder b(c);
+  Builder b(c, tol.noise);
 
   // Drag: the per-step time average of each intruder (summary "intruder"), and the group.
   const json empty = json::array();
@@ -258,6 +263,7 @@ json comparison_json(const Comparison& c, const EngineRun& test, const EngineRun
                  {reference.engine + "_stderr", x.reference_stderr},
                  {x.absolute ? "difference" : "relative_difference", x.difference},
                  {"tolerance", x.tolerance},
+                 {"allowed_difference", x.allowed},
                  {"judged", x.judged},
                  {"agrees", x.agrees}});
   j["quantities"] = q;
@@ -283,7 +289,8 @@ std::string comparison_markdown(const Comparison& c, const EngineRun& test,
       << (has ? s.value("steps", 0) : 0) << " | " << format(has ? s.value("wall_time_s", 0.0) : NAN)
       << " | " << format(run->cpu_s) << " | " << format(sim > 0 ? run->cpu_s / sim : NAN) << " |\n";
   }
-  o << "\n| quantity | box2d | dem | difference | tolerance | |\n|---|---|---|---|---|---|\n";
+  o << "\n| quantity | box2d | dem | difference | tolerance | allowed (+ noise) | |\n"
+       "|---|---|---|---|---|---|---|\n";
   for (const ComparedQuantity& q : c.quantities) {
     const auto with_se = [&](double v, double se) {
       std::string s = format(v);
@@ -300,12 +307,18 @@ std::string comparison_markdown(const Comparison& c, const EngineRun& test,
                  : "-";
       tol = q.tolerance >= 0 ? format(100 * q.tolerance) + " %" : "-";
     }
+    std::string allowed = "-";
+    if (q.judged)
+      allowed =
+          q.absolute
+              ? format(q.allowed)
+              : (q.reference != 0 ? format(100 * q.allowed / std::abs(q.reference)) + " %" : "-");
     o << "| " << q.name << " | " << with_se(q.test, q.test_stderr) << " | "
       << with_se(q.reference, q.reference_stderr) << " | " << diff << " | " << tol << " | "
-      << (!q.judged ? "" : (q.agrees ? "ok" : "**DISAGREE**")) << " |\n";
+      << allowed << " | " << (!q.judged ? "" : (q.agrees ? "ok" : "**DISAGREE**")) << " |\n";
   }
   if (!c.test_pattern.empty())
-    o << "| pattern | " << c.test_pattern << " | " << c.reference_pattern << " | | "
+    o << "| pattern | " << c.test_pattern << " | " << c.reference_pattern << " | | | "
       << (c.pattern_judged ? "same" : "-") << " | "
       << (!c.pattern_judged ? "" : (c.pattern_agrees ? "ok" : "**DISAGREE**")) << " |\n";
   o << "\n**Verdict: " << c.verdict << "**";

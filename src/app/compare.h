@@ -28,6 +28,8 @@ struct ComparedQuantity {
   double reference_stderr = -1.0;  // idem
   double difference = 0.0;  // (test - reference) / |reference|, or test - reference if absolute
   double tolerance = -1.0;  // < 0: reported, not judged
+  double allowed = 0.0;     // |test - reference| allowed: tolerance plus the noise allowance,
+                            // in the quantity's unit
   bool absolute = false;    // difference and tolerance in the quantity's unit
   bool judged = false;
   bool agrees = true;

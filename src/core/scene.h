@@ -171,6 +171,9 @@ struct CompareSpec {
   double separation = 0.25;   // final centre-centre distance of each intruder pair, relative
   double end_time = 0.25;     // simulated time to the run's end condition, relative
   bool pattern = true;        // the group pattern (clump, attraction, ...) must be the same
+  // A time average also agrees when the difference is within `noise` combined standard errors
+  // sqrt(se_box2d^2 + se_dem^2) beyond the tolerance: not a significant difference.
+  double noise = 2.0;  // standard errors, non-dimensional; 0: tolerance only
 };
 
 struct Scene {

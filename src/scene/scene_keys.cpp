@@ -56,7 +56,7 @@ const std::vector<TableSchema>& scene_schema() {
        {}},
       {"compare",
        {"drag", "Z", "N", "rho", "load_bearing", "cavity_area", "separation", "end_time",
-        "pattern"},
+        "pattern", "noise"},
        {}},
   };
   return schema;

@@ -277,6 +277,7 @@ void read_compare(const Section& s, CompareSpec& c) {
   s.number("separation", c.separation);
   s.number("end_time", c.end_time);
   s.boolean("pattern", c.pattern);
+  s.number("noise", c.noise, non_negative());
 }
 
 void read_name(const Section& root, std::string& name) {

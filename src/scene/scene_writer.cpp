@@ -260,6 +260,7 @@ std::string write_scene_toml(const Scene& s) {
   w.number("separation", c.separation, tol);
   w.number("end_time", c.end_time, tol);
   w.boolean("pattern", c.pattern, "the group pattern must be the same");
+  w.number("noise", c.noise, "standard errors of a time average allowed beyond the tolerance");
   return w.str();
 }
 

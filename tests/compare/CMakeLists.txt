@@ -6,3 +6,6 @@ add_dependencies(compare_suite_test granbox)
 granbox_add_test(NAME compare_verdict_test SOURCES compare_verdict_test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(compare_verdict_test granbox)
+granbox_add_test(NAME compare_paper_test SOURCES compare_paper_test.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS "long;nosan" TIMEOUT 7200)
+add_dependencies(compare_paper_test granbox)

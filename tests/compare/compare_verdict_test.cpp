@@ -43,12 +43,13 @@ nlohmann::json compare(const std::string& scene, const std::string& extra, int& 
 }
 
 // The verdict can say "disagree" and names the quantity: the same small run with a drag
-// tolerance no two engines meet (0.01 %).
+// tolerance no two engines meet (0.01 %) and no allowance for the statistical noise.
 TEST(CompareSuite, VerdictNamesTheQuantityThatDisagrees) {
   int code = -1;
-  const nlohmann::json j =
-      compare(kHere + "/single_velocity.toml",
-              "--set compare.drag=1e-4 --set run.duration=0.6 --set run.drag_skip=0.2", code);
+  const nlohmann::json j = compare(kHere + "/single_velocity.toml",
+                                   "--set compare.drag=1e-4 --set compare.noise=0 --set "
+                                   "run.duration=0.6 --set run.drag_skip=0.2",
+                                   code);
   const std::string table = j["__table"].get<std::string>();
   ASSERT_TRUE(j.contains("verdict")) << table;
   EXPECT_EQ(j["verdict"], "disagree") << table;
