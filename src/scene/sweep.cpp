@@ -206,7 +206,10 @@ SweepPlan plan_sweep(const toml::table& root, const Locator& locator) {
     std::vector<std::pair<std::string, const toml::node*>> leaves;
     zip_leaves(z, "", leaves);
     if (leaves.empty()) s.fail("zip", "must give at least one key = [values]");
-    for (const auto& [key, leaf] : leaves) {
+    for (const auto& entry : leaves) {
+      // Named copies, not a structured binding: the lambda below captures them (C++17 clang).
+      const std::string& key = entry.first;
+      const toml::node* leaf = entry.second;
       const std::string reported = "sweep.zip." + key;
       const auto fail = [&](const std::string& message) {
         locator.fail(reported, leaf->source(), message);
