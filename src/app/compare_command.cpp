@@ -19,6 +19,7 @@
 #include "app/commands.h"
 #include "app/compare.h"
 #include "app/frames.h"
+#include "app/sweep_dir.h"
 #include "core/error.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
@@ -37,12 +38,6 @@ namespace fs = std::filesystem;
 
 std::atomic<int> g_compare_signal{0};
 void on_compare_signal(int sig) { g_compare_signal.store(sig); }
-
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("granbox") : p.string();
-}
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
