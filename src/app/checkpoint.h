@@ -1,8 +1,10 @@
 #pragma once
 // Checkpoint files: RUN_DIR/checkpoint.bin, written atomically. They hold the run loop's own
-// state (sample accumulators, end-condition clocks, how much of each output file is valid)
-// and the engine's state (Engine::save_state). Format: magic "GBCKPT2\n", then the fields of
-// RunLoopState in order (little-endian), then u64 length + engine bytes.
+// state (end-condition clock, energy ledger), the state of every run observer
+// (core/run_observer.h: drag accumulators, how much of each output file is valid, ...) and
+// the engine's state (Engine::save_state). Format: magic "GBCKPT3\n", then the loop's fields
+// in order, u64 observer count, per observer its name and bytes (each u64 length + bytes),
+// then u64 length + engine bytes (core/byte_codec.h).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,17 +13,18 @@
 
 namespace granbox {
 
+struct ObserverState {
+  std::string name;   // RunObserver::name()
+  std::string bytes;  // RunObserver::save_state()
+};
+
 struct RunLoopState {
-  std::int64_t step = 0;                         // engine steps at the checkpoint
-  double time = 0.0;                             // simulated time at the checkpoint, s
-  double wall_time = 0.0;                        // wall time spent before, s
-  std::int64_t intruder_csv_bytes = 0;           // valid length of intruders.csv, bytes
-  std::vector<double> drag_sum;                  // per intruder, since the last sample, N
-  std::int64_t drag_steps = 0;                   // steps in drag_sum
-  std::vector<std::vector<double>> drag_series;  // per intruder, interval means, N
-  double stalled_since = -1.0;                   // s
-  std::int32_t snapshots_written = 0;            // snapshot files so far
-  EnergyLedger energy;                           // energy given to the run (runaway check)
+  std::int64_t step = 0;                 // engine steps at the checkpoint
+  double time = 0.0;                     // simulated time at the checkpoint, s
+  double wall_time = 0.0;                // wall time spent before, s
+  double stalled_since = -1.0;           // s
+  EnergyLedger energy;                   // energy given to the run (runaway check)
+  std::vector<ObserverState> observers;  // in the run's observer order
 };
 
 std::string encode_checkpoint(const RunLoopState& loop, const std::string& engine_state);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #ifdef GRANBOX_HAVE_RENDER
@@ -23,6 +24,51 @@ FrameSettings frame_settings_from_scene(const Scene& scene, const std::string& r
   f.directory = run_dir + "/frames";
   if (scene.output.movie) f.movie = run_dir + "/frames.mp4";
   return f;
+}
+
+FrameObserver::FrameObserver(const Scene& scene, const FrameSettings& settings) {
+  try {
+    recorder_ = std::make_unique<FrameRecorder>(scene, settings);
+  } catch (const std::exception& e) {
+    stop(std::string("frames disabled: ") + e.what());
+  }
+}
+
+FrameObserver::~FrameObserver() = default;
+
+void FrameObserver::stop(const std::string& note) {
+  note_ = note;
+  std::fprintf(stderr, "warning: %s\n", note_.c_str());
+  recorder_.reset();
+}
+
+void FrameObserver::on_sample(const SampleView& sample) {
+  if (!recorder_) return;
+  try {
+    recorder_->on_sample(*sample.snapshot);
+  } catch (const std::exception& e) {
+    stop(std::string("frames stopped at t = ") + std::to_string(sample.snapshot->time) +
+         " s: " + e.what());
+  }
+}
+
+void FrameObserver::on_end(nlohmann::json& summary) {
+  if (recorder_) {
+    try {
+      recorder_->finish();
+    } catch (const std::exception& e) {
+      note_ = std::string("frame writing failed: ") + e.what();
+      std::fprintf(stderr, "warning: %s\n", note_.c_str());
+    }
+  }
+  summary["frames_written"] = recorder_ ? recorder_->frames() : 0;
+  if (!note_.empty()) summary["frames_note"] = note_;
+}
+
+void FrameObserver::restore_state(const std::string&) {
+  if (!recorder_) return;
+  recorder_.reset();
+  note_ = "frames are not continued after --resume; draw them with granbox render";
 }
 
 #ifdef GRANBOX_HAVE_RENDER

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "core/run_observer.h"
 #include "core/scene.h"
 #include "core/snapshot.h"
 
@@ -42,6 +43,25 @@ class FrameRecorder {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+// The run observer of the frames: optional, so a renderer that is missing or a frame that
+// cannot be written stops the frames (with a warning on stderr and frames_note in
+// summary.json), never the run. Frames are not continued after a resume.
+class FrameObserver : public RunObserver {
+ public:
+  FrameObserver(const Scene& scene, const FrameSettings& settings);
+  ~FrameObserver() override;
+
+  std::string name() const override { return "frames"; }
+  void on_sample(const SampleView& sample) override;
+  void on_end(nlohmann::json& summary) override;  // frames_written, frames_note
+  void restore_state(const std::string& bytes) override;
+
+ private:
+  void stop(const std::string& note);
+  std::unique_ptr<FrameRecorder> recorder_;  // null: stopped or never started
+  std::string note_;                         // why frames stopped or never started
 };
 
 }  // namespace granbox

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "engines/engine.h"
 #include "output/atomic_file.h"
+#include "output/run_output.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 

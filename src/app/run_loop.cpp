@@ -10,11 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/frames.h"
+#include "app/intruder_table.h"
+#include "core/atomic_file.h"
 #include "core/rayleigh.h"
-#include "measure/drag.h"
-#include "measure/statistics.h"
-#include "output/atomic_file.h"
+#include "measure/drag_measure.h"
+#include "measure/measures.h"
+#include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
+#include "output/viewer_dumps.h"
 
 namespace granbox {
 namespace {
@@ -43,10 +47,6 @@ std::string read_file(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-const std::vector<std::string> kIntruderColumns = {
-    "t_s",         "id",   "x_m",  "y_m",        "vx_m_s", "vy_m_s",
-    "omega_rad_s", "Fx_N", "Fy_N", "Fdrive_x_N", "drag_N", "drag_mean_N"};
 
 }  // namespace
 
@@ -77,30 +77,38 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
     else
       checkpoint_note_ = "the " + std::string(engine_->name()) + " engine cannot checkpoint";
   }
+  const int intruders = packing_.intruder_count;
+  auto drag = std::make_unique<DragMeasure>(scene_.driving, intruders, scene_.run.drag_skip);
+  const DragMeasure& drag_measure = *drag;
+  observers_.push_back(std::move(drag));
+  observers_.push_back(std::make_unique<SnapshotFiles>(out_dir_));
+  observers_.push_back(std::make_unique<IntruderTable>(out_dir_ + "/intruders.csv", drag_measure));
   MeasureOptions measure_options = default_measure_options(scene_);
   measure_options.field_dir = out_dir_ + "/fields";
-  measures_ = std::make_unique<MeasureObserver>(scene_, measure_options);
-  if (scene_.output.dump_interval > 0) {
-    dumps_every_ = sample_every_ * steps_for(scene_.output.dump_interval, sample_dt);
-    std::filesystem::create_directories(out_dir_ + "/dumps/vtk");
-    if (scene_.output.dump_lammps)
-      lammps_dump_ = std::make_unique<LammpsDumpWriter>(out_dir_ + "/dumps", scene_.cell);
-    if (scene_.output.dump_vtk)
-      vtk_dump_ = std::make_unique<VtkDumpWriter>(out_dir_ + "/dumps/vtk");
-  }
-  if (scene_.output.frames_interval > 0) {
-    // Frames are optional: without a renderer the run goes on and says why in the summary.
-    try {
-      frames_ =
-          std::make_unique<FrameRecorder>(scene_, frame_settings_from_scene(scene_, out_dir_));
-    } catch (const std::exception& e) {
-      frames_note_ = std::string("frames disabled: ") + e.what();
-      std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
-    }
-  }
-  const std::size_t n = static_cast<std::size_t>(packing_.intruder_count);
-  state_.drag_sum.assign(n, 0.0);
-  state_.drag_series.assign(n, {});
+  measure_options.table_dir = out_dir_;
+  measure_options.summarise_drag = false;  // the drag is DragMeasure's
+  if (contacts_every_ != sample_every_)
+    measure_options.resume_note =
+        "resumed run: measures before the resume come from the saved snapshots "
+        "(output.contacts_interval), after it from every sample";
+  // After a resume the measures are rebuilt from the snapshot files kept by then.
+  measure_options.next_saved = [this, files = std::vector<std::string>(), next = std::size_t{0},
+                                listed = false](Snapshot& s) mutable {
+    if (!listed) files = list_snapshot_files(out_dir_);
+    listed = true;
+    if (next >= files.size()) return false;
+    s = read_snapshot_file(files[next++]);
+    return true;
+  };
+  observers_.push_back(std::make_unique<MeasureObserver>(scene_, measure_options));
+  // Frames are optional: without a renderer the run goes on and says why in the summary.
+  if (scene_.output.frames_interval > 0)
+    observers_.push_back(
+        std::make_unique<FrameObserver>(scene_, frame_settings_from_scene(scene_, out_dir_)));
+  if (scene_.output.dump_interval > 0)
+    observers_.push_back(std::make_unique<ViewerDumps>(
+        out_dir_, scene_.cell, sample_every_ * steps_for(scene_.output.dump_interval, sample_dt),
+        scene_.output.dump_lammps, scene_.output.dump_vtk));
 }
 
 RunLoop::~RunLoop() = default;
@@ -112,42 +120,30 @@ void RunLoop::resume_from_checkpoint() {
   engine_->restore_state(engine_state);
   if (engine_->steps() != state_.step)
     throw std::runtime_error("checkpoint '" + path + "' is inconsistent (step count)");
-  intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns.size(),
-                                              state_.intruder_csv_bytes);
-  // Snapshot files from after the checkpoint are written again as the run continues.
-  for (const std::string& f : list_snapshot_files(out_dir_)) {
-    const std::string name = std::filesystem::path(f).filename().string();
-    if (std::stoll(name.substr(5, 9)) > state_.step) std::filesystem::remove(f);
-  }
+  if (state_.observers.size() != observers_.size())
+    throw std::runtime_error("checkpoint '" + path + "' is inconsistent (outputs of the run)");
   std::filesystem::remove(out_dir_ + "/summary.json");
-  // The measures before the checkpoint are rebuilt from the snapshot files saved so far.
-  for (const std::string& f : list_snapshot_files(out_dir_))
-    measures_->on_sample(read_snapshot_file(f), true);
-  if (dumps_every_ > 0) {
-    // Dump files are appended frame by frame and cannot be cut back to the checkpoint.
-    lammps_dump_.reset();
-    vtk_dump_.reset();
-    measures_note_ += std::string(measures_note_.empty() ? "" : "; ") +
-                      "viewer dumps are not continued after --resume";
+  for (std::size_t k = 0; k < observers_.size(); ++k) {
+    if (state_.observers[k].name != observers_[k]->name())
+      throw std::runtime_error("checkpoint '" + path + "' is inconsistent (" +
+                               state_.observers[k].name + " where " + observers_[k]->name() +
+                               " was expected)");
+    observers_[k]->restore_state(state_.observers[k].bytes);
   }
-  if (contacts_every_ != sample_every_)
-    measures_note_ =
-        "resumed run: measures before the resume come from the saved snapshots "
-        "(output.contacts_interval), after it from every sample";
-  if (frames_) {
-    frames_.reset();
-    frames_note_ = "frames are not continued after --resume; draw them with granbox render";
-  }
+  state_.observers.clear();
   resumed_ = true;
 }
 
 double RunLoop::wall_time() const { return state_.wall_time + (wall_seconds() - wall_start_); }
 
-void RunLoop::accumulate_step() {
+void RunLoop::step_observers() {
   engine_->intruders(intruders_);
-  for (std::size_t k = 0; k < intruders_.size(); ++k)
-    state_.drag_sum[k] += intruder_drag(intruders_[k], scene_.driving);
-  ++state_.drag_steps;
+  StepView view;
+  view.step = engine_->steps();
+  view.time = engine_->time();
+  view.dt = engine_->dt();
+  view.intruders = &intruders_;
+  for (const auto& o : observers_) o->on_step(view);
   state_.energy.add_drive_power(intruders_, engine_->dt());
   if (engine_->steps() % check_every_ == 0) {
     engine_->snapshot(check_snapshot_, false);
@@ -163,37 +159,17 @@ void RunLoop::check_runaway(const Snapshot& snapshot) {
     throw std::runtime_error("runaway: " + *problem);
 }
 
-void RunLoop::sample(bool write_contacts) {
-  const double t = engine_->time();
+void RunLoop::sample(bool save_contacts) {
   engine_->snapshot(snapshot_, true);
-  if (write_contacts) {
-    write_snapshot_file(snapshot_, out_dir_ + "/snapshots/" + snapshot_file_name(engine_->steps()));
-    ++state_.snapshots_written;
-  }
   engine_->intruders(intruders_);
-  const double steps = static_cast<double>(state_.drag_steps);
-  for (std::size_t k = 0; k < intruders_.size(); ++k) {
-    const BodyState& b = intruders_[k];
-    const Vec2 medium = b.contact_force + b.basal_force;
-    const double drag = intruder_drag(b, scene_.driving);
-    const double mean = state_.drag_steps > 0 ? state_.drag_sum[k] / steps : drag;
-    intruder_csv_->row({t, static_cast<double>(b.id), b.position.x(), b.position.y(),
-                        b.velocity.x(), b.velocity.y(), b.omega, medium.x(), medium.y(),
-                        b.drive_force.x(), drag, mean});
-    // Interval means over the window after the start-up transient enter the time average.
-    const double interval_start = t - steps * engine_->dt();
-    if (state_.drag_steps > 0 && interval_start >= scene_.run.drag_skip - 1e-12)
-      state_.drag_series[k].push_back(mean);
-    state_.drag_sum[k] = 0.0;
-  }
-  state_.drag_steps = 0;
-  intruder_csv_->flush();
-  measures_->on_sample(snapshot_, true);
-  record_frame();
-  if (dumps_every_ > 0 && engine_->steps() % dumps_every_ == 0) {
-    if (lammps_dump_) lammps_dump_->write(snapshot_);
-    if (vtk_dump_) vtk_dump_->write(snapshot_);
-  }
+  SampleView view;
+  view.step = engine_->steps();
+  view.time = engine_->time();
+  view.dt = engine_->dt();
+  view.snapshot = &snapshot_;
+  view.intruders = &intruders_;
+  view.save_contacts = save_contacts;
+  for (const auto& o : observers_) o->on_sample(view);
   check_runaway(snapshot_);
 }
 
@@ -218,36 +194,14 @@ std::string RunLoop::check_end_conditions() {
   return "";
 }
 
-void RunLoop::record_frame() {
-  if (!frames_) return;
-  try {
-    frames_->on_sample(snapshot_);
-  } catch (const std::exception& e) {
-    frames_note_ =
-        std::string("frames stopped at t = ") + std::to_string(snapshot_.time) + " s: " + e.what();
-    std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
-    frames_.reset();
-  }
-}
-
-void RunLoop::finish_frames() {
-  if (!frames_) return;
-  try {
-    frames_->finish();
-  } catch (const std::exception& e) {
-    frames_note_ = std::string("frame writing failed: ") + e.what();
-    std::fprintf(stderr, "warning: %s\n", frames_note_.c_str());
-  }
-}
-
 void RunLoop::write_checkpoint() {
   if (!engine_->supports_checkpoints()) return;
-  intruder_csv_->flush();
   RunLoopState s = state_;
   s.step = engine_->steps();
   s.time = engine_->time();
   s.wall_time = wall_time();
-  s.intruder_csv_bytes = intruder_csv_->bytes_written();
+  s.observers.clear();
+  for (const auto& o : observers_) s.observers.push_back({o->name(), o->save_state()});
   write_file_atomic(out_dir_ + "/checkpoint.bin", encode_checkpoint(s, engine_->save_state()));
 }
 
@@ -274,8 +228,6 @@ RunOutcome RunLoop::run() {
   RunOutcome outcome;
   try {
     if (!resumed_) {
-      intruder_csv_ = std::make_unique<CsvWriter>(out_dir_ + "/intruders.csv", kIntruderColumns);
-      if (scene_.output.contacts) std::filesystem::create_directories(out_dir_ + "/snapshots");
       engine_->intruders(intruders_);
       engine_->snapshot(snapshot_, true);
       state_.energy.initial = kinetic_energy(snapshot_) + elastic_energy_bound(snapshot_);
@@ -285,7 +237,7 @@ RunOutcome RunLoop::run() {
     std::string reason;
     while (engine_->steps() < total_steps_) {
       engine_->step();
-      accumulate_step();
+      step_observers();
       const std::int64_t n = engine_->steps();
       reason = check_end_conditions();
       // A signal stops between samples (the checkpoint keeps the partial interval, so a
@@ -321,7 +273,6 @@ RunOutcome RunLoop::run() {
     outcome.exit_code = 1;
     outcome.message = std::string("run failed: ") + e.what();
     try {
-      if (intruder_csv_) intruder_csv_->flush();
       // The engine's state when the run failed (the step a runaway was found), for diagnosis.
       Snapshot failed;
       engine_->snapshot(failed, true);
@@ -330,9 +281,9 @@ RunOutcome RunLoop::run() {
       // Already failing; the summary below still records the first error.
     }
   }
-  finish_frames();
   write_summary(outcome);
-  if (!quiet_) std::fprintf(stderr, "%s", measures_->summary_text().c_str());
+  if (!quiet_)
+    for (const auto& o : observers_) std::fprintf(stderr, "%s", o->end_text().c_str());
   if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
   return outcome;
 }
@@ -354,39 +305,17 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["simulated_time_s"] = engine_->time();
   s["wall_time_s"] = wall_time();
   s["sample_interval_s"] = static_cast<double>(sample_every_) * engine_->dt();
-  s["snapshots_written"] = state_.snapshots_written;
   s["checkpoints"] = checkpoint_note_.empty() ? "written" : checkpoint_note_;
   s["grains"] = static_cast<int>(packing_.disks.size()) - packing_.intruder_count;
   s["intruders"] = packing_.intruder_count;
   s["packing_fraction"] = packing_.packing_fraction();
-  s["drag_window_start_s"] = scene_.run.drag_skip;
 
   json per_intruder = json::array();
   engine_->intruders(intruders_);
-  for (std::size_t k = 0; k < intruders_.size(); ++k) {
-    const BlockingResult m = blocking_standard_error(state_.drag_series[k]);
-    per_intruder.push_back({{"id", intruders_[k].id},
-                            {"drag_mean_N", m.mean},
-                            {"drag_stderr_N", m.standard_error},
-                            {"drag_stderr_converged", m.plateau_found},
-                            {"samples", state_.drag_series[k].size()},
-                            {"final_x_m", intruders_[k].position.x()},
-                            {"final_y_m", intruders_[k].position.y()}});
-  }
+  for (const BodyState& b : intruders_)
+    per_intruder.push_back(
+        {{"id", b.id}, {"final_x_m", b.position.x()}, {"final_y_m", b.position.y()}});
   s["intruder"] = per_intruder;
-  // Mean over intruders of the per-sample group mean, with its own blocked error.
-  std::vector<double> group;
-  if (!state_.drag_series.empty()) {
-    for (std::size_t i = 0; i < state_.drag_series[0].size(); ++i) {
-      double sum = 0.0;
-      for (const auto& series : state_.drag_series) sum += series[i];
-      group.push_back(sum / static_cast<double>(state_.drag_series.size()));
-    }
-  }
-  const BlockingResult g = blocking_standard_error(group);
-  s["drag_mean_over_intruders_N"] = g.mean;
-  s["drag_mean_over_intruders_stderr_N"] = g.standard_error;
-  if (!measures_note_.empty()) s["measures_note"] = measures_note_;
   // How close the run came to the runaway limits (docs: "Runaway detection").
   s["runaway_margins"] = {{"max_overlap_ratio", max_overlap_ratio_},
                           {"overlap_limit_ratio", runaway_limits_.max_overlap_ratio},
@@ -396,12 +325,15 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   json diagnostics = json::object();
   for (const auto& [name, value] : engine_->diagnostics()) diagnostics[name] = value;
   s["engine_diagnostics"] = diagnostics;
-  s["frames_written"] = frames_ ? frames_->frames() : 0;
-  if (!frames_note_.empty()) s["frames_note"] = frames_note_;
-  try {
-    measures_->finish(s, out_dir_);
-  } catch (const std::exception& e) {
-    s["measures_error"] = e.what();  // the summary itself must still be written
+  s["frames_written"] = 0;
+  // Each observer closes its outputs and adds its entries (drag, measures, notes, ...); one
+  // that fails here is named in the summary, which is still written.
+  for (const auto& o : observers_) {
+    try {
+      o->on_end(s);
+    } catch (const std::exception& e) {
+      add_summary_note(s, "output_errors", o->name() + ": " + e.what());
+    }
   }
   write_file_atomic(out_dir_ + "/summary.json", s.dump(2) + "\n");
 }

@@ -1,21 +1,19 @@
 #pragma once
-// The stepping loop of one run: engine steps, samples, end conditions, checkpoints, outputs,
-// summary. A run is either new (RunLoop::start) or continues a checkpoint (RunLoop::resume).
+// The stepping loop of one run: engine steps, samples, end conditions, signals, checkpoints,
+// the runaway check and the summary; every output and measurement is a run observer
+// (core/run_observer.h) that the loop calls. A run is either new or continues a checkpoint
+// (RunLoop::resume_from_checkpoint).
 #include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/checkpoint.h"
-#include "app/frames.h"
 #include "app/runaway.h"
 #include "core/packing.h"
+#include "core/run_observer.h"
 #include "core/scene.h"
 #include "engines/engine.h"
-#include "measure/measures.h"
-#include "output/lammps_dump.h"
-#include "output/run_output.h"
-#include "output/vtk_dump.h"
 
 namespace granbox {
 
@@ -37,8 +35,8 @@ class RunLoop {
   RunOutcome run();
 
  private:
-  void sample(bool write_contacts);
-  void accumulate_step();
+  void sample(bool save_contacts);
+  void step_observers();
   void check_runaway(const Snapshot& snapshot);
   std::string check_end_conditions();
   void write_checkpoint();
@@ -52,7 +50,6 @@ class RunLoop {
   bool quiet_;
   const std::atomic<int>* signal_;
   std::unique_ptr<Engine> engine_;
-  std::unique_ptr<CsvWriter> intruder_csv_;
   bool resumed_ = false;
 
   std::int64_t total_steps_ = 0;       // steps for the full duration
@@ -67,20 +64,14 @@ class RunLoop {
   double max_energy_ratio_ = 0.0;      // largest kinetic energy / energy supplied seen
                                        // (both since this process started)
   RunawayLimits runaway_limits_;
-  RunLoopState state_;           // everything a checkpoint must carry besides the engine
+  RunLoopState state_;           // the loop's own checkpoint state (observers keep theirs)
   double wall_start_ = 0.0;      // s
   double last_progress_ = 0.0;   // wall time of the last progress line, s
   std::int64_t first_step_ = 0;  // engine steps when this process started stepping
   std::string checkpoint_note_;  // why checkpoints are not written, if they are not
-  std::unique_ptr<MeasureObserver> measures_;  // every measurement, fed at each sample
-  std::string measures_note_;                  // how the measures were assembled, if not plainly
-  std::unique_ptr<FrameRecorder> frames_;      // movie frames (null: none asked for, or disabled)
-  std::string frames_note_;                    // why frames stopped or never started, if they did
-  std::int64_t dumps_every_ = 0;               // steps between viewer dumps (0: none)
-  std::unique_ptr<LammpsDumpWriter> lammps_dump_;
-  std::unique_ptr<VtkDumpWriter> vtk_dump_;
-  void record_frame();
-  void finish_frames();
+  // Everything that consumes the run, called in this order (core/run_observer.h): the drag
+  // measure, snapshot files, intruders.csv, the sample measures, frames, viewer dumps.
+  std::vector<std::unique_ptr<RunObserver>> observers_;
 };
 
 }  // namespace granbox

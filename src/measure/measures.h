@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_observer.h"
 #include "core/scene.h"
 #include "core/snapshot.h"
 #include "measure/cavity.h"
@@ -38,6 +39,15 @@ struct MeasureOptions {
   std::string field_dir;             // fields are written there as they come; created if
                                      // missing ("": not written)
   PatternThresholds pattern;         // pattern classifier thresholds (measure.pattern.*)
+  bool summarise_drag = true;        // summary "drag" entry and text line from the samples'
+                                     // instantaneous drag; a run leaves it to DragMeasure
+                                     // (drag_measure.h), its one drag figure
+  // As a run observer: the tables are written into table_dir at the end ("": none); a
+  // resume rebuilds the measures from the saved snapshots, in time order (next_saved fills
+  // the next one, false after the last), and says resume_note in summary.json.
+  std::string table_dir;
+  std::function<bool(Snapshot&)> next_saved;
+  std::string resume_note;
 };
 
 // Options resolved from a scene: window from run.drag_skip, fixed ROI of side 0.16 m at the
@@ -66,8 +76,8 @@ SampleRecord measure_sample(const Snapshot& snapshot, const Scene& scene,
                             const MeasureOptions& options, const std::vector<IntruderPair>& pairs,
                             bool with_cavity, bool with_contacts);
 
-// Accumulates the measures during a run (or over saved snapshots).
-class MeasureObserver {
+// Accumulates the measures during a run (a run observer) or over saved snapshots.
+class MeasureObserver : public RunObserver {
  public:
   explicit MeasureObserver(const Scene& scene);
   MeasureObserver(const Scene& scene, MeasureOptions options);
@@ -77,6 +87,15 @@ class MeasureObserver {
   // list to mean "no contact data".
   void on_sample(const Snapshot& snapshot, bool with_contacts);
   void on_sample(const Snapshot& snapshot) { on_sample(snapshot, !snapshot.contacts.empty()); }
+
+  // The run observer: every sample (contacts valid); at the end the tables into
+  // options.table_dir and summary["measures"] (a failure there is summary["measures_error"],
+  // the summary is still written); the state a checkpoint keeps is the saved snapshots.
+  std::string name() const override { return "measures"; }
+  void on_sample(const SampleView& sample) override { on_sample(*sample.snapshot, true); }
+  void on_end(nlohmann::json& summary) override;
+  std::string end_text() const override { return summary_text(); }
+  void restore_state(const std::string& bytes) override;
   // Writes drag.csv, network.csv, chains.csv, trajectories.csv, cavity.csv into out_dir
   // (which must exist) and adds summary["measures"] (every time average and the pattern).
   void finish(nlohmann::json& summary, const std::string& out_dir) const;
@@ -97,6 +116,7 @@ class MeasureObserver {
   std::vector<std::string> roles_;
   std::vector<IntruderPair> pairs_;
   std::vector<SampleRecord> records_;
+  bool resumed_ = false;  // restore_state was called
 };
 
 // `granbox analyze`: recomputes every measure from a run's snapshots in time order

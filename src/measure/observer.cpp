@@ -86,15 +86,37 @@ void MeasureObserver::finish(nlohmann::json& summary, const std::string& out_dir
   summary["measures"] = summary_json();
 }
 
+void MeasureObserver::on_end(nlohmann::json& summary) {
+  try {
+    if (options_.table_dir.empty())
+      summary["measures"] = summary_json();
+    else
+      finish(summary, options_.table_dir);
+  } catch (const std::exception& e) {
+    summary["measures_error"] = e.what();  // the summary itself must still be written
+  }
+  if (resumed_) add_summary_note(summary, "measures_note", options_.resume_note);
+}
+
+void MeasureObserver::restore_state(const std::string&) {
+  // The measures before the checkpoint are rebuilt from the snapshot files saved so far.
+  resumed_ = true;
+  if (!options_.next_saved) return;
+  Snapshot s;
+  while (options_.next_saved(s)) on_sample(s, true);
+}
+
 std::string MeasureObserver::summary_text() const {
   const nlohmann::json m = summary_json();
   std::ostringstream out;
   char line[200];
-  const auto& drag = m["drag"]["mean_over_intruders"];
-  std::snprintf(line, sizeof(line), "drag (mean over intruders): %.4g +- %.2g N (%d samples)\n",
-                drag["mean"].get<double>(), drag["stderr"].get<double>(),
-                drag["samples"].get<int>());
-  out << line;
+  if (m.contains("drag")) {
+    const auto& drag = m["drag"]["mean_over_intruders"];
+    std::snprintf(line, sizeof(line), "drag (mean over intruders): %.4g +- %.2g N (%d samples)\n",
+                  drag["mean"].get<double>(), drag["stderr"].get<double>(),
+                  drag["samples"].get<int>());
+    out << line;
+  }
   if (m["network"].contains("cell")) {
     const auto& c = m["network"]["cell"];
     std::snprintf(line, sizeof(line), "whole cell: Z = %.3f, N = %.0f, rho = %.3f\n",

@@ -82,13 +82,15 @@ json MeasureObserver::summary_json() const {
   json m;
   m["window"] = {{"t_skip_s", o.t_skip}, {"t_end_s", o.t_end}};
   m["samples"] = records_.size();
-  json drag;
-  for (std::size_t k = 0; k < roles_.size(); ++k)
-    drag["per_intruder"][roles_[k]] =
-        average(records_, o, always, [k](auto& r) { return r.drag[k]; });
-  drag["mean_over_intruders"] =
-      average(records_, o, always, [](auto& r) { return mean_of(r.drag); });
-  m["drag"] = drag;
+  if (o.summarise_drag) {
+    json drag;
+    for (std::size_t k = 0; k < roles_.size(); ++k)
+      drag["per_intruder"][roles_[k]] =
+          average(records_, o, always, [k](auto& r) { return r.drag[k]; });
+    drag["mean_over_intruders"] =
+        average(records_, o, always, [](auto& r) { return mean_of(r.drag); });
+    m["drag"] = drag;
+  }
   const char* regions[3] = {"cell", "roi", "moving_roi"};
   m["network"] = json::object();
   bool any_contacts = false;

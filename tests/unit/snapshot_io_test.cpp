@@ -97,14 +97,10 @@ TEST(Checkpoint, RoundTripIsLossless) {
   s.step = 123456;
   s.time = 0.395;
   s.wall_time = 12.5;
-  s.intruder_csv_bytes = 4096;
-  s.drag_sum = {0.1, 1.0 / 3.0};
-  s.drag_steps = 17;
-  s.drag_series = {{1, 2, 3}, {4, 5}};
   s.stalled_since = 0.25;
-  s.snapshots_written = 9;
   s.energy.initial = 1.5e-4;
   s.energy.drive_work = 0.0375;
+  s.observers = {{"drag", std::string("\0\1drag", 6)}, {"empty", ""}, {"csv", "4096"}};
   const std::string engine_state("\0\1binary engine bytes", 21);
   RunLoopState r;
   std::string e;
@@ -113,11 +109,13 @@ TEST(Checkpoint, RoundTripIsLossless) {
   EXPECT_EQ(r.energy.drive_work, s.energy.drive_work);
   EXPECT_EQ(r.step, s.step);
   EXPECT_EQ(r.time, s.time);
-  EXPECT_EQ(r.intruder_csv_bytes, s.intruder_csv_bytes);
-  EXPECT_EQ(r.drag_sum, s.drag_sum);
-  EXPECT_EQ(r.drag_series, s.drag_series);
+  EXPECT_EQ(r.wall_time, s.wall_time);
   EXPECT_EQ(r.stalled_since, s.stalled_since);
-  EXPECT_EQ(r.snapshots_written, 9);
+  ASSERT_EQ(r.observers.size(), s.observers.size());
+  for (std::size_t k = 0; k < s.observers.size(); ++k) {
+    EXPECT_EQ(r.observers[k].name, s.observers[k].name);
+    EXPECT_EQ(r.observers[k].bytes, s.observers[k].bytes);
+  }
   EXPECT_EQ(e, engine_state);
   const std::string bytes = encode_checkpoint(s, engine_state);
   EXPECT_THROW(decode_checkpoint(bytes.substr(0, bytes.size() - 1), "cut", r, e),

@@ -1,0 +1,29 @@
+#pragma once
+// The run observer that writes RUN_DIR/snapshots/snap_<step>.gbs (snapshot_io.h) at the
+// samples the run loop marks (output.contacts_interval and the last sample). A resume removes
+// the files written after the checkpoint; they are written again as the run continues.
+#include <cstdint>
+#include <string>
+
+#include "core/run_observer.h"
+
+namespace granbox {
+
+class SnapshotFiles : public RunObserver {
+ public:
+  // run_dir: the run directory; its snapshots/ folder is created with the first file.
+  explicit SnapshotFiles(std::string run_dir);
+
+  std::string name() const override { return "snapshot_files"; }
+  void on_sample(const SampleView& sample) override;
+  void on_end(nlohmann::json& summary) override;  // snapshots_written
+  std::string save_state() override;
+  void restore_state(const std::string& bytes) override;
+
+ private:
+  std::string run_dir_;
+  std::int32_t written_ = 0;      // snapshot files so far
+  std::int64_t last_sample_ = 0;  // engine step of the last sample
+};
+
+}  // namespace granbox
