@@ -1,4 +1,4 @@
-granbox_add_test(NAME cli_test SOURCES cli_test.cpp bad_input_test.cpp
+granbox_add_test(NAME cli_test SOURCES cli_test.cpp bad_input_test.cpp run_outputs_test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(cli_test granbox)
 

@@ -14,46 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli_support.h"
+
 namespace fs = std::filesystem;
+using namespace cli_test;
 
 namespace {
-
-const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox";
-const std::string kScenes = std::string(GRANBOX_SOURCE_DIR) + "/scenes";
-
-struct Result {
-  int exit_code = -1;
-  std::string err;  // stderr
-  std::string out;  // stdout
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("granbox_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// Runs granbox with args (shell-quoted by the caller where needed), capturing both streams.
-Result granbox(const std::string& args) {
-  const fs::path dir = temp_dir("io");
-  const std::string cmd =
-      kGranbox + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
 
 // Waits (up to 30 s) until a run has written more than `bytes` to `path`.
 void wait_for_file_size(const fs::path& path, std::uintmax_t bytes) {
@@ -275,10 +241,11 @@ TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
 // --quiet drops the progress and completion lines, never the reason a run failed.
 TEST(Cli, QuietRunStillPrintsWhyItFailed) {
   const fs::path out = temp_dir("quiet_failure");
-  const Result r = granbox("run " + kScenes +
-                           "/small.toml --set driving.mode='\"thrust\"' --set driving.thrust=1e4 "
-                           "--set run.duration=0.05 --set run.drag_skip=0 --set output.frames_interval=0 --quiet -o " +
-                           out.string() + " --force");
+  const Result r = granbox(
+      "run " + kScenes +
+      "/small.toml --set driving.mode='\"thrust\"' --set driving.thrust=1e4 "
+      "--set run.duration=0.05 --set run.drag_skip=0 --set output.frames_interval=0 --quiet -o " +
+      out.string() + " --force");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("run failed: runaway"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out / "failed_state.gbs"));
