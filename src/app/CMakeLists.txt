@@ -1,6 +1,6 @@
 # granbox_app: the commands and the run loop, as a library so tests can link them.
 add_library(granbox_app STATIC scene_commands.cpp run_command.cpp run_loop.cpp runaway.cpp
-  intruder_table.cpp
+  intruder_table.cpp command_support.cpp
   checkpoint.cpp analyze_command.cpp frames.cpp
   render_command.cpp sweep_command.cpp sweep_local.cpp sweep_case.cpp sweep_dir.cpp
   report_command.cpp compare.cpp compare_command.cpp)

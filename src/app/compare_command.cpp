@@ -16,10 +16,10 @@
 #include <iostream>
 #include <thread>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "app/compare.h"
 #include "app/frames.h"
-#include "app/sweep_dir.h"
 #include "core/error.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
@@ -250,7 +250,7 @@ int compare_command(const CompareArgs& args) {
   Scene scene;
   std::string dir;
   // Everything that can be bad input is checked (for both engines) before anything is written.
-  try {
+  const int refused = check_input([&] {
     if (args.jobs < 1) throw InputError("--jobs", 0, "", "must be 1 or more");
     for (const char* engine : {"dem", "box2d"}) {
       SceneArgs a = args.scene;
@@ -260,16 +260,8 @@ int compare_command(const CompareArgs& args) {
     dir = args.out_dir.empty() ? "runs/" + scene.name + "-compare" : args.out_dir;
     if (!scene.prep.packing_file.empty()) load_packing(scene.prep.packing_file);
     prepare_run_directory(dir, args.force);
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
+  if (refused != 0) return refused;
   try {
     write_file_atomic(dir + "/scene.toml", write_scene_toml(scene));
     std::string packing_path = scene.prep.packing_file;

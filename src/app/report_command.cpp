@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "app/command_support.h"
 #include "app/commands.h"
-#include "app/sweep_dir.h"
 
 extern char** environ;
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "app/run_loop.h"
 #include "core/error.h"
@@ -118,7 +119,7 @@ int run_command(const RunArgs& args) {
   Packing packing;
   std::string out_dir;
   // Everything that can be bad input is checked before the output directory is touched.
-  try {
+  const int refused = check_input([&] {
     scene = load_scene(args.scene);
     out_dir = args.out_dir.empty() ? default_out_dir(scene) : args.out_dir;
     check_run_directory(out_dir, args.force);
@@ -130,16 +131,8 @@ int run_command(const RunArgs& args) {
       packing = obtain_packing(scene, args.quiet);  // may refuse (grains jam): nothing written
     }
     prepare_run_directory(out_dir, args.force);
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
+  if (refused != 0) return refused;
 
   install_signal_handlers();
   try {

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/command_support.h"
 #include "app/sweep_dir.h"
 #include "core/error.h"
 #include "output/atomic_file.h"

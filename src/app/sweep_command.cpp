@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "app/sweep_dir.h"
 #include "core/error.h"
@@ -193,7 +194,7 @@ int sweep_command(const SweepArgs& args) {
   Series series;
   fs::path dir;
   int jobs = args.jobs;
-  try {
+  const int refused = check_input([&] {
     if (!args.emit.empty() && args.emit != "parallel" && args.emit != "slurm")
       throw InputError("", 0, "", "--emit '" + args.emit + "': allowed: parallel, slurm");
     if (args.jobs < 0) throw InputError("", 0, "", "--jobs must be >= 1 (0: automatic)");
@@ -207,13 +208,8 @@ int sweep_command(const SweepArgs& args) {
       jobs = std::max(1, cores / max_threads(series));
     }
     expand_sweep(series, args, dir);
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
+  if (refused != 0) return refused;
   try {
     if (args.emit == "parallel") return emit_parallel(series, args, dir, jobs);
     if (args.emit == "slurm") return emit_slurm(series, args, dir);

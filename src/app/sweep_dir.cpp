@@ -38,12 +38,6 @@ std::vector<SweepDirCase> read_sweep_cases(const std::string& sweep_dir) {
   return cases;
 }
 
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("granbox") : self.string();
-}
-
 std::string shell_quote(const std::string& text) {
   const bool plain = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("/._-+=:,@", c);

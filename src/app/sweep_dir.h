@@ -24,9 +24,6 @@ std::string read_text_file(const std::string& path);
 // in `dir`, `jobs` `granbox sweep-case` processes at a time. Returns the sweep's exit code.
 int run_local_sweep(const Series& series, const std::string& dir, int jobs, bool quiet);
 
-// Path of this granbox executable (/proc/self/exe), for the commands a sweep starts or emits.
-std::string self_executable();
-
 // 'text' quoted for a POSIX shell.
 std::string shell_quote(const std::string& text);
 

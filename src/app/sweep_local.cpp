@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/command_support.h"
 #include "app/sweep_dir.h"
 #include "scene/sweep.h"
 

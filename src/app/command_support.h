@@ -1,0 +1,18 @@
+#pragma once
+// What the granbox subcommands share: the exit code of refused input, and the path of this
+// executable (for the granbox processes that compare and sweep start or emit).
+#include <functional>
+#include <string>
+
+namespace granbox {
+
+// Runs `checks`, everything of a command that can be bad input, before anything is written.
+// Returns 0 when they pass; otherwise prints "error: <what>" on stderr and returns 2 for bad
+// input (InputError, or std::invalid_argument: a refused output directory) and 1 for any
+// other error (commands.h, exit codes).
+int check_input(const std::function<void()>& checks);
+
+// Path of this granbox executable (/proc/self/exe; "granbox" when it cannot be read).
+std::string self_executable();
+
+}  // namespace granbox
