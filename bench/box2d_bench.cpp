@@ -103,11 +103,16 @@ RunResult run_once(const granbox::Scene& scene, const granbox::Packing& packing,
       const std::clock_t now = std::clock();
       const granbox::Box2dWorldStats st = engine->world_stats();
       std::printf(
-          "    t = %.3f s: %.3f CPU ms/step, awake %d, touching %d, mean drag %.5f N, "
+          "    t = %.3f s: %.3f CPU ms/step, awake %d (static regime %d, held %d), frozen %d, "
+          "touching %d, mean drag %.5f N, "
           "intruder speed %.4f m/s, near-cap steps %lld\n",
           engine->time(), 1e3 * (now - block_cpu) / CLOCKS_PER_SEC / block, st.awake_bodies,
-          st.touching_contacts, block_drag / block, b.velocity.norm(),
+          st.awake_static, st.awake_held, st.frozen_bodies, st.touching_contacts,
+          block_drag / block, b.velocity.norm(),
           static_cast<long long>(engine->cap_counters().near_cap_steps));
+      for (const auto& [key, value] : engine->diagnostics())
+        if (key == "freezes" || key == "thaws_by_load" || key == "thaws_by_approach")
+          std::printf("      %s %.0f\n", key.c_str(), value);
       std::fflush(stdout);
       block_cpu = now;
       block_drag = 0;

@@ -146,7 +146,7 @@ void RunLoop::step_observers() {
   for (const auto& o : observers_) o->on_step(view);
   state_.energy.add_drive_power(intruders_, engine_->dt());
   if (engine_->steps() % check_every_ == 0) {
-    engine_->snapshot(check_snapshot_, false);
+    engine_->kinematics(check_snapshot_);
     check_runaway(check_snapshot_);
   }
 }

@@ -89,6 +89,16 @@ struct Box2dSettings {
   // the disks overlap, so this bounds the penetration of an impact). n <= max_substeps.
   double substep_motion = 0.1;  // small-grain radii per Box2D step, non-dimensional
   int max_substeps = 64;        // upper bound of n per step
+  // Freezing (docs/box2d-engine.md, Freezing): a grain that the plate has held at rest for
+  // freeze_time (slip speed below freeze_speed v', basal joint below freeze_load of its static
+  // capacity) becomes a static body and leaves the solve; it thaws as soon as its contacts
+  // load it above freeze_load of that capacity, or a body whose momentum could exceed it
+  // comes near. Box2D's own sleeping needs a whole island at rest, which the region connected
+  // to a moving intruder never is. freeze_time = 0 turns freezing off.
+  double freeze_time = 0.0;   // s
+  double freeze_speed = 0.1;  // fraction of basal.threshold_speed, non-dimensional
+  double freeze_load = 0.5;   // held: plate joint below this fraction of mu_s m g, non-dim.
+  double thaw_load = 1.0;     // thaw: contacts above this fraction of mu_s m g, non-dim.
 };
 
 struct DemSettings {

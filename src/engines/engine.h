@@ -25,6 +25,10 @@ class Engine {
   virtual void step() = 0;                 // advance by dt()
   // The whole state. Contacts (every touching pair, with forces) only if with_contacts.
   virtual void snapshot(Snapshot& out, bool with_contacts) const = 0;
+  // Positions, velocities, masses and radii of every body, without contacts; the forces may
+  // be left at zero. For checks that run every few steps (runaway detection). Default: the
+  // full snapshot without contacts.
+  virtual void kinematics(Snapshot& out) const { snapshot(out, false); }
   // The intruders only (bodies[0..intruder_count)); cheap enough to call every step.
   virtual void intruders(std::vector<BodyState>& out) const = 0;
 

@@ -17,7 +17,6 @@ namespace {
 
 using scene_detail::Locator;
 
-
 }  // namespace
 
 Scene read_scene_string(const std::string& text, const std::string& source_name,

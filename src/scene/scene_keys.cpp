@@ -41,7 +41,8 @@ const std::vector<TableSchema>& scene_schema() {
        {"box2d", "dem"}},
       {"run.box2d",
        {"dt", "velocity_iterations", "position_iterations", "restitution_threshold",
-        "warm_starting", "allow_sleeping", "substep_motion", "max_substeps"},
+        "warm_starting", "allow_sleeping", "substep_motion", "max_substeps", "freeze_time",
+        "freeze_speed", "freeze_load", "thaw_load"},
        {}},
       {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
       {"prep", {"initial_spread", "packing_file"}, {}},
@@ -55,8 +56,8 @@ const std::vector<TableSchema>& scene_schema() {
        {"contact_gap", "kept_tolerance", "settle_tolerance", "final_fraction"},
        {}},
       {"compare",
-       {"drag", "Z", "N", "rho", "load_bearing", "cavity_area", "separation", "end_time",
-        "pattern", "noise"},
+       {"drag", "Z", "N", "rho", "load_bearing", "cavity_area", "separation", "end_time", "pattern",
+        "noise"},
        {}},
   };
   return schema;

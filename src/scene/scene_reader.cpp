@@ -155,6 +155,10 @@ void read_box2d(const Section& s, Box2dSettings& b) {
   s.number("restitution_threshold", b.restitution_threshold, non_negative());
   s.number("substep_motion", b.substep_motion, positive());
   s.integer("max_substeps", b.max_substeps, 1, 4096);
+  s.number("freeze_time", b.freeze_time, non_negative());
+  s.number("freeze_speed", b.freeze_speed, interval(0.0, false, 1.0, true));
+  s.number("freeze_load", b.freeze_load, interval(0.0, false, 1.0, true));
+  s.number("thaw_load", b.thaw_load, interval(0.0, false, 1.0, true));
   s.boolean("warm_starting", b.warm_starting);
   s.boolean("allow_sleeping", b.allow_sleeping);
 }

@@ -193,6 +193,11 @@ void write_run(TomlWriter& w, const RunSpec& r) {
   w.number("substep_motion", r.box2d.substep_motion,
            "small-grain radii the fastest body may move per Box2D step");
   w.integer("max_substeps", r.box2d.max_substeps, "Box2D steps per step at most");
+  w.number("freeze_time", r.box2d.freeze_time,
+           "s a grain is held at rest before it freezes; 0 off");
+  w.number("freeze_speed", r.box2d.freeze_speed, "fraction of basal.threshold_speed");
+  w.number("freeze_load", r.box2d.freeze_load, "held below this fraction of the plate's hold");
+  w.number("thaw_load", r.box2d.thaw_load, "thaws above this fraction of the plate's hold");
   w.table("run.dem");
   w.number("dt", r.dem.dt, "s");
   w.string("normal_law", r.dem.normal_law, "\"hertz\" or \"hertz_disk\"");

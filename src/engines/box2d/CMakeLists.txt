@@ -2,6 +2,7 @@
 add_library(granbox_box2d STATIC
   box2d_checkpoint.cpp
   box2d_engine.cpp
+  box2d_freeze.cpp
   box2d_readout.cpp
   contact_impulses.cpp
   contact_readout.cpp

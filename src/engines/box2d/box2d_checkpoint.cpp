@@ -1,6 +1,8 @@
 // Checkpoints of the box2d engine: what Box2D 2.4 lets a rebuilt world take over exactly
 // (bodies, step count, the adapter's own state and readout), in the layout below. What a
 // restored run guarantees: docs/box2d-engine.md, section Checkpoints.
+#include <box2d/b2_contact_manager.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -12,7 +14,7 @@
 namespace granbox {
 namespace {
 
-constexpr std::uint64_t kMagic = 0x32767374'64327862;  // "bx2dstv2", layout version 2
+constexpr std::uint64_t kMagic = 0x33767374'64327862;  // "bx2dstv3", layout version 3
 constexpr int kLowestWallId = -4;                      // WallId values are -1..-4
 
 using Pair = std::array<double, 2>;  // a Vec2 as raw doubles
@@ -118,6 +120,7 @@ void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
 // impulses at zero; everything else it changes is overwritten by the restore.
 void Box2dWorldEngine::prime_solver(double previous_step) {
   for (const DiskBody& d : disks_) {
+    if (!d.basal) continue;  // frozen: no joint
     d.basal->SetMaxForce(0.0f);
     d.basal->SetMaxTorque(0.0f);
   }
@@ -147,6 +150,9 @@ std::string Box2dWorldEngine::save_state() const {
   b.start_positions = to_pairs(start_positions_);
   b.external_forces = to_pairs(external_forces_);
   write(w, b);
+  w.vector(frozen_);
+  w.vector(held_time_);
+  w.value(freeze_counts_);
   save_readout(w);
   return w.take();
 }
@@ -168,6 +174,17 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
   BodyArrays b;
   read(r, b);
   check_bodies(b, disks_.size());
+  std::vector<std::uint8_t> frozen;
+  std::vector<double> held_time;
+  r.vector(frozen);
+  r.vector(held_time);
+  const auto freeze_counts = r.value<Box2dFreezeCounters>();
+  if (frozen.size() != disks_.size() || held_time.size() != disks_.size())
+    r.fail("freezing state does not match the packing");
+  for (std::size_t i = 0; i < frozen.size(); ++i)
+    if (frozen[i] > 1 || (frozen[i] == 1 && static_cast<int>(i) < intruder_count_) ||
+        !(held_time[i] >= 0.0))
+      r.fail("body " + std::to_string(i) + " has an invalid freezing state");
   RestoredReadout readout;
   r.vector(readout.contacts);
   readout.intruders.resize(intruder_count_);
@@ -187,6 +204,9 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
       readout.basal_angular_impulse.size() != disks_.size())
     r.fail("basal readout does not match the packing");
 
+  for (std::size_t i = 0; i < disks_.size(); ++i)
+    if (frozen_[i]) thaw(static_cast<int>(i));  // every body dynamic before the state is set
+  clear_carried();
   prime_solver(substep);
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     b2Body* body = disks_[i].body;
@@ -195,7 +215,16 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
     body->SetLinearVelocity(b.velocities[i]);
     body->SetAngularVelocity(b.omegas[i]);
     if (b.awake[i] == 0) body->SetAwake(false);  // a sleeping body's velocities are zero
+    if (frozen[i]) {  // as freeze() leaves it: static, without plate joint
+      body->SetType(b2_staticBody);
+      world_->DestroyJoint(disks_[i].basal);
+      disks_[i].basal = nullptr;
+    }
   }
+  const_cast<b2ContactManager&>(world_->GetContactManager()).FindNewContacts();
+  frozen_ = std::move(frozen);
+  held_time_ = std::move(held_time);
+  freeze_counts_ = freeze_counts;
   steps_ = steps;
   substep_ = substep;
   caps_ = caps;

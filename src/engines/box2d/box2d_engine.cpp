@@ -82,9 +82,10 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
   world_->SetWarmStarting(settings_.warm_starting);
   world_->SetContactListener(&listener_);
   b2BodyDef ground_def;  // static anchor of the basal joints, without fixtures
-  b2Body* ground = world_->CreateBody(&ground_def);
+  ground_ = world_->CreateBody(&ground_def);
   create_walls(*world_, packing.length_x, packing.length_y);
-  disks_ = create_disks(*world_, ground, scene, packing);
+  disks_ = create_disks(*world_, ground_, scene, packing);
+  set_up_freezing(scene.basal);
   substep_ = settings_.dt;
   min_radius_ = 0.5 * scene.grains.small_diameter;
   for (const Disk& d : packing.disks) start_positions_.push_back(d.position);
@@ -101,7 +102,8 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
 int Box2dWorldEngine::substeps_for_fastest_body() const {
   double fastest = 0.0;  // m/s
   for (const DiskBody& d : disks_)
-    fastest = std::max(fastest, static_cast<double>(d.body->GetLinearVelocity().Length()));
+    if (d.body->IsAwake())
+      fastest = std::max(fastest, static_cast<double>(d.body->GetLinearVelocity().Length()));
   fastest /= b2units::velocity;
   const double allowed = settings_.substep_motion * min_radius_;  // m per Box2D step
   const double needed = std::ceil(fastest * settings_.dt / allowed - 1e-9);
@@ -116,6 +118,7 @@ void Box2dWorldEngine::step() {
   if (n == settings_.max_substeps && n > 1) ++caps_.substep_cap_steps;
   const double h = settings_.dt / n;
   for (int k = 0; k < n; ++k) {
+    manage_freezing(h);
     if (readout_restored_) listener_.set_warm_start(&warm_start_);
     readout_restored_ = false;
     record_start_transforms();
@@ -124,6 +127,7 @@ void Box2dWorldEngine::step() {
                  settings_.position_iterations);
     listener_.set_warm_start(nullptr);
     warm_start_.clear();
+    clear_carried();
     substep_ = h;
     ++caps_.substeps;
     check_caps(h);
@@ -133,7 +137,9 @@ void Box2dWorldEngine::step() {
     if (last) ++steps_;
     impose_driven_velocities(last ? time()
                                   : static_cast<double>(steps_) * settings_.dt + (k + 1) * h);
-    for (const DiskBody& d : disks_) update_basal_limits(d);
+    // A sleeping or frozen body has zero velocity: its limits are the static ones already.
+    for (const DiskBody& d : disks_)
+      if (d.body->IsAwake()) update_basal_limits(d);
     accumulate_profile();
   }
 }
@@ -163,6 +169,7 @@ void Box2dWorldEngine::impose_driven_velocities(double t) {
 
 // basal_limits (src/core/basal.h) from the disk's current state, for the next step.
 void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
+  if (!disk.basal) return;  // frozen: the plate holds it without a joint
   const double slip = basal_slip_speed(*disk.body, disk.radius);
   const BasalLimits limits = basal_limits(disk.basal_coefficients, disk.mass, disk.radius, gravity_,
                                           slip, threshold_speed_);
@@ -178,6 +185,7 @@ void Box2dWorldEngine::check_caps(double step_length) {
   int worst_id = -1;
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     const b2Body& body = *disks_[i].body;
+    if (!body.IsAwake()) continue;  // at rest
     const double translation = body.GetLinearVelocity().Length() * h / b2_maxTranslation;
     const double rotation = std::abs(body.GetAngularVelocity()) * h / b2_maxRotation;
     caps_.max_translation_fraction = std::max(caps_.max_translation_fraction, translation);
@@ -218,7 +226,12 @@ std::vector<std::pair<std::string, double>> Box2dWorldEngine::diagnostics() cons
           {"substep_cap_steps", d(caps_.substep_cap_steps)},
           {"near_motion_cap_steps", d(caps_.near_cap_steps)},
           {"max_translation_cap_fraction", caps_.max_translation_fraction},
-          {"max_rotation_cap_fraction", caps_.max_rotation_fraction}};
+          {"max_rotation_cap_fraction", caps_.max_rotation_fraction},
+          {"freezes", d(freeze_counts_.freezes)},
+          {"thaws_by_load", d(freeze_counts_.thaws_by_load)},
+          {"thaws_by_approach", d(freeze_counts_.thaws_by_approach)},
+          {"most_frozen", d(freeze_counts_.most_frozen)},
+          {"frozen_at_end", world_stats().frozen_bodies}};
 }
 
 Box2dWorldStats Box2dWorldEngine::world_stats() const {
@@ -227,17 +240,29 @@ Box2dWorldStats Box2dWorldEngine::world_stats() const {
   for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
     stats.touching_contacts += c->IsTouching() ? 1 : 0;
   for (const DiskBody& d : disks_) stats.awake_bodies += d.body->IsAwake() ? 1 : 0;
+  for (std::uint8_t f : frozen_) stats.frozen_bodies += f;
+  for (std::size_t i = intruder_count_; i < disks_.size(); ++i) {
+    const DiskBody& d = disks_[i];
+    if (!d.body->IsAwake()) continue;
+    stats.awake_static += basal_slip_speed(*d.body, d.radius) < threshold_speed_ ? 1 : 0;
+    stats.awake_held += steps_ > 0 && held_at_rest(static_cast<int>(i), substep_) ? 1 : 0;
+  }
   return stats;
 }
 
 void Box2dWorldEngine::record_start_transforms() {
   start_transforms_.resize(disks_.size());
   for (std::size_t i = 0; i < disks_.size(); ++i)
-    start_transforms_[i] = disks_[i].body->GetTransform();
+    if (frozen_.empty() || !frozen_[i]) start_transforms_[i] = disks_[i].body->GetTransform();
 }
 
 void Box2dWorldEngine::set_velocity(int body, const Vec2& velocity, double omega) {
   DiskBody& d = disks_.at(body);
+  if (is_frozen(body)) {
+    thaw(body);
+    const_cast<b2ContactManager&>(world_->GetContactManager()).FindNewContacts();
+    listener_.set_carried(&carried_, &carried_flags_);
+  }
   d.body->SetLinearVelocity(b2units::to_b2(velocity, b2units::velocity));
   d.body->SetAngularVelocity(static_cast<float>(omega));
   update_basal_limits(d);

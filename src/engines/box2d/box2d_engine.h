@@ -23,6 +23,14 @@ struct Box2dCapCounters {
   std::int64_t substep_cap_steps = 0;   // steps where run.box2d.max_substeps bound the split
 };
 
+// Freezing (docs/box2d-engine.md, Freezing): grains turned static while the plate holds them.
+struct Box2dFreezeCounters {
+  std::int64_t freezes = 0;            // grains frozen so far
+  std::int64_t thaws_by_load = 0;      // thawed because contacts loaded them near the hold
+  std::int64_t thaws_by_approach = 0;  // thawed because a body with enough momentum came near
+  std::int64_t most_frozen = 0;        // largest number frozen at once (int64: no padding)
+};
+
 // Wall-clock time Box2D spent in each phase, summed over all steps so far (b2Profile), ms.
 struct Box2dProfile {
   double step = 0;            // whole b2World::Step, ms
@@ -38,7 +46,10 @@ struct Box2dProfile {
 struct Box2dWorldStats {
   int contacts = 0;           // Box2D contacts (fattened bounding boxes overlap)
   int touching_contacts = 0;  // of which touching (solved)
-  int awake_bodies = 0;       // disks not asleep (sleeping clusters cost nothing)
+  int awake_bodies = 0;       // disks not asleep and not frozen (the ones solved)
+  int frozen_bodies = 0;      // disks frozen (static, held by the plate)
+  int awake_static = 0;       // awake grains in the basal static regime (slip speed < v')
+  int awake_held = 0;         // of which at rest and far from the plate's hold (freezable)
 };
 
 // The box2d engine with its own diagnostics and two hooks used by tests and set-up code.

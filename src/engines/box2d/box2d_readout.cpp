@@ -15,8 +15,9 @@ BodyState Box2dWorldEngine::kinematic_state(int id) const {
   s.kind = d.kind;
   s.radius = d.radius;
   // Box2D's own mass and inertia (checked against rho pi r^2 h and m r^2/2 at set-up);
-  // a velocity-driven intruder's solver mass is a drive artefact, so its true values.
-  const bool artefact = d.velocity_driven;
+  // a velocity-driven intruder's solver mass is a drive artefact, and a frozen (static)
+  // grain has none in Box2D, so their true values.
+  const bool artefact = d.velocity_driven || is_frozen(id);
   s.mass = artefact ? d.mass : body.GetMass() / b2units::mass;
   s.inertia = artefact ? d.inertia : body.GetInertia() / b2units::inertia;
   s.position = b2units::from_b2_position(body.GetPosition(), centre_);
@@ -38,12 +39,13 @@ void Box2dWorldEngine::add_contact_force(BodyState& body, const ContactReading& 
 }
 
 b2Vec2 Box2dWorldEngine::basal_impulse(int id) const {
-  return readout_restored_ ? restored_.basal_impulse[id] : disks_[id].basal->GetReactionForce(1.0f);
+  if (readout_restored_) return restored_.basal_impulse[id];
+  return disks_[id].basal ? disks_[id].basal->GetReactionForce(1.0f) : b2Vec2(0.0f, 0.0f);
 }
 
 float Box2dWorldEngine::basal_angular_impulse(int id) const {
-  return readout_restored_ ? restored_.basal_angular_impulse[id]
-                           : disks_[id].basal->GetReactionTorque(1.0f);
+  if (readout_restored_) return restored_.basal_angular_impulse[id];
+  return disks_[id].basal ? disks_[id].basal->GetReactionTorque(1.0f) : 0.0f;
 }
 
 void Box2dWorldEngine::finish_forces(BodyState& s) const {
@@ -59,6 +61,11 @@ void Box2dWorldEngine::finish_forces(BodyState& s) const {
     s.basal_force = Vec2(-direction * limits.max_force, 0.0);
     // The drive supplies whatever keeps the intruder unaccelerated.
     s.drive_force = -(s.contact_force + s.basal_force);
+  } else if (is_frozen(s.id)) {
+    // The plate holds a frozen grain against its contacts (below its capacity, else it would
+    // have thawed); its joint is not solved meanwhile.
+    s.basal_force = -(s.contact_force + external_forces_[s.id]);
+    s.basal_torque = -s.contact_torque;
   } else {
     s.basal_force = b2units::from_b2(inv_dt * basal_impulse(s.id), b2units::force);
     if (s.kind == BodyKind::intruder && driving_.mode == DrivingMode::thrust)
@@ -105,11 +112,26 @@ void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
     for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
       if (read_contact(*c, inv_dt, start_transforms_, reading)) add(reading);
   }
+  if (with_contacts) {
+    std::vector<ContactReading> frozen;
+    frozen_contacts(frozen);
+    for (const ContactReading& reading : frozen) out.contacts.push_back(to_record(reading));
+  }
   for (BodyState& s : out.bodies) finish_forces(s);
   std::sort(out.contacts.begin(), out.contacts.end(),
             [](const ContactRecord& a, const ContactRecord& b) {
               return a.i != b.i ? a.i < b.i : a.j < b.j;
             });
+}
+
+void Box2dWorldEngine::kinematics(Snapshot& out) const {
+  out.time = time();
+  out.step = steps_;
+  out.intruder_count = intruder_count_;
+  out.bodies.resize(disks_.size());
+  for (std::size_t i = 0; i < disks_.size(); ++i)
+    out.bodies[i] = kinematic_state(static_cast<int>(i));
+  out.contacts.clear();
 }
 
 void Box2dWorldEngine::intruders(std::vector<BodyState>& out) const {

@@ -25,6 +25,7 @@ class Box2dWorldEngine final : public Box2dEngine {
   std::int64_t steps() const override { return steps_; }
   void step() override;
   void snapshot(Snapshot& out, bool with_contacts) const override;
+  void kinematics(Snapshot& out) const override;
   void intruders(std::vector<BodyState>& out) const override;
 
   Box2dCapCounters cap_counters() const override { return caps_; }
@@ -64,6 +65,16 @@ class Box2dWorldEngine final : public Box2dEngine {
   void add_contact_force(BodyState& body, const ContactReading& contact, bool on_b) const;
   void finish_forces(BodyState& body) const;  // basal and drive force, once contacts are in
   ContactRecord to_record(const ContactReading& contact) const;
+  // Freezing (box2d_freeze.cpp; docs/box2d-engine.md, Freezing).
+  void set_up_freezing(const BasalSpec& basal);
+  void manage_freezing(double h);  // before each Box2D step of length h, s
+  bool approached(int id, double h) const;
+  bool overloaded(int id, double h_last) const;
+  bool held_at_rest(int id, double h_last) const;
+  void freeze(int id);
+  void thaw(int id);
+  void frozen_contacts(std::vector<ContactReading>& out) const;  // for snapshots
+  bool is_frozen(int id) const { return frozen_[id] != 0; }
 
   Box2dSettings settings_;
   DrivingSpec driving_;
@@ -72,6 +83,7 @@ class Box2dWorldEngine final : public Box2dEngine {
   int intruder_count_;
   Vec2 centre_;  // cell centre = Box2D origin, m
   std::unique_ptr<b2World> world_;
+  b2Body* ground_ = nullptr;  // static anchor of the basal joints
   PairCoefficientListener listener_;
   std::vector<DiskBody> disks_;                // packing order
   std::vector<Vec2> start_positions_;          // initial centres, m (velocity drive)
@@ -86,6 +98,19 @@ class Box2dWorldEngine final : public Box2dEngine {
   bool readout_restored_ = false;  // no step since restore_state: snapshots use restored_
   RestoredReadout restored_;
   ImpulseTable warm_start_;  // saved contact impulses for the first step after a restore
+  // Freezing state, per disk (packing order).
+  std::vector<std::uint8_t> frozen_;     // 1: a static body held by the plate
+  std::vector<double> held_time_;        // s held at rest so far (freezes at freeze_time)
+  std::vector<double> capacity_force_;   // mu_s m g, Box2D force units
+  std::vector<double> capacity_torque_;  // mu_s m g 2r/3, Box2D torque units
+  Box2dFreezeCounters freeze_counts_;
+  // Impulses of the contacts of grains that changed type before the coming step; the
+  // listener gives them to the re-created contacts (box2d_freeze.cpp).
+  ImpulseTable carried_;
+  std::vector<std::uint8_t> carried_flags_;  // per disk: 1 if it changed type
+  std::vector<int> carried_ids_;             // the flagged disks
+  void carry_contacts(int id);               // before a type change
+  void clear_carried();                      // after the step
 };
 
 }  // namespace granbox

@@ -32,4 +32,11 @@ std::vector<SavedImpulses> save_impulses(const b2Contact* contact_list);
 // id); points without a saved value get zero, as a new contact in Box2D does.
 void apply_impulses(b2Contact& contact, const ImpulseTable& table);
 
+// Adds the impulses of the contact (if it has manifold points) to the table.
+void save_contact_impulses(const b2Contact& contact, ImpulseTable& table);
+
+// Like apply_impulses, but only a contact found in the table (in either fixture order: a
+// reversed pair takes the tangent impulse with the opposite sign) is changed.
+void apply_found_impulses(b2Contact& contact, const ImpulseTable& table);
+
 }  // namespace granbox

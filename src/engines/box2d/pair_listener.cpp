@@ -17,6 +17,11 @@ void PairCoefficientListener::BeginContact(b2Contact* contact) {
 
 void PairCoefficientListener::PreSolve(b2Contact* contact, const b2Manifold*) {
   if (warm_start_) apply_impulses(*contact, *warm_start_);
+  if (carried_) {
+    const int a = b2ids::of(contact->GetFixtureA()), b = b2ids::of(contact->GetFixtureB());
+    const auto flagged = [&](int id) { return id >= 0 && (*carried_flags_)[id] != 0; };
+    if (flagged(a) || flagged(b)) apply_found_impulses(*contact, *carried_);
+  }
 }
 
 }  // namespace granbox

@@ -6,6 +6,9 @@
 // exists (Box2D resets them only on ResetFriction / ResetRestitution).
 #include <box2d/b2_world_callbacks.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "core/scene.h"
 #include "engines/box2d/contact_impulses.h"
 
@@ -25,12 +28,21 @@ class PairCoefficientListener : public b2ContactListener {
   // to be solved gets its saved impulses as the solver's start. nullptr: none.
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
   void set_warm_start(const ImpulseTable* table) { warm_start_ = table; }
+  // Impulses carried over contacts that Box2D destroyed and re-created (a body changed type:
+  // freezing): a contact touching a flagged body (flags by granbox id) takes its saved
+  // impulses if the table has them; other contacts are left alone. nullptr: none.
+  void set_carried(const ImpulseTable* table, const std::vector<std::uint8_t>* flags) {
+    carried_ = table;
+    carried_flags_ = flags;
+  }
 
  private:
   PairTable pairs_;
   int intruder_count_;
   float restitution_threshold_;
   const ImpulseTable* warm_start_ = nullptr;
+  const ImpulseTable* carried_ = nullptr;
+  const std::vector<std::uint8_t>* carried_flags_ = nullptr;
 };
 
 }  // namespace granbox

@@ -71,6 +71,8 @@ void add_disk_fixture(b2Body* body, const Scene& scene, const Disk& disk, int id
   body->CreateFixture(&fixture);
 }
 
+}  // namespace
+
 b2FrictionJoint* add_basal_joint(b2World& world, b2Body* ground, b2Body* body) {
   b2FrictionJointDef joint;
   joint.bodyA = ground;
@@ -80,8 +82,6 @@ b2FrictionJoint* add_basal_joint(b2World& world, b2Body* ground, b2Body* body) {
   joint.collideConnected = true;             // the ground has no fixtures anyway
   return static_cast<b2FrictionJoint*>(world.CreateJoint(&joint));
 }
-
-}  // namespace
 
 b2Body* create_walls(b2World& world, double length_x, double length_y) {
   b2BodyDef def;

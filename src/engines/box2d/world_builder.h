@@ -28,6 +28,10 @@ struct DiskBody {
 // limit, like LIGGGHTS' fix move), small enough for float arithmetic.
 inline constexpr double kDrivenMassFactor = 1e9;
 
+// A basal friction joint between `ground` (static, no fixtures) and the disk body, acting at
+// the disk's centre; its force and torque limits are set by the engine every step.
+b2FrictionJoint* add_basal_joint(b2World& world, b2Body* ground, b2Body* body);
+
 // Four static boxes whose inner faces lie at x = 0, Lx (unless periodic) and y = 0, Ly.
 b2Body* create_walls(b2World& world, double length_x, double length_y);
 
