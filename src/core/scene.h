@@ -97,7 +97,7 @@ struct Box2dSettings {
   // to a moving intruder never is. freeze_time = 0 turns freezing off.
   double freeze_time = 0.0;   // s
   double freeze_speed = 0.1;  // fraction of basal.threshold_speed, non-dimensional
-  double freeze_load = 0.5;   // held: plate joint below this fraction of mu_s m g, non-dim.
+  double freeze_load = 0.99;  // held: plate joint below this fraction of mu_s m g, non-dim.
   double thaw_load = 1.0;     // thaw: contacts above this fraction of mu_s m g, non-dim.
 };
 

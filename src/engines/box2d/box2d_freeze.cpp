@@ -60,6 +60,10 @@ void Box2dWorldEngine::set_up_freezing(const BasalSpec& basal) {
   held_time_.assign(disks_.size(), 0.0);
   capacity_force_.resize(disks_.size());
   capacity_torque_.resize(disks_.size());
+  surveyed_.assign(disks_.size(), 0);
+  approached_.assign(disks_.size(), 0);
+  load_.assign(disks_.size(), Vec2::Zero());
+  angular_load_.assign(disks_.size(), 0.0);
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     const DiskBody& d = disks_[i];
     const BasalLimits held =
@@ -69,39 +73,56 @@ void Box2dWorldEngine::set_up_freezing(const BasalSpec& basal) {
   }
 }
 
-// True if a body near the frozen grain carries enough momentum to exceed the grain's hold
-// within one Box2D step of length h: a contact with it would need an impulse above what the
-// plate can give, so the grain must be in the solve when they meet. The contact edges of a
-// body are Box2D's broad-phase pairs (fattened boxes overlap, ahead of the motion), so they
-// exist before the disks touch. A velocity-driven intruder (solver mass 1e9 m) always counts.
-bool Box2dWorldEngine::approached(int id, double h) const {
-  const double limit = settings_.thaw_load * capacity_force_[id] * h;
-  const b2Body* body = disks_[id].body;
-  for (const b2ContactEdge* e = body->GetContactList(); e; e = e->next) {
-    const b2Body* other = e->other;
-    if (!moving_other(other)) continue;
-    const double momentum =
-        static_cast<double>(other->GetMass()) * other->GetLinearVelocity().Length();
-    if (momentum > limit) return true;
+// What the last step's contacts did to each grain, gathered in one pass over Box2D's contacts
+// (they exist only where a body is dynamic, so the frozen bulk costs nothing here):
+// - approach: a body near the grain (a broad-phase pair: fattened boxes overlap, ahead of the
+//   motion, before the disks touch) carries enough momentum to exceed the grain's hold within
+//   one Box2D step of length h, so the grain must be in the solve when they meet. A
+//   velocity-driven intruder (solver mass 1e9 m) always counts;
+// - load (frozen grains): the impulse and angular impulse its touching contacts with moving
+//   bodies applied. Its frozen neighbours exert nothing (they are static to each other);
+//   that only makes the test stricter than the plate, never looser.
+void Box2dWorldEngine::survey_contacts(double h, bool with_loads) {
+  const auto grain_id = [&](const b2Fixture* f) {
+    const int id = b2ids::of(f);
+    return id >= intruder_count_ ? id : -1;
+  };
+  const auto touch = [&](int id) {
+    if (!surveyed_[id]) surveyed_ids_.push_back(id);
+    surveyed_[id] = 1;
+  };
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+    const b2Fixture* fixtures[2] = {c->GetFixtureA(), c->GetFixtureB()};
+    for (int side = 0; side < 2; ++side) {
+      const int id = grain_id(fixtures[side]);
+      if (id < 0) continue;
+      const b2Body* other = fixtures[1 - side]->GetBody();
+      if (!moving_other(other)) continue;
+      const double momentum =
+          static_cast<double>(other->GetMass()) * other->GetLinearVelocity().Length();
+      if (momentum > settings_.thaw_load * capacity_force_[id] * h) {
+        touch(id);
+        approached_[id] = 1;
+      }
+      if (with_loads && frozen_[id] && c->IsTouching()) {
+        touch(id);
+        b2Vec2 impulse(0.0f, 0.0f);
+        float angular = 0.0f;
+        contact_impulse_on(*c, disks_[id].body, impulse, angular);
+        load_[id] += Vec2(impulse.x, impulse.y);
+        angular_load_[id] += angular;
+      }
+    }
   }
-  return false;
 }
 
-// True if the last step's contacts (and any external force) loaded the frozen grain above
-// freeze_load of its hold. Its frozen neighbours exert nothing (they are static to each
-// other); that only makes the test stricter than the plate, never looser.
+// True if the surveyed load (and any external force) on the frozen grain exceeds thaw_load of
+// its hold.
 bool Box2dWorldEngine::overloaded(int id, double h_last) const {
-  const b2Body* body = disks_[id].body;
-  b2Vec2 impulse(0.0f, 0.0f);
-  float angular = 0.0f;
-  for (const b2ContactEdge* e = body->GetContactList(); e; e = e->next)
-    if (e->contact->IsTouching() && moving_other(e->other))
-      contact_impulse_on(*e->contact, body, impulse, angular);
+  const Vec2 total = load_[id] + external_forces_[id] * (b2units::force * h_last);
   const double load = settings_.thaw_load;
-  const Vec2 external = external_forces_[id] * (b2units::force * h_last);
-  const double fx = impulse.x + external.x(), fy = impulse.y + external.y();
-  return std::hypot(fx, fy) > load * capacity_force_[id] * h_last ||
-         std::abs(angular) > load * capacity_torque_[id] * h_last;
+  return total.norm() > load * capacity_force_[id] * h_last ||
+         std::abs(angular_load_[id]) > load * capacity_torque_[id] * h_last;
 }
 
 // True if the plate held the awake grain at rest in the last step, far from its capacity.
@@ -169,34 +190,39 @@ void Box2dWorldEngine::manage_freezing(double h) {
   const int n = static_cast<int>(disks_.size());
   // The last step's impulses exist only once the world has stepped since it was built or
   // restored (a restored world's plate joints start cold, which would read as "held").
-  if (caps_.substeps > 0 && !readout_restored_) {
-    const double h_last = substep_;
-    for (int id = intruder_count_; id < n; ++id) {
-      if (frozen_[id]) {
-        if (overloaded(id, h_last)) {
-          thaw(id);
-          ++freeze_counts_.thaws_by_load;
-          changed = true;
-        }
-      } else if (disks_[id].body->IsAwake()) {
-        if (!held_at_rest(id, h_last) || approached(id, h)) {
-          held_time_[id] = 0.0;
-          continue;
-        }
-        held_time_[id] += h_last;
-        if (held_time_[id] >= settings_.freeze_time) {
-          freeze(id);
-          changed = true;
-        }
+  const bool evaluate = caps_.substeps > 0 && !readout_restored_;
+  const double h_last = substep_;
+  survey_contacts(h, evaluate);
+  for (int id = intruder_count_; id < n; ++id) {
+    if (frozen_[id]) {
+      if (evaluate && overloaded(id, h_last)) {
+        thaw(id);
+        ++freeze_counts_.thaws_by_load;
+        changed = true;
+      } else if (approached_[id]) {
+        thaw(id);
+        ++freeze_counts_.thaws_by_approach;
+        changed = true;
+      }
+    } else if (evaluate && disks_[id].body->IsAwake()) {
+      if (approached_[id] || !held_at_rest(id, h_last)) {
+        held_time_[id] = 0.0;
+        continue;
+      }
+      held_time_[id] += h_last;
+      if (held_time_[id] >= settings_.freeze_time) {
+        freeze(id);
+        changed = true;
       }
     }
   }
-  for (int id = intruder_count_; id < n; ++id)
-    if (frozen_[id] && approached(id, h)) {
-      thaw(id);
-      ++freeze_counts_.thaws_by_approach;
-      changed = true;
-    }
+  for (int id : surveyed_ids_) {
+    surveyed_[id] = 0;
+    approached_[id] = 0;
+    load_[id] = Vec2::Zero();
+    angular_load_[id] = 0.0;
+  }
+  surveyed_ids_.clear();
   if (!changed) return;
   // Box2D would pair the re-typed bodies' proxies only at the end of the coming step, leaving
   // a thawed grain without contacts for that step. Pair them now (public member of the

@@ -68,7 +68,7 @@ class Box2dWorldEngine final : public Box2dEngine {
   // Freezing (box2d_freeze.cpp; docs/box2d-engine.md, Freezing).
   void set_up_freezing(const BasalSpec& basal);
   void manage_freezing(double h);  // before each Box2D step of length h, s
-  bool approached(int id, double h) const;
+  void survey_contacts(double h, bool with_loads);
   bool overloaded(int id, double h_last) const;
   bool held_at_rest(int id, double h_last) const;
   void freeze(int id);
@@ -104,6 +104,12 @@ class Box2dWorldEngine final : public Box2dEngine {
   std::vector<double> capacity_force_;   // mu_s m g, Box2D force units
   std::vector<double> capacity_torque_;  // mu_s m g 2r/3, Box2D torque units
   Box2dFreezeCounters freeze_counts_;
+  // survey_contacts' scratch, per disk, reset after each use.
+  std::vector<std::uint8_t> surveyed_;    // 1: an entry below was set
+  std::vector<std::uint8_t> approached_;  // 1: a body with enough momentum is near
+  std::vector<Vec2> load_;                // contact impulse on a frozen grain, Box2D units
+  std::vector<double> angular_load_;      // its angular impulse, Box2D units
+  std::vector<int> surveyed_ids_;
   // Impulses of the contacts of grains that changed type before the coming step; the
   // listener gives them to the re-created contacts (box2d_freeze.cpp).
   ImpulseTable carried_;

@@ -198,10 +198,12 @@ TEST(Box2dFreeze, CheckpointKeepsFrozenGrains) {
   scene.driving.velocity = 0.02;
   scene.run.box2d.dt = 1e-3;
   scene = freezing(scene);
-  const Packing packing = intruder_and_block(scene);
+  Packing packing = intruder_and_block(scene);
+  for (const double x : {0.12, 0.13, 0.14, 0.15})  // at rest, out of the block's way: frozen
+    packing.disks.push_back(grain(x, 0.03));
   auto engine = make_box2d(scene, packing);
   run_steps(*engine, 300);
-  ASSERT_GT(frozen(*engine), 0);
+  ASSERT_GE(frozen(*engine), 4);
   const std::string saved = engine->save_state();
   auto a = make_box2d(scene, packing);
   auto b = make_box2d(scene, packing);
