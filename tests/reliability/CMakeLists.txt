@@ -2,5 +2,7 @@ granbox_add_test(NAME determinism_test SOURCES determinism_test.cpp
   LIBS granbox_engines granbox_prep granbox_scene)
 granbox_add_test(NAME runaway_run_test SOURCES runaway_run_test.cpp
   LIBS granbox_app TIMEOUT 600)
-granbox_add_test(NAME frames_failure_test SOURCES frames_failure_test.cpp
+# Renders in-process (OSMesa), so it links the suppressions of Mesa's per-context leaks.
+granbox_add_test(NAME frames_failure_test
+  SOURCES frames_failure_test.cpp ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp
   LIBS granbox_app)
