@@ -92,13 +92,7 @@ ContactRecord Box2dWorldEngine::to_record(const ContactReading& c) const {
 }
 
 void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
-  out.time = time();
-  out.step = steps_;
-  out.intruder_count = intruder_count_;
-  out.bodies.resize(disks_.size());
-  for (std::size_t i = 0; i < disks_.size(); ++i)
-    out.bodies[i] = kinematic_state(static_cast<int>(i));
-  out.contacts.clear();
+  kinematics(out);  // bodies without forces, no contacts; the forces follow
   const float inv_dt = static_cast<float>(1.0 / substep_);
   const auto add = [&](const ContactReading& reading) {
     if (reading.id_a >= 0) add_contact_force(out.bodies[reading.id_a], reading, false);
