@@ -15,14 +15,6 @@
 namespace granbox {
 namespace {
 
-// The speed that selects the basal regime: that of the fastest point of the disk's face
-// relative to the plate, |v| + |omega| r. A disk spinning in place slides on the plate
-// (dynamic regime) although its centre is at rest.
-double basal_slip_speed(const b2Body& body, double radius) {
-  const double speed = body.GetLinearVelocity().Length() / b2units::velocity;
-  return speed + std::abs(body.GetAngularVelocity()) * radius;
-}
-
 // Box2D allocates its island and contact-solver arrays with malloc on every step once they
 // outgrow its 100 KB stack allocator (any cell of thousands of grains). With glibc's default
 // thresholds each step maps fresh pages and trims them again: page faults took ~40 % of a
@@ -170,7 +162,7 @@ void Box2dWorldEngine::impose_driven_velocities(double t) {
 // basal_limits (src/core/basal.h) from the disk's current state, for the next step.
 void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
   if (!disk.basal) return;  // frozen: the plate holds it without a joint
-  const double slip = basal_slip_speed(*disk.body, disk.radius);
+  const double slip = basal_slip_speed(disk);
   const BasalLimits limits = basal_limits(disk.basal_coefficients, disk.mass, disk.radius, gravity_,
                                           slip, threshold_speed_);
   // A velocity-driven disk's basal force is applied analytically (see finish_forces).
@@ -244,7 +236,7 @@ Box2dWorldStats Box2dWorldEngine::world_stats() const {
   for (std::size_t i = intruder_count_; i < disks_.size(); ++i) {
     const DiskBody& d = disks_[i];
     if (!d.body->IsAwake()) continue;
-    stats.awake_static += basal_slip_speed(*d.body, d.radius) < threshold_speed_ ? 1 : 0;
+    stats.awake_static += basal_slip_speed(d) < threshold_speed_ ? 1 : 0;
     stats.awake_held += steps_ > 0 && held_at_rest(static_cast<int>(i), substep_) ? 1 : 0;
   }
   return stats;

@@ -128,9 +128,7 @@ bool Box2dWorldEngine::overloaded(int id, double h_last) const {
 // True if the plate held the awake grain at rest in the last step, far from its capacity.
 bool Box2dWorldEngine::held_at_rest(int id, double h_last) const {
   const DiskBody& d = disks_[id];
-  const double v = d.body->GetLinearVelocity().Length() / b2units::velocity;
-  const double slip = v + std::abs(d.body->GetAngularVelocity()) * d.radius;
-  if (!(slip < settings_.freeze_speed * threshold_speed_)) return false;
+  if (!(basal_slip_speed(d) < settings_.freeze_speed * threshold_speed_)) return false;
   if (external_forces_[id] != Vec2::Zero()) return false;
   const double load = settings_.freeze_load;
   const double joint = d.basal->GetReactionForce(1.0f).Length();  // impulse of the last step

@@ -4,10 +4,12 @@
 #include <box2d/b2_friction_joint.h>
 #include <box2d/b2_world.h>
 
+#include <cmath>
 #include <vector>
 
 #include "core/packing.h"
 #include "core/scene.h"
+#include "engines/box2d/box2d_units.h"
 
 namespace granbox {
 
@@ -22,6 +24,14 @@ struct DiskBody {
   BasalFriction basal_coefficients;  // plate friction of this disk's material
   bool velocity_driven = false;      // its velocity is imposed (driving.mode velocity)
 };
+
+// The speed that selects the basal regime, m/s: that of the fastest point of the disk's face
+// relative to the plate, |v| + |omega| r. A disk spinning in place slides on the plate
+// (dynamic regime) although its centre is at rest.
+inline double basal_slip_speed(const DiskBody& disk) {
+  const double speed = disk.body->GetLinearVelocity().Length() / b2units::velocity;
+  return speed + std::abs(disk.body->GetAngularVelocity()) * disk.radius;
+}
 
 // Solver mass of a velocity-driven intruder, as a multiple of its true mass: large enough
 // that no contact changes its velocity measurably (an imposed velocity is the infinite-mass
