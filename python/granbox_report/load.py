@@ -128,6 +128,15 @@ class Case:
     run: Run
     attempts: list = field(default_factory=list)  # logs/<case>.json: one entry per attempt
     log: Path | None = None   # logs/<case>.log: what the runs printed
+    series: str = ""          # the series the case belongs to
+    local_name: str = ""      # its name within that series (name has a series prefix in
+                              # load_sweeps); the same case on two engines shares both
+
+    @property
+    def engine(self) -> str:
+        """The engine the case runs on (its summary, else its resolved scene)."""
+        return str((self.run.summary or {}).get("engine")
+                   or self.run.scene.get("run", {}).get("engine", ""))
 
     @property
     def status(self) -> str:
@@ -175,7 +184,8 @@ def load_sweep(path: str | Path) -> Sweep:
         manifest = {"series": run.scene.get("name", path.name), "form": "run",
                     "cases": [{"index": 1, "name": path.name, "values": {}}]}
         return Sweep(path=path, manifest=manifest,
-                     cases=[Case(index=1, name=path.name, values={}, run=run)])
+                     cases=[Case(index=1, name=path.name, values={}, run=run,
+                                 series=manifest["series"], local_name=path.name)])
     cases = []
     for entry in manifest.get("cases", []):
         name = entry["name"]
@@ -185,22 +195,36 @@ def load_sweep(path: str | Path) -> Sweep:
                           values=dict(entry.get("values", {})),
                           run=load_run(path / entry.get("run_dir", name)),
                           attempts=list(record.get("attempts", [])),
-                          log=log if log.exists() else None))
+                          log=log if log.exists() else None,
+                          series=manifest.get("series", path.name), local_name=name))
     return Sweep(path=path, manifest=manifest, cases=cases)
+
+
+def _engines(sweep: Sweep) -> str:
+    return "+".join(sorted({c.engine for c in sweep.cases if c.engine})) or "?"
 
 
 def load_sweeps(paths: list[str | Path]) -> Sweep:
     """Several sweep (or run) directories as one sweep whose case names are prefixed by
-    their series ("thrust_type_I/dx_d=5_dy_d=1.88"), e.g. every thrust type in one table."""
+    their series ("thrust_type_I/dx_d=5_dy_d=1.88"), e.g. every thrust type in one table.
+    A series given more than once (the same cases on box2d and on dem) is prefixed by series
+    and engine ("thrust_type_IV@dem/dy_d=1.88"), and "#2", "#3" are added where that is still
+    the same; ``table.engine_pairs`` sets the same case on two engines side by side."""
     sweeps = [load_sweep(p) for p in paths]
     if len(sweeps) == 1:
         return sweeps[0]
+    names = [s.name for s in sweeps]
+    prefixes = [n if names.count(n) == 1 else f"{n}@{_engines(s)}" for n, s in zip(names, sweeps)]
+    # Still the same (the same series on the same engine twice): "#2", "#3", ... from the second.
+    prefixes = [p if prefixes[:k].count(p) == 0 else f"{p}#{prefixes[:k].count(p) + 1}"
+                for k, p in enumerate(prefixes)]
     cases = []
-    for sweep in sweeps:
+    for sweep, prefix in zip(sweeps, prefixes):
         for case in sweep.cases:
-            cases.append(replace(case, index=len(cases) + 1, name=f"{sweep.name}/{case.name}"))
-    manifest = {"series": " + ".join(s.name for s in sweeps),
-                "source": ", ".join(str(s.manifest.get("source", s.path)) for s in sweeps),
+            cases.append(replace(case, index=len(cases) + 1, name=f"{prefix}/{case.name}"))
+    manifest = {"series": " + ".join(dict.fromkeys(names)),
+                "source": ", ".join(dict.fromkeys(str(s.manifest.get("source", s.path))
+                                                  for s in sweeps)),
                 "overrides": sorted({o for s in sweeps for o in s.manifest.get("overrides", [])}),
                 "cases": [{"index": c.index, "name": c.name, "values": c.values} for c in cases]}
     return Sweep(path=sweeps[0].path, manifest=manifest, cases=cases)

@@ -40,22 +40,36 @@ def _save(fig, path: Path, written: list[Path], dpi: int = 110) -> None:
     written.append(path)
 
 
-def drag_vs_separation(sweep, rows, out, written, reference=None):
+ENGINE_COLOURS = {"box2d": "tab:blue", "dem": "tab:red"}
+
+
+def _by_engine(pts: list[dict]) -> list[tuple[str, list[dict]]]:
+    engines = sorted({str(r.get("engine", "")) for r in pts})
+    return [(e, [r for r in pts if str(r.get("engine", "")) == e]) for e in engines]
+
+
+def drag_vs_separation(sweep, rows, out, written, references=()):
     pts = [r for r in rows if r.get("arrangement") == "type_IV" and r.get("mode") == "velocity"
            and _finite(r.get("gap_d"), r.get("drag_mean_N"))]
     if not pts:
         return
     pts.sort(key=lambda r: r["gap_d"])
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    ax.errorbar([r["gap_d"] for r in pts], [r["drag_mean_N"] for r in pts],
-                yerr=[r["drag_stderr_N"] if _finite(r["drag_stderr_N"]) else 0 for r in pts],
-                fmt="o-", capsize=3, label="duo, mean over the two intruders")
-    if reference and _finite(reference.get("drag_mean_N")):
+    for engine, sel in _by_engine(pts):
+        lengths = sorted({f"{r['run_length_s']:.3g}" for r in sel if _finite(r.get("run_length_s"))})
+        ax.errorbar([r["gap_d"] for r in sel], [r["drag_mean_N"] for r in sel],
+                    yerr=[r["drag_stderr_N"] if _finite(r["drag_stderr_N"]) else 0 for r in sel],
+                    fmt="o-", capsize=3, color=ENGINE_COLOURS.get(engine),
+                    label=f"duo, mean over the two intruders ({engine}, {'/'.join(lengths)} s)")
+    for reference in references or ():
+        if not _finite(reference.get("drag_mean_N")):
+            continue
         level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
-        ax.axhline(level, color="k", ls="--",
+        colour = ENGINE_COLOURS.get(str(reference.get("engine")), "k")
+        ax.axhline(level, color=colour, ls="--",
                    label=f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s)")
         if _finite(err):
-            ax.axhspan(level - err, level + err, color="k", alpha=0.1)
+            ax.axhspan(level - err, level + err, color=colour, alpha=0.1)
     ax.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
     ax.set_ylabel("mean drag per intruder (N)")
     ax.set_title("Drag vs separation\n" + describe(sweep, pts), fontsize=9)
@@ -69,11 +83,15 @@ def network_vs_separation(sweep, rows, out, written):
     if not pts:
         return
     pts.sort(key=lambda r: r["gap_d"])
-    x = [r["gap_d"] for r in pts]
+    groups = _by_engine(pts)
     fig, (az, ar) = plt.subplots(1, 2, figsize=(9, 3.8))
-    for region, style in (("cell", "o-"), ("moving_roi", "s--")):
-        az.plot(x, [r[f"Z_{region}"] for r in pts], style, label=region.replace("_", " "))
-        ar.plot(x, [r[f"rho_{region}"] for r in pts], style, label=region.replace("_", " "))
+    for engine, sel in groups:
+        x = [r["gap_d"] for r in sel]
+        tag = f", {engine}" if len(groups) > 1 else ""
+        for region, style in (("cell", "o-"), ("moving_roi", "s--")):
+            kw = {"color": ENGINE_COLOURS.get(engine)} if len(groups) > 1 else {}
+            az.plot(x, [r[f"Z_{region}"] for r in sel], style, label=region.replace("_", " ") + tag, **kw)
+            ar.plot(x, [r[f"rho_{region}"] for r in sel], style, label=region.replace("_", " ") + tag, **kw)
     for a, name in ((az, "coordination number Z"), (ar, r"fabric anisotropy $\rho$")):
         a.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
         a.set_ylabel(name)
@@ -87,13 +105,18 @@ def final_vs_initial_separation(sweep, rows, out, written):
            and _finite(r.get("gap_d"), r.get("final_gap_d"))]
     if not pts:
         return
+    groups = _by_engine(pts)
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    for arrangement, marker in (("type_I", "^"), ("type_II", "v"), ("type_III", "D"),
-                                ("type_IV", "o")):
-        sel = [r for r in pts if r["arrangement"] == arrangement]
-        if sel:
-            ax.plot([r["gap_d"] for r in sel], [r["final_gap_d"] for r in sel], marker, ls="none",
-                    label=arrangement.replace("_", " "))
+    for engine, by_engine in groups:
+        for arrangement, marker in (("type_I", "^"), ("type_II", "v"), ("type_III", "D"),
+                                    ("type_IV", "o")):
+            sel = [r for r in by_engine if r["arrangement"] == arrangement]
+            if sel:
+                kw = {"color": ENGINE_COLOURS.get(engine), "mfc": "none" if engine == "dem" else
+                      ENGINE_COLOURS.get(engine)} if len(groups) > 1 else {}
+                ax.plot([r["gap_d"] for r in sel], [r["final_gap_d"] for r in sel], marker,
+                        ls="none", label=arrangement.replace("_", " ")
+                        + (f", {engine}" if len(groups) > 1 else ""), **kw)
     ax.axhline(1.0, color="k", ls="--", label=r"$(\Delta y_f - d_{int})/d_{int} = 1$")
     lo = min(0.0, min(r["gap_d"] for r in pts))
     hi = max(r["gap_d"] for r in pts)
@@ -102,7 +125,7 @@ def final_vs_initial_separation(sweep, rows, out, written):
     ax.set_ylabel(r"final $(\Delta y_f - d_{int})/d_{int}$")
     ax.set_title("Final vs initial transverse separation (thrust)\n" + describe(sweep, pts),
                  fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     _save(fig, out / "final_vs_initial_separation.png", written)
 
 
@@ -191,7 +214,7 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
     return None
 
 
-def all_plots(sweep: Sweep, rows: list[dict], out: Path, reference=None, frames=None,
+def all_plots(sweep: Sweep, rows: list[dict], out: Path, references=(), frames=None,
               granbox=None) -> tuple[list[Path], list[str]]:
     """Draws every plot that the sweep has cases for; returns (files, notes)."""
     written: list[Path] = []
@@ -201,7 +224,9 @@ def all_plots(sweep: Sweep, rows: list[dict], out: Path, reference=None, frames=
     left_out = len(sweep.cases) - len(rows)
     if left_out:
         notes.append(f"{left_out} case(s) not completed are left out of the plots")
-    drag_vs_separation(sweep, rows, out, written, reference)
+    if isinstance(references, dict):
+        references = [references]
+    drag_vs_separation(sweep, rows, out, written, references)
     network_vs_separation(sweep, rows, out, written)
     final_vs_initial_separation(sweep, rows, out, written)
     thrust_drag_per_intruder(sweep, rows, out, written)

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from .load import load_sweep, load_sweeps
-from .table import case_row, markdown_table, write_csv
+from .table import case_row, engine_pairs, markdown_table, pairs_markdown, write_csv
 
 
 def reference_row(path: str) -> dict | None:
@@ -20,7 +20,7 @@ def reference_row(path: str) -> dict | None:
 
 
 def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str | None = None,
-                 reference: str | None = None, granbox: str | None = None) -> int:
+                 reference: str | list[str] | None = None, granbox: str | None = None) -> int:
     sweep = load_sweeps(sweep_dirs)
     out = Path(out_dir) if out_dir else sweep.path / "report"
     out.mkdir(parents=True, exist_ok=True)
@@ -29,8 +29,16 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     for c in sweep.cases:
         value_keys += [k for k in c.values if k not in value_keys]
     write_csv(rows, out / "cases.csv")
+    pairs = engine_pairs(rows)
+    if pairs:
+        write_csv(pairs, out / "engines.csv")
 
-    ref = reference_row(reference) if reference else None
+    references = [reference] if isinstance(reference, str) else list(reference or [])
+    refs = [(r, reference_row(r)) for r in references]
+    for path, row in refs:
+        if row is None:
+            print(f"warning: reference {path} has no completed run", file=sys.stderr)
+    refs = [(path, row) for path, row in refs if row is not None]
     plot_files, notes = [], []
     try:
         from . import plots  # noqa: PLC0415 (matplotlib is optional)
@@ -39,7 +47,7 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                      "python3-matplotlib")
         print(f"warning: {notes[-1]}", file=sys.stderr)
     else:
-        plot_files, plot_notes = plots.all_plots(sweep, rows, out, ref, frames, granbox)
+        plot_files, plot_notes = plots.all_plots(sweep, rows, out, [r for _, r in refs], frames, granbox)
         for n in plot_notes:
             print(f"note: {n}", file=sys.stderr)
         notes += plot_notes
@@ -64,10 +72,17 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
             md.append(f"- `{c.name}`: {c.status}" + (f" after {attempts} attempt(s)" if attempts else "")
                       + (f"; log `{c.log}`" if c.log else ""))
         md.append("")
-    if ref:
-        md += [f"Single-intruder reference (`{reference}`): {ref['drag_mean_N']:.4g} ± "
+    for path, ref in refs:
+        md += [f"Single-intruder reference (`{path}`): {ref['drag_mean_N']:.4g} ± "
                f"{ref['drag_stderr_N']:.2g} N ({ref['engine']}, {ref['run_length_s']:.3g} s).", ""]
     md += ["## Cases", "", markdown_table(rows, value_keys)]
+    if pairs:
+        md += [f"## {pairs[0]['engine']} against {pairs[0]['reference']}", "",
+               f"The {len(pairs)} case(s) completed on both engines (every column: engines.csv). "
+               "rel = (other - reference)/|reference|; \"in stderr\": the drag difference in "
+               "combined standard errors; run length: simulated time to the end condition "
+               "(under thrust, the crossing time to the far wall); gap diff: difference of the "
+               "final (Dy - d_int)/d_int.", "", pairs_markdown(pairs)]
     if plot_files:
         md += ["## Plots", ""] + [f"![{p.stem}]({p.name})" for p in plot_files] + [""]
     if notes:
@@ -85,7 +100,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("-o", "--output", help="report directory (default SWEEP_DIR/report)")
     p.add_argument("--frames", help="case whose frame strip is drawn (default: the first "
                                     "completed case)")
-    p.add_argument("--reference", help="run or sweep directory of the single-intruder reference")
+    p.add_argument("--reference", action="append", default=[],
+                   help="run or sweep directory of the single-intruder reference (repeatable: "
+                        "one level per engine)")
     p.add_argument("--granbox", help="granbox executable, to draw frames from snapshots")
     a = p.parse_args(argv)
     try:

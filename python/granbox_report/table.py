@@ -38,7 +38,8 @@ def case_row(case: Case) -> dict:
     scene = run.scene
     intr = scene.get("intruders", {})
     d = float(intr.get("diameter", math.nan))
-    row: dict = {"case": case.name, "status": case.status}
+    row: dict = {"case": case.name, "status": case.status, "series": case.series,
+                 "series_case": case.local_name or case.name}
     for key, value in case.values.items():
         row[key] = value
     row.update({
@@ -131,4 +132,87 @@ def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
             else:
                 cells.append(_text(v))
         lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _rel(a, b) -> float:
+    """(a - b) / |b|: the relative difference against the reference b."""
+    if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (a, b)) or b == 0:
+        return math.nan
+    return (a - b) / abs(b)
+
+
+PAIR_QUANTITIES = ["drag_mean_N", "Z_cell", "Z_moving_roi", "rho_moving_roi", "run_length_s",
+                   "final_gap_d"]
+
+
+def engine_pairs(rows: list[dict], reference: str = "dem") -> list[dict]:
+    """The cases run on two engines, side by side: one row per (series, case) completed on
+    the reference engine and on another, with both values of PAIR_QUANTITIES, the relative
+    difference (other - reference)/|reference| ("_rel"; final_gap_d: the plain difference,
+    "_diff", a separation of 0 being meaningful), the drag difference in combined standard
+    errors, and both patterns and end reasons."""
+    groups: dict[tuple, dict[str, dict]] = {}
+    for r in rows:
+        if r.get("status") == "completed" and r.get("engine"):
+            groups.setdefault((r.get("series", ""), r.get("series_case", r["case"])), {})[
+                str(r["engine"])] = r
+    out = []
+    for (series, name), by_engine in groups.items():
+        ref = by_engine.get(reference)
+        if ref is None:
+            continue
+        for engine, other in sorted(by_engine.items()):
+            if engine == reference:
+                continue
+            p = {"series": series, "case": name, "engine": engine, "reference": reference}
+            for q in PAIR_QUANTITIES:
+                a, b = other.get(q, math.nan), ref.get(q, math.nan)
+                p[f"{q}_{engine}"], p[f"{q}_{reference}"] = a, b
+                if q == "final_gap_d":
+                    p[f"{q}_diff"] = a - b if all(isinstance(v, float) for v in (a, b)) else math.nan
+                else:
+                    p[f"{q}_rel"] = _rel(a, b)
+            ea, eb = other.get("drag_stderr_N", math.nan), ref.get("drag_stderr_N", math.nan)
+            combined = math.hypot(ea, eb) if all(isinstance(v, float) for v in (ea, eb)) else math.nan
+            p["drag_diff_in_stderr"] = ((other["drag_mean_N"] - ref["drag_mean_N"]) / combined
+                                        if isinstance(combined, float) and combined > 0
+                                        else math.nan)
+            p[f"pattern_{engine}"] = other.get("pattern", "")
+            p[f"pattern_{reference}"] = ref.get("pattern", "")
+            p["same_pattern"] = bool(p[f"pattern_{engine}"]) and \
+                p[f"pattern_{engine}"] == p[f"pattern_{reference}"]
+            p[f"end_reason_{engine}"] = other.get("end_reason", "")
+            p[f"end_reason_{reference}"] = ref.get("end_reason", "")
+            p[f"wall_time_s_{engine}"] = other.get("wall_time_s", math.nan)
+            p[f"wall_time_s_{reference}"] = ref.get("wall_time_s", math.nan)
+            out.append(p)
+    return out
+
+
+def pairs_markdown(pairs: list[dict]) -> str:
+    """The engines side by side as a Markdown table (every column: engines.csv)."""
+    if not pairs:
+        return ""
+    e, ref = pairs[0]["engine"], pairs[0]["reference"]
+    head = ["case", f"drag {e} / {ref} (N)", "drag rel", "in stderr",
+            f"Z cell {e} / {ref}", "Z rel", f"run length {e} / {ref} (s)", "length rel",
+            f"final gap {e} / {ref}", "gap diff", f"pattern {e} / {ref}"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for p in pairs:
+        e, ref = p["engine"], p["reference"]
+
+        def both(q, digits=4):
+            return f"{_text(p[f'{q}_{e}'], digits)} / {_text(p[f'{q}_{ref}'], digits)}"
+
+        def pct(v):
+            return "" if not isinstance(v, float) or math.isnan(v) else f"{100 * v:+.1f} %"
+
+        lines.append("| " + " | ".join([
+            f"{p['series']}/{p['case']}" if p["series"] else p["case"],
+            both("drag_mean_N"), pct(p["drag_mean_N_rel"]), _text(p["drag_diff_in_stderr"], 2),
+            both("Z_cell", 3), pct(p["Z_cell_rel"]), both("run_length_s", 3),
+            pct(p["run_length_s_rel"]), both("final_gap_d", 3), _text(p["final_gap_d_diff"], 2),
+            f"{p[f'pattern_{e}']} / {p[f'pattern_{ref}']}" + ("" if p["same_pattern"] else " **(differ)**"),
+        ]) + " |")
     return "\n".join(lines) + "\n"

@@ -59,7 +59,8 @@ struct ReportArgs {
   std::vector<std::string> sweep_dirs;  // sweeps (or single run directories), one table
   std::string out_dir;                  // -o DIR; default SWEEP_DIR/report
   std::string frames;                   // --frames CASE: the case whose frame strip is drawn
-  std::string reference;  // --reference DIR: single-intruder run or sweep (the drag level)
+  std::vector<std::string> references;  // --reference DIR (repeatable): single-intruder runs or
+                                        // sweeps (the drag levels)
 };
 
 // check_case: with a series, print that case's resolved scene instead of the case list.

@@ -121,8 +121,11 @@ int main(int argc, char** argv) {
                      "SWEEP_DIR/report)");
   report->add_option("--frames", report_args.frames,
                      "case whose frame strip is drawn (default: the first complete case)");
-  report->add_option("--reference", report_args.reference,
-                     "run or sweep directory of the single-intruder reference (drag level)");
+  report
+      ->add_option("--reference", report_args.references,
+                   "run or sweep directory of the single-intruder reference (drag level; "
+                   "repeatable: one level per engine)")
+      ->allow_extra_args(false);  // one directory per --reference: the sweep dirs stay positional
 
   try {
     app.parse(argc, argv);

@@ -46,7 +46,7 @@ int report_command(const ReportArgs& args) {
   std::vector<std::string> argv = {python, "-m", "granbox_report", "--granbox", self_executable()};
   if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
-  if (!args.reference.empty()) argv.insert(argv.end(), {"--reference", args.reference});
+  for (const std::string& r : args.references) argv.insert(argv.end(), {"--reference", r});
   argv.push_back("--");
   argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
   std::vector<char*> c_args;

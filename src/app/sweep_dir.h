@@ -8,6 +8,7 @@
 namespace granbox {
 
 struct Series;
+struct Scene;
 
 struct SweepDirCase {
   std::string name;  // case name = run directory name under the sweep directory
@@ -23,6 +24,12 @@ std::string read_text_file(const std::string& path);
 // The local pool of `granbox sweep` (sweep_local.cpp): every case of `series` not yet complete
 // in `dir`, `jobs` `granbox sweep-case` processes at a time. Returns the sweep's exit code.
 int run_local_sweep(const Series& series, const std::string& dir, int jobs, bool quiet);
+
+// How far the run in run_dir is, 0 to 1, from its intruders.csv: the larger of the last
+// sample time / run.duration and, where the scene stops at the far wall, the distance the
+// leading intruder has covered from its first sample towards Lx - far_wall_distance.
+// 0 when there is no sample yet. The sweep's progress line and ETA.
+double run_progress(const std::string& run_dir, const Scene& scene);
 
 // 'text' quoted for a POSIX shell.
 std::string shell_quote(const std::string& text);

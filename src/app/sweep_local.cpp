@@ -17,7 +17,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "app/command_support.h"
 #include "app/sweep_dir.h"
@@ -26,6 +28,75 @@
 extern char** environ;
 
 namespace granbox {
+namespace {
+
+// x_m, the third column of an intruders.csv row (t_s,id,x_m,...); -1e300 if unreadable.
+double intruder_x(const std::string& row) {
+  const std::size_t a = row.find(',');
+  const std::size_t b = a == std::string::npos ? a : row.find(',', a + 1);
+  if (b == std::string::npos) return -1e300;
+  try {
+    return std::stod(row.substr(b + 1));
+  } catch (const std::exception&) {
+    return -1e300;
+  }
+}
+
+}  // namespace
+
+// How far a case's run is: the larger of its last sample time / its duration and, where it
+// stops at the far wall, the distance its leading intruder has covered towards that end
+// (a thrust run reaches the wall after a few tenths of its 100 s upper bound).
+double run_progress(const std::string& run_dir, const Scene& scene) {
+  std::ifstream in(std::filesystem::path(run_dir) / "intruders.csv", std::ios::binary);
+  if (!in) return 0.0;
+  std::string header, line;
+  std::getline(in, header);
+  double x0 = -1e300;  // the leading centre at the first sample
+  std::string first_t;
+  while (std::getline(in, line)) {
+    const std::string t = line.substr(0, line.find(','));
+    if (!first_t.empty() && t != first_t) break;
+    first_t = t;
+    x0 = std::max(x0, intruder_x(line));
+  }
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff back = std::min<std::streamoff>(size, 4096);
+  in.seekg(size - back);
+  std::string tail(static_cast<std::size_t>(back), '\0');
+  in.read(tail.data(), back);
+  // The complete rows of the last sample (one per intruder).
+  std::vector<std::string> rows;
+  std::size_t end = tail.find_last_of('\n');
+  while (end != std::string::npos && end > 0) {
+    const std::size_t begin = tail.find_last_of('\n', end - 1);
+    if (begin == std::string::npos) break;  // a row cut by the tail window
+    rows.push_back(tail.substr(begin + 1, end - begin - 1));
+    if (rows.back().substr(0, rows.back().find(',')) !=
+        rows.front().substr(0, rows.front().find(','))) {
+      rows.pop_back();
+      break;
+    }
+    end = begin;
+  }
+  if (rows.empty()) return 0.0;
+  double fraction = 0.0;
+  try {
+    fraction = std::stod(rows.front()) / scene.run.duration;
+  } catch (const std::exception&) {  // the header: no sample yet
+    return 0.0;
+  }
+  const double goal = scene.cell.length_x - scene.run.far_wall_distance;
+  if (scene.run.stop_at_far_wall && !first_t.empty() && goal > x0) {
+    double x = -1e300;
+    for (const std::string& r : rows) x = std::max(x, intruder_x(r));
+    fraction = std::max(fraction, (x - x0) / (goal - x0));
+  }
+  return std::clamp(fraction, 0.0, 1.0);
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -204,26 +275,8 @@ class LocalSweep {
       std::cerr << s.str() << "\n";
   }
 
-  // How far case k's run is: the last sample time in its intruders.csv / its duration.
   double simulated_fraction(std::size_t k) const {
-    std::ifstream in(dir_ / series_.cases[k].name / "intruders.csv", std::ios::binary);
-    if (!in) return 0.0;
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    const std::streamoff back = std::min<std::streamoff>(size, 512);
-    in.seekg(size - back);
-    std::string tail(static_cast<std::size_t>(back), '\0');
-    in.read(tail.data(), back);
-    const std::size_t end = tail.find_last_of('\n');
-    if (end == std::string::npos || end == 0) return 0.0;
-    const std::size_t begin = tail.find_last_of('\n', end - 1);
-    const std::string line = tail.substr(begin == std::string::npos ? 0 : begin + 1);
-    try {
-      const double t = std::stod(line);
-      return std::clamp(t / series_.cases[k].scene.run.duration, 0.0, 1.0);
-    } catch (const std::exception&) {  // the header: no sample yet
-      return 0.0;
-    }
+    return run_progress((dir_ / series_.cases[k].name).string(), series_.cases[k].scene);
   }
 
   int summarize(std::size_t unstarted) {

@@ -3,7 +3,7 @@ granbox_add_test(NAME cli_test SOURCES cli_test.cpp bad_input_test.cpp run_outpu
 add_dependencies(cli_test granbox)
 
 granbox_add_test(NAME sweep_cli_test SOURCES sweep_test.cpp
-  LIBS granbox_scene nlohmann_json::nlohmann_json TIMEOUT 600)
+  LIBS granbox_app granbox_scene nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(sweep_cli_test granbox)
 
 # A real one-node Slurm (munged + slurmctld + slurmd on localhost) runs a 3-case sweep;

@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "app/sweep_dir.h"
+#include "core/scene.h"
 #include "scene/scene_io.h"
 
 namespace fs = std::filesystem;
@@ -140,6 +142,44 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
   const Result one = granbox("check series.toml --case dy_d=2.5", dir);
   EXPECT_EQ(one.exit_code, 0);
   EXPECT_THAT(one.err, HasSubstr("dy = 0.04 "));
+  fs::remove_all(dir);
+}
+
+// The progress of a running case (the sweep's progress line and ETA): simulated time over
+// run.duration, or, for a run that stops at the far wall, the distance its leading intruder
+// has covered towards Lx - far_wall_distance, whichever is further.
+TEST(Sweep, ProgressFollowsTimeOrTheLeadingIntruderTowardsTheFarWall) {
+  const fs::path dir = temp_dir("progress");
+  granbox::Scene scene = granbox::read_scene_string(
+      "[cell]\nLx = 0.4\nLy = 0.4\n[intruders]\narrangement = \"type_IV\"\ndy_d = 2.0\n"
+      "[driving]\nmode = \"thrust\"\n[run]\nduration = 100.0\nstop_at_far_wall = true\n"
+      "far_wall_distance = 0.032\n",
+      "progress.toml");
+  EXPECT_EQ(granbox::run_progress(dir.string(), scene), 0.0);  // no intruders.csv yet
+  const std::string header =
+      "t_s,id,x_m,y_m,vx_m_s,vy_m_s,omega_rad_s,Fx_N,Fy_N,Fdrive_x_N,drag_N,drag_mean_N\n";
+  spit(dir / "intruders.csv", header);
+  EXPECT_EQ(granbox::run_progress(dir.string(), scene), 0.0);  // the header only
+  // Two intruders from x = 0.1; the leader (id 1) at 0.2 after 0.1 s: (0.2 - 0.1) /
+  // (0.4 - 0.032 - 0.1) of the way, against 0.1 / 100 of the duration.
+  std::string rows =
+      header +
+      "0,0,0.1,0.18,0,0,0,0,0,0.8,0,0\n0,1,0.1,0.22,0,0,0,0,0,0.8,0,0\n"
+      "0.05,0,0.12,0.18,1,0,0,0,0,0.8,0.5,0.5\n0.05,1,0.15,0.22,1,0,0,0,0,0.8,0.5,0.5\n"
+      "0.1,0,0.19,0.18,1,0,0,0,0,0.8,0.5,0.5\n0.1,1,0.2,0.22,1,0,0,0,0,0.8,0.5,0.5\n";
+  spit(dir / "intruders.csv", rows);
+  EXPECT_NEAR(granbox::run_progress(dir.string(), scene), 0.1 / 0.268, 1e-12);
+  // Without the far-wall end: the time only.
+  scene.run.stop_at_far_wall = false;
+  EXPECT_NEAR(granbox::run_progress(dir.string(), scene), 0.1 / 100.0, 1e-12);
+  // A velocity run where time is ahead of the distance; a cut last row is not read.
+  scene.run.stop_at_far_wall = true;
+  scene.run.duration = 0.2;
+  spit(dir / "intruders.csv", rows + "0.15,0,0.2");
+  EXPECT_NEAR(granbox::run_progress(dir.string(), scene), 0.5, 1e-12);
+  // Past the end: 1 at most.
+  spit(dir / "intruders.csv", rows + "0.3,0,0.39,0.18,1,0,0,0,0,0.8,0.5,0.5\n");
+  EXPECT_EQ(granbox::run_progress(dir.string(), scene), 1.0);
   fs::remove_all(dir);
 }
 

@@ -14,6 +14,7 @@ import unittest
 from pathlib import Path
 
 from granbox_report import load_run, load_sweep, load_sweeps
+from granbox_report.table import engine_pairs
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -126,13 +127,72 @@ name = "never"
 
     def test_several_sweeps_make_one_table(self):
         both = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"])
+        # The same series twice on the same engine: series@engine, then "#2".
         self.assertEqual([c.name for c in both.cases],
-                         ["pytiny/narrow", "pytiny/wide", "pytiny/broken", "pytiny/never",
-                          "pytiny/wide"])
+                         ["pytiny@box2d/narrow", "pytiny@box2d/wide", "pytiny@box2d/broken",
+                          "pytiny@box2d/never", "pytiny@box2d#2/wide"])
+        self.assertEqual([c.local_name for c in both.cases],
+                         ["narrow", "wide", "broken", "never", "wide"])
         self.assertEqual([c.index for c in both.cases], [1, 2, 3, 4, 5])
         rows = both.table()
         self.assertEqual(rows[1]["drag_mean_N"], rows[4]["drag_mean_N"])
         self.assertEqual(load_sweeps([self.tmp / "sw"]).cases[0].name, "narrow")
+
+    def test_the_same_series_on_two_engines_side_by_side(self):
+        # The narrow and wide cases again, on box2d and on dem, sampled every 0.01 s.
+        (self.tmp / "two.toml").write_text(BASE.replace("sample_interval = 0.05",
+                                                        "sample_interval = 0.01")
+                                           .replace('name = "pytiny"', 'name = "pytwo"') + """
+[[sweep.case]]
+name = "narrow"
+intruders.dy_d = 1.5
+[[sweep.case]]
+name = "wide"
+intruders.dy_d = 2.5
+""")
+        for engine in ("box2d", "dem"):
+            done = granbox("sweep", "two.toml", "-o", f"two_{engine}", "--engine", engine,
+                           "--jobs", "2", cwd=self.tmp)
+            self.assertEqual(done.returncode, 0, done.stderr)
+        both = load_sweeps([self.tmp / "two_box2d", self.tmp / "two_dem"])
+        self.assertEqual([c.name for c in both.cases],
+                         ["pytwo@box2d/narrow", "pytwo@box2d/wide", "pytwo@dem/narrow",
+                          "pytwo@dem/wide"])
+        self.assertEqual([c.engine for c in both.cases], ["box2d", "box2d", "dem", "dem"])
+        pairs = engine_pairs(both.table())
+        self.assertEqual([(p["series"], p["case"], p["engine"]) for p in pairs],
+                         [("pytwo", "narrow", "box2d"), ("pytwo", "wide", "box2d")])
+        for p in pairs:
+            b = json.loads((self.tmp / "two_box2d" / p["case"] / "summary.json").read_text())
+            d = json.loads((self.tmp / "two_dem" / p["case"] / "summary.json").read_text())
+            db, dd = b["drag_mean_over_intruders_N"], d["drag_mean_over_intruders_N"]
+            self.assertEqual(p["drag_mean_N_box2d"], db)
+            self.assertEqual(p["drag_mean_N_dem"], dd)
+            self.assertAlmostEqual(p["drag_mean_N_rel"], (db - dd) / abs(dd), places=12)
+            eb = b["drag_mean_over_intruders_stderr_N"]
+            ed = d["drag_mean_over_intruders_stderr_N"]
+            self.assertGreater(math.hypot(eb, ed), 0)
+            self.assertAlmostEqual(p["drag_diff_in_stderr"], (db - dd) / math.hypot(eb, ed),
+                                   places=9)
+            zb = b["measures"]["network"]["cell"]["Z"]["mean"]
+            zd = d["measures"]["network"]["cell"]["Z"]["mean"]
+            self.assertAlmostEqual(p["Z_cell_rel"], (zb - zd) / abs(zd), places=12)
+            self.assertEqual(p["pattern_box2d"], b["measures"]["pattern"])
+            self.assertEqual(p["pattern_dem"], d["measures"]["pattern"])
+            self.assertEqual(p["same_pattern"],
+                             b["measures"]["pattern"] == d["measures"]["pattern"])
+        # One engine alone: nothing to pair.
+        self.assertEqual(engine_pairs(load_sweep(self.tmp / "two_dem").table()), [])
+        # The report writes them (engines.csv, a section of report.md).
+        done = granbox("report", "two_box2d", "two_dem", "-o", "two_report", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with (self.tmp / "two_report" / "engines.csv").open() as f:
+            written = list(csv.DictReader(f))
+        self.assertEqual([r["case"] for r in written], ["narrow", "wide"])
+        self.assertEqual(float(written[0]["drag_mean_N_rel"]), pairs[0]["drag_mean_N_rel"])
+        md = (self.tmp / "two_report" / "report.md").read_text()
+        self.assertIn("## box2d against dem", md)
+        self.assertIn("pytwo/wide", md)
 
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
