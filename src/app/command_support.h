@@ -12,7 +12,16 @@ namespace granbox {
 // other error (commands.h, exit codes).
 int check_input(const std::function<void()>& checks);
 
-// Path of this granbox executable (/proc/self/exe; "granbox" when it cannot be read).
+// Path of this granbox executable (/proc/self/exe; "granbox" when it cannot be read). When the
+// file was replaced since this process started (a rebuild), the path it had, without the
+// kernel's " (deleted)".
 std::string self_executable();
+
+// The file to execute to start this same executable again: "/proc/self/exe" on Linux, which
+// is this process's own binary even after a rebuild replaced the file at self_executable()
+// (a sweep running while its build is updated keeps starting the binary it began with: all
+// its cases on one build); self_executable() where /proc is absent. Give self_executable()
+// as argv[0] (what logs show).
+const char* self_exec_file();
 
 }  // namespace granbox

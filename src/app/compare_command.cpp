@@ -66,6 +66,7 @@ Child start_run(const CompareArgs& args, const std::string& engine, const std::s
   if (one_thread && engine == "dem") argv.insert(argv.end(), {"--set", "run.threads=1"});
   argv.insert(argv.end(), {"--engine", engine, "-o", dir + "/" + engine, "--force", "--quiet"});
   const std::string log = dir + "/" + engine + ".log";
+  const char* exe = self_exec_file();  // before fork: the child only opens, dups and execs
   Child c;
   c.engine = engine;
   c.pid = fork();
@@ -80,7 +81,7 @@ Child start_run(const CompareArgs& args, const std::string& engine, const std::s
     std::vector<char*> cargv;
     for (std::string& a : argv) cargv.push_back(a.data());
     cargv.push_back(nullptr);
-    execv(cargv[0], cargv.data());
+    execv(exe, cargv.data());
     _exit(127);
   }
   return c;

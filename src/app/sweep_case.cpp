@@ -43,8 +43,9 @@ std::string utc_now() {
   return buffer;
 }
 
-// Starts argv with stdout and stderr appended to log_fd, waits for it (forwarding SIGINT /
-// SIGTERM received meanwhile); returns its exit code, 128+signal when it was killed.
+// Starts this granbox executable (self_exec_file) with argv, stdout and stderr appended to
+// log_fd, waits for it (forwarding SIGINT / SIGTERM received meanwhile); returns its exit
+// code, 128+signal when it was killed.
 int run_child(const std::vector<std::string>& argv, int log_fd) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -54,7 +55,7 @@ int run_child(const std::vector<std::string>& argv, int log_fd) {
   posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = posix_spawn(&pid, self_exec_file(), &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
   bool forwarded = false;

@@ -188,7 +188,8 @@ class LocalSweep {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, args.data(), environ);
+    // The binary this sweep started with, even where a rebuild has replaced its file since.
+    const int rc = posix_spawn(&pid, self_exec_file(), &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error("cannot start " + self + ": " + std::strerror(rc));
     running_[pid] = k;

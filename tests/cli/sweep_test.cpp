@@ -183,6 +183,33 @@ TEST(Sweep, ProgressFollowsTimeOrTheLeadingIntruderTowardsTheFarWall) {
   fs::remove_all(dir);
 }
 
+// A rebuild while a sweep runs replaces the granbox file: the sweep keeps starting the binary
+// it began with (/proc/self/exe), so every case runs and all on one build.
+TEST(Sweep, KeepsStartingItsOwnBinaryWhenTheFileIsReplaced) {
+  const fs::path dir = temp_dir("rebuilt");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  fs::copy_file(kGranbox, dir / "gb");
+  const std::string cmd = "cd '" + dir.string() + "' && ./gb sweep series.toml -o out --jobs 1 " +
+                          ">sweep.err 2>&1; echo $? >sweep.rc";
+  std::thread sweep([&] { (void)std::system(cmd.c_str()); });
+  // Once the first case has started, the file is replaced by one that cannot run granbox.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / "out" / kThreeNames[0] / "intruders.csv") &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  fs::remove(dir / "gb");
+  spit(dir / "gb", "#!/bin/sh\nexit 99\n");
+  fs::permissions(dir / "gb", fs::perms::owner_all);
+  sweep.join();
+  EXPECT_EQ(slurp(dir / "sweep.rc"), "0\n") << slurp(dir / "sweep.err");
+  for (const std::string& name : kThreeNames) {
+    EXPECT_TRUE(fs::exists(dir / "out" / name / "DONE")) << name;
+    // The logs name the file the sweep was started as.
+    EXPECT_THAT(slurp(dir / "out" / "logs" / (name + ".log")), HasSubstr((dir / "gb").string()));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadInputIsRefusedBeforeAnyDirectoryIsMade) {
   const fs::path dir = temp_dir("bad");
   // Line 20 holds the bad value (the base has 16 lines).
