@@ -7,7 +7,8 @@ import sys
 from pathlib import Path
 
 from .load import load_sweep, load_sweeps
-from .table import case_row, engine_pairs, markdown_table, pairs_markdown, write_csv
+from .table import (case_row, engine_pairs, markdown_table, pairs_markdown, seed_spread,
+                    spread_markdown, write_csv)
 
 
 def reference_row(path: str) -> dict | None:
@@ -32,6 +33,9 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     pairs = engine_pairs(rows)
     if pairs:
         write_csv(pairs, out / "engines.csv")
+    spread = seed_spread(rows)
+    if spread:
+        write_csv(spread, out / "seeds.csv")
 
     references = [reference] if isinstance(reference, str) else list(reference or [])
     refs = [(r, reference_row(r)) for r in references]
@@ -83,6 +87,12 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                "combined standard errors; run length: simulated time to the end condition "
                "(under thrust, the crossing time to the far wall); gap diff: difference of the "
                "final (Dy - d_int)/d_int.", "", pairs_markdown(pairs)]
+    if spread:
+        md += ["## Spread over seeds", "",
+               "The same case on several seeds (packings), per engine: mean ± sample standard "
+               "deviation over the seeds (every column: seeds.csv). A difference between the "
+               "engines larger than these spreads is the engine's, not the packing's.", "",
+               spread_markdown(spread)]
     if plot_files:
         md += ["## Plots", ""] + [f"![{p.stem}]({p.name})" for p in plot_files] + [""]
     if notes:

@@ -39,7 +39,10 @@ def case_row(case: Case) -> dict:
     intr = scene.get("intruders", {})
     d = float(intr.get("diameter", math.nan))
     row: dict = {"case": case.name, "status": case.status, "series": case.series,
-                 "series_case": case.local_name or case.name}
+                 "series_case": case.local_name or case.name,
+                 # The case apart from its seed: the same group on several seeds or engines.
+                 "group": " ".join([case.series] + [f"{k}={v}" for k, v in sorted(case.values.items())
+                                                    if k != "run.seed"])}
     for key, value in case.values.items():
         row[key] = value
     row.update({
@@ -155,17 +158,18 @@ def engine_pairs(rows: list[dict], reference: str = "dem") -> list[dict]:
     groups: dict[tuple, dict[str, dict]] = {}
     for r in rows:
         if r.get("status") == "completed" and r.get("engine"):
-            groups.setdefault((r.get("series", ""), r.get("series_case", r["case"])), {})[
-                str(r["engine"])] = r
+            key = (r.get("group", r["case"]), str(r.get("seed", "")))
+            groups.setdefault(key, {})[str(r["engine"])] = r
     out = []
-    for (series, name), by_engine in groups.items():
+    for _, by_engine in groups.items():
         ref = by_engine.get(reference)
         if ref is None:
             continue
         for engine, other in sorted(by_engine.items()):
             if engine == reference:
                 continue
-            p = {"series": series, "case": name, "engine": engine, "reference": reference}
+            p = {"series": ref.get("series", ""), "case": ref.get("series_case", ref["case"]),
+                 "seed": ref.get("seed", ""), "engine": engine, "reference": reference}
             for q in PAIR_QUANTITIES:
                 a, b = other.get(q, math.nan), ref.get(q, math.nan)
                 p[f"{q}_{engine}"], p[f"{q}_{reference}"] = a, b
@@ -195,7 +199,7 @@ def pairs_markdown(pairs: list[dict]) -> str:
     if not pairs:
         return ""
     e, ref = pairs[0]["engine"], pairs[0]["reference"]
-    head = ["case", f"drag {e} / {ref} (N)", "drag rel", "in stderr",
+    head = ["case", "seed", f"drag {e} / {ref} (N)", "drag rel", "in stderr",
             f"Z cell {e} / {ref}", "Z rel", f"run length {e} / {ref} (s)", "length rel",
             f"final gap {e} / {ref}", "gap diff", f"pattern {e} / {ref}"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -209,10 +213,63 @@ def pairs_markdown(pairs: list[dict]) -> str:
             return "" if not isinstance(v, float) or math.isnan(v) else f"{100 * v:+.1f} %"
 
         lines.append("| " + " | ".join([
-            f"{p['series']}/{p['case']}" if p["series"] else p["case"],
+            f"{p['series']}/{p['case']}" if p["series"] else p["case"], str(p["seed"]),
             both("drag_mean_N"), pct(p["drag_mean_N_rel"]), _text(p["drag_diff_in_stderr"], 2),
             both("Z_cell", 3), pct(p["Z_cell_rel"]), both("run_length_s", 3),
             pct(p["run_length_s_rel"]), both("final_gap_d", 3), _text(p["final_gap_d_diff"], 2),
             f"{p[f'pattern_{e}']} / {p[f'pattern_{ref}']}" + ("" if p["same_pattern"] else " **(differ)**"),
         ]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+SPREAD_QUANTITIES = ["drag_mean_N", "run_length_s", "final_gap_d", "Z_cell", "Z_moving_roi"]
+
+
+def seed_spread(rows: list[dict]) -> list[dict]:
+    """The same case on several seeds (packings), per engine: the number of seeds, mean and
+    sample standard deviation of SPREAD_QUANTITIES, and the patterns with their counts. One
+    row per (case apart from its seed, engine) completed on two seeds or more."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        if r.get("status") == "completed":
+            groups.setdefault((r.get("group", r["case"]), str(r.get("engine", ""))), []).append(r)
+    out = []
+    for (group, engine), sel in groups.items():
+        seeds = sorted({str(r.get("seed", "")) for r in sel})
+        if len(seeds) < 2:
+            continue
+        first = sel[0]
+        d = {"series": first.get("series", ""), "group": group, "engine": engine,
+             "seeds": " ".join(seeds), "n": len(sel)}
+        for key in ("dx_d", "dy_d", "gap_d"):
+            d[key] = first.get(key, math.nan)
+        for q in SPREAD_QUANTITIES:
+            values = [r[q] for r in sel if isinstance(r.get(q), float) and math.isfinite(r[q])]
+            mean = sum(values) / len(values) if values else math.nan
+            sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+                  if len(values) > 1 else math.nan)
+            d[f"{q}_mean"], d[f"{q}_sd"] = mean, sd
+        counts: dict[str, int] = {}
+        for r in sel:
+            counts[str(r.get("pattern", ""))] = counts.get(str(r.get("pattern", "")), 0) + 1
+        d["patterns"] = ", ".join(f"{k} x{v}" for k, v in sorted(counts.items()))
+        out.append(d)
+    out.sort(key=lambda d: (d["group"], d["engine"]))
+    return out
+
+
+def spread_markdown(spread: list[dict]) -> str:
+    """The spread over seeds as a Markdown table (every column: seeds.csv)."""
+    if not spread:
+        return ""
+    head = ["case (apart from the seed)", "engine", "seeds", "drag (N)", "run length (s)",
+            "final gap", "Z cell", "patterns"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for d in spread:
+        def ms(q, digits=4):
+            m, sd = d[f"{q}_mean"], d[f"{q}_sd"]
+            return _text(m, digits) + ("" if _text(sd) == "" else " ± " + _text(sd, 2))
+        lines.append("| " + " | ".join([d["group"], d["engine"], d["seeds"], ms("drag_mean_N"),
+                                        ms("run_length_s", 3), ms("final_gap_d", 3),
+                                        ms("Z_cell", 3), d["patterns"]]) + " |")
     return "\n".join(lines) + "\n"

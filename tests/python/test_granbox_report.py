@@ -14,7 +14,7 @@ import unittest
 from pathlib import Path
 
 from granbox_report import load_run, load_sweep, load_sweeps
-from granbox_report.table import engine_pairs
+from granbox_report.table import engine_pairs, seed_spread
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -193,6 +193,31 @@ intruders.dy_d = 2.5
         md = (self.tmp / "two_report" / "report.md").read_text()
         self.assertIn("## box2d against dem", md)
         self.assertIn("pytwo/wide", md)
+        self.assertNotIn("## Spread over seeds", md)  # one seed each
+
+        # The same cases on a second packing (seed 2) on box2d: the spread over the seeds;
+        # the pairs stay seed by seed (dem has seed 1 only).
+        done = granbox("sweep", "two.toml", "-o", "two_box2d_s2", "--set", "run.seed=2",
+                       "--jobs", "2", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        three = load_sweeps([self.tmp / "two_box2d", self.tmp / "two_dem",
+                             self.tmp / "two_box2d_s2"])
+        rows = three.table()
+        self.assertEqual(len(engine_pairs(rows)), 2)
+        spread = seed_spread(rows)
+        self.assertEqual([(d["group"], d["engine"], d["seeds"], d["n"]) for d in spread],
+                         [(f"pytwo intruders.dy_d={v}", "box2d", "1 2", 2) for v in (1.5, 2.5)])
+        for d, name in zip(spread, ("narrow", "wide")):
+            drags = [json.loads((self.tmp / sw / name / "summary.json").read_text())
+                     ["drag_mean_over_intruders_N"] for sw in ("two_box2d", "two_box2d_s2")]
+            self.assertAlmostEqual(d["drag_mean_N_mean"], sum(drags) / 2, places=12)
+            self.assertAlmostEqual(d["drag_mean_N_sd"], abs(drags[0] - drags[1]) / math.sqrt(2),
+                                   places=12)
+        done = granbox("report", "two_box2d", "two_dem", "two_box2d_s2", "-o", "three_report",
+                       cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("## Spread over seeds", (self.tmp / "three_report" / "report.md").read_text())
+        self.assertTrue((self.tmp / "three_report" / "seeds.csv").exists())
 
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
