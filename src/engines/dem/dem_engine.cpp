@@ -16,11 +16,12 @@ namespace granbox {
 namespace dem {
 namespace {
 
-template <class T> std::size_t bytes(const std::vector<T> &v) {
+template <class T>
+std::size_t bytes(const std::vector<T> &v) {
   return v.capacity() * sizeof(T);
 }
 
-} // namespace
+}  // namespace
 
 DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   check_dem_settings(scene);
@@ -54,8 +55,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   p_ = make_particles(scene, ordered);
   drive_force_.assign(intruder_count_, Vec2(0, 0));
   for (int i = 0; i < intruder_count_; ++i)
-    if (velocity_mode_)
-      p_.vx[i] = imposed_velocity_;
+    if (velocity_mode_) p_.vx[i] = imposed_velocity_;
   next_x_.resize(p_.count);
   next_y_.resize(p_.count);
   body_split_ = even_split(p_.count, threads_);
@@ -63,7 +63,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   busy_.assign(threads_, 0.0);
   rebuild();
   evaluate_forces(0.0, 0.5 * dt_,
-                  0.0); // F_0, and the opening half kick to v_{1/2}
+                  0.0);  // F_0, and the opening half kick to v_{1/2}
 }
 
 void DemEngine::rebuild() {
@@ -76,8 +76,7 @@ void DemEngine::rebuild() {
 void DemEngine::step() {
   std::swap(p_.x, next_x_);
   std::swap(p_.y, next_y_);
-  if (next_move2_ > 0.25 * skin_ * skin_)
-    rebuild();
+  if (next_move2_ > 0.25 * skin_ * skin_) rebuild();
   evaluate_forces(dt_, dt_, dt_);
   time_ += dt_;
   ++steps_;
@@ -86,26 +85,22 @@ void DemEngine::step() {
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
   for (const auto *v :
-       {&p_.x,        &p_.y,           &p_.vx,       &p_.vy,
-        &p_.angle,    &p_.omega,       &p_.fx,       &p_.fy,
-        &p_.torque,   &p_.basal_fx,    &p_.basal_fy, &p_.basal_torque,
-        &p_.radius,   &p_.height,      &p_.mass,     &p_.inertia,
-        &p_.inv_mass, &p_.inv_inertia, &ref_x_,      &ref_y_,
-        &next_x_,     &next_y_,        &list_.spring})
+       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,    &p_.omega,
+        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque,
+        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass, &p_.inv_inertia,
+        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring})
     total += bytes(*v);
-  total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) +
-           bytes(list_.second) + bytes(list_.offsets) + bytes(list_.at_first) +
-           bytes(list_.at_second) + bytes(list_.contrib) +
-           bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +
+  total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
+           bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
+           bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +
            bytes(index_of_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 
-} // namespace dem
+}  // namespace dem
 
-std::unique_ptr<Engine> make_dem_engine(const Scene &scene,
-                                        const Packing &packing) {
+std::unique_ptr<Engine> make_dem_engine(const Scene &scene, const Packing &packing) {
   return std::make_unique<dem::DemEngine>(scene, packing);
 }
 
-} // namespace granbox
+}  // namespace granbox

@@ -25,7 +25,7 @@
 namespace granbox::dem {
 
 class DemEngine final : public Engine {
-public:
+ public:
   DemEngine(const Scene &scene, const Packing &packing);
   std::string_view name() const override { return "dem"; }
   double dt() const override { return dt_; }
@@ -42,14 +42,14 @@ public:
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
   void set_velocity(int body_id, const Vec2 &velocity, double omega);
 
-private:
+ private:
   bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
-  double predict(int i); // next position of disk i; returns its squared move
-                         // since the rebuild
+  double predict(int i);  // next position of disk i; returns its squared move
+                          // since the rebuild
   void predict_all();
   void rebuild();
   void evaluate_forces(double history_dt, double kick, double angle_dt);
-  void split_slots(); // slot_split_ from body_split_ and the current list
+  void split_slots();  // slot_split_ from body_split_ and the current list
   void rebalance();
   void gather_contacts(int i, double &fx, double &fy, double &torque) const;
   double update_body(int i, double kick, double angle_dt);
@@ -57,31 +57,30 @@ private:
   void append_contact(int k, std::vector<ContactRecord> &out) const;
 
   double dt_ = 0.0;
-  double inverse_dt_ = 0.0; // 1/s
-  double skin_ = 0.0;       // m
+  double inverse_dt_ = 0.0;  // 1/s
+  double skin_ = 0.0;        // m
   int threads_ = 1;
   int intruder_count_ = 0;
   bool velocity_mode_ = true;
-  double imposed_velocity_ = 0.0; // m/s
-  double thrust_ = 0.0;           // N
+  double imposed_velocity_ = 0.0;  // m/s
+  double thrust_ = 0.0;            // N
   bool fix_rotation_ = true;
-  bool basal_torque_ = true; // false: no plate torque (peer comparisons only)
-  BasalFriction basal_[2];   // per PartnerClass (grain, intruder)
-  double gravity_ = 0.0;     // m/s^2
-  double threshold_speed_ = 0.0; // m/s
-  double rayleigh_time_ = 0.0;   // s
+  bool basal_torque_ = true;      // false: no plate torque (peer comparisons only)
+  BasalFriction basal_[2];        // per PartnerClass (grain, intruder)
+  double gravity_ = 0.0;          // m/s^2
+  double threshold_speed_ = 0.0;  // m/s
+  double rayleigh_time_ = 0.0;    // s
   const NormalLawEntry *law_ = nullptr;
-  PairConstants table_[9]; // [3 * class_i + class_j]
+  PairConstants table_[9];  // [3 * class_i + class_j]
   Box box_;
-  Particles p_;               // in locality order (locality_order)
-  std::vector<int> order_;    // internal index -> body id (packing index)
-  std::vector<int> index_of_; // body id -> internal index
+  Particles p_;                // in locality order (locality_order)
+  std::vector<int> order_;     // internal index -> body id (packing index)
+  std::vector<int> index_of_;  // body id -> internal index
   ContactList list_;
-  std::vector<double> ref_x_, ref_y_;   // positions at the last rebuild, m
-  std::vector<double> next_x_, next_y_; // x_{n+1} = x_n + dt v_{n+1/2}, m
-  double next_move2_ =
-      0.0; // largest squared move of next_ since the rebuild, m^2
-  std::vector<Vec2> drive_force_; // per intruder, N
+  std::vector<double> ref_x_, ref_y_;    // positions at the last rebuild, m
+  std::vector<double> next_x_, next_y_;  // x_{n+1} = x_n + dt v_{n+1/2}, m
+  double next_move2_ = 0.0;              // largest squared move of next_ since the rebuild, m^2
+  std::vector<Vec2> drive_force_;        // per intruder, N
   std::int64_t rebuilds_ = 0;
   // Work sharing (work_split.h, dem_threading.cpp): thread t takes the disks
   // [body_split_[t], body_split_[t+1]) and the slots whose first disk is among
@@ -89,10 +88,10 @@ private:
   // threads' measured speed every 32 steps.
   std::vector<int> body_split_;
   std::vector<int> slot_split_;
-  std::vector<double> busy_; // per thread, s of work since the last rebalance
+  std::vector<double> busy_;  // per thread, s of work since the last rebalance
   int balance_steps_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
 };
 
-} // namespace granbox::dem
+}  // namespace granbox::dem

@@ -22,20 +22,18 @@ namespace {
 // velocity, so there is nothing to stop within a step. Sliding: the full mu_d N
 // against v; static (V below v'): the plate holds against the in-plane force up
 // to mu_s N.
-Vec2 imposed_basal_force(const Vec2 &velocity, const Vec2 &other_force,
-                         const BasalLimits &limits) {
+Vec2 imposed_basal_force(const Vec2 &velocity, const Vec2 &other_force, const BasalLimits &limits) {
   if (limits.sliding && velocity.squaredNorm() > 0.0)
     return -limits.max_force * velocity.normalized();
   return basal_friction_force(Vec2(0.0, 0.0), other_force, 1.0, 0.0, limits);
 }
 
-} // namespace
+}  // namespace
 
 inline double DemEngine::predict(int i) {
   const Particles &p = p_;
   double x = p.x[i] + dt_ * p.vx[i];
-  if (box_.periodic_x)
-    x -= box_.length_x * std::floor(x / box_.length_x);
+  if (box_.periodic_x) x -= box_.length_x * std::floor(x / box_.length_x);
   const double y = p.y[i] + dt_ * p.vy[i];
   next_x_[i] = x, next_y_[i] = y;
   const double mx = box_.wrap_dx(x - ref_x_[i]), my = y - ref_y_[i];
@@ -47,8 +45,7 @@ inline double DemEngine::predict(int i) {
 // same.
 void DemEngine::predict_all() {
   next_move2_ = 0.0;
-  for (int i = 0; i < p_.count; ++i)
-    next_move2_ = std::max(next_move2_, predict(i));
+  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, predict(i));
 }
 
 // Contact forces at x_{n+1} with the half-step velocities, then every body's
@@ -56,22 +53,18 @@ void DemEngine::predict_all() {
 // next position; the angle advances by angle_dt with the velocity before the
 // kick (dt inside a step, 0 at the start). Each loop runs over the threads'
 // ranges (dem_threading.cpp).
-void DemEngine::evaluate_forces(double history_dt, double kick,
-                                double angle_dt) {
+void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
   const KernelContext ctx{&p_, box_, table_, history_dt};
   const int ranges = threads_;
   split_slots();
   using Clock = std::chrono::steady_clock;
   double max_move2 = 0.0;
-#pragma omp parallel num_threads(ranges) if (ranges > 1)                       \
-    reduction(max                                                              \
-              : max_move2)
+#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
   {
     // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
     // threads).
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < ranges;
-         t += team) { // busy_[t] is written by its thread only
+    for (int t = me; t < ranges; t += team) {  // busy_[t] is written by its thread only
       const auto begin = Clock::now();
       law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1]);
       busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
@@ -85,15 +78,13 @@ void DemEngine::evaluate_forces(double history_dt, double kick,
     }
   }
   next_move2_ = max_move2;
-  if (ranges > 1 && ++balance_steps_ == 32)
-    rebalance();
+  if (ranges > 1 && ++balance_steps_ == 32) rebalance();
 }
 
 // Sums disk i's contact slots in list order (the same order whoever calls it).
-void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out,
-                                double &tq_out) const {
+void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out, double &tq_out) const {
   double fx = 0.0, fy = 0.0,
-         tq = 0.0; // locals: no store per term through the references
+         tq = 0.0;  // locals: no store per term through the references
   const BodyForce *entries = list_.contrib.data();
   const int end = list_.offsets[i + 1];
   for (int r = list_.offsets[i]; r < end; ++r) {
@@ -108,38 +99,30 @@ void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out,
 // last rebuild).
 double DemEngine::update_body(int i, double kick, double angle_dt) {
   Particles &p = p_;
-  if (angle_dt != 0.0)
-    p.angle[i] += angle_dt * p.omega[i];
+  if (angle_dt != 0.0) p.angle[i] += angle_dt * p.omega[i];
   double fx, fy, tq;
   gather_contacts(i, fx, fy, tq);
   const bool intruder = i < intruder_count_;
-  if (intruder && !velocity_mode_)
-    fx += thrust_;
-  const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i],
-               r = p.radius[i];
+  if (intruder && !velocity_mode_) fx += thrust_;
+  const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i], r = p.radius[i];
   const BasalFriction &mu = basal_[p.partner_class[i]];
   // One regime for force and torque, chosen by the slip speed |v| + |omega| r
   // (the fastest point of the face relative to the plate), as the box2d engine
   // does.
   const double speed = std::sqrt(vx * vx + vy * vy);
-  const BasalLimits limits = basal_limits(
-      mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
-  const Vec2 basal =
-      imposed(i) ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
-                 : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m,
-                                        inverse_dt_, limits);
-  const double basal_torque =
-      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
+  const BasalLimits limits =
+      basal_limits(mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
+  const Vec2 basal = imposed(i)
+                         ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
+                         : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits);
+  const double basal_torque = basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
   const double plate_torque = basal_torque_ ? basal_torque : 0.0;
-  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(),
-  p.basal_torque[i] = plate_torque;
+  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
   fx += basal.x(), fy += basal.y(), tq += plate_torque;
   p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
-  if (intruder)
-    drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+  if (intruder) drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
   if (imposed(i)) {
-    if (!fix_rotation_)
-      p.omega[i] += kick * tq * p.inv_inertia[i];
+    if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
   } else {
     p.vx[i] += kick * fx * p.inv_mass[i];
     p.vy[i] += kick * fy * p.inv_mass[i];
@@ -148,4 +131,4 @@ double DemEngine::update_body(int i, double kick, double angle_dt) {
   return predict(i);
 }
 
-} // namespace granbox::dem
+}  // namespace granbox::dem

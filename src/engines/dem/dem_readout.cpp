@@ -19,10 +19,9 @@ BodyState DemEngine::body_state(int i) const {
   b.inertia = p.inertia[i];
   b.position = Vec2(p.x[i], p.y[i]);
   b.angle = p.angle[i];
-  const double back =
-      imposed(i) ? 0.0 : 0.5 * dt_; // v_n = v_{n+1/2} - (dt/2) F_n / m
-  b.velocity = Vec2(p.vx[i] - back * p.fx[i] * p.inv_mass[i],
-                    p.vy[i] - back * p.fy[i] * p.inv_mass[i]);
+  const double back = imposed(i) ? 0.0 : 0.5 * dt_;  // v_n = v_{n+1/2} - (dt/2) F_n / m
+  b.velocity =
+      Vec2(p.vx[i] - back * p.fx[i] * p.inv_mass[i], p.vy[i] - back * p.fy[i] * p.inv_mass[i]);
   const double spin_back = imposed(i) && fix_rotation_ ? 0.0 : 0.5 * dt_;
   b.omega = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
   double fx, fy, tq;
@@ -31,8 +30,7 @@ BodyState DemEngine::body_state(int i) const {
   b.contact_torque = tq;
   b.basal_force = Vec2(p.basal_fx[i], p.basal_fy[i]);
   b.basal_torque = p.basal_torque[i];
-  if (i < intruder_count_)
-    b.drive_force = drive_force_[i];
+  if (i < intruder_count_) b.drive_force = drive_force_[i];
   return b;
 }
 
@@ -45,15 +43,13 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord> &out) const {
   if (j >= 0) {
     const double dx = box_.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
     const double reach = p.radius[i] + p.radius[j], d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach)
-      return;
+    if (d2 >= reach * reach) return;
     const double d = std::sqrt(d2);
     nx = dx / d, ny = dy / d, c.overlap = reach - d;
   } else {
     double gap;
     wall_geometry(j, box_, p.x[i], p.y[i], gap, nx, ny);
-    if (gap >= p.radius[i])
-      return;
+    if (gap >= p.radius[i]) return;
     c.overlap = p.radius[i] - gap;
   }
   const double arm = p.radius[i] - 0.5 * c.overlap;
@@ -65,12 +61,10 @@ void DemEngine::append_contact(int k, std::vector<ContactRecord> &out) const {
   const SlotForce f = list_.slot_force(k);
   c.normal_force = std::max(0.0, f.fx * nx + f.fy * ny);
   c.tangential_force = -f.fx * ny + f.fy * nx;
-  if (c.j >= 0 &&
-      c.i >
-          c.j) { // as body ids i < j: the same contact seen from the other side
+  if (c.j >= 0 && c.i > c.j) {  // as body ids i < j: the same contact seen from the other side
     std::swap(c.i, c.j);
-    c.normal = -c.normal; // t flips with n and so does the force on "j": N and
-                          // T are unchanged
+    c.normal = -c.normal;  // t flips with n and so does the force on "j": N and
+                           // T are unchanged
   }
   out.push_back(c);
 }
@@ -80,13 +74,10 @@ void DemEngine::snapshot(Snapshot &out, bool with_contacts) const {
   out.step = steps_;
   out.intruder_count = intruder_count_;
   out.bodies.resize(p_.count);
-  for (int i = 0; i < p_.count; ++i)
-    out.bodies[order_[i]] = body_state(i);
+  for (int i = 0; i < p_.count; ++i) out.bodies[order_[i]] = body_state(i);
   out.contacts.clear();
-  if (!with_contacts)
-    return;
-  for (int k = 0; k < list_.size(); ++k)
-    append_contact(k, out.contacts);
+  if (!with_contacts) return;
+  for (int k = 0; k < list_.size(); ++k) append_contact(k, out.contacts);
   // Body-id order, whatever order the engine keeps the disks in.
   std::sort(out.contacts.begin(), out.contacts.end(),
             [](const ContactRecord &a, const ContactRecord &b) {
@@ -96,8 +87,7 @@ void DemEngine::snapshot(Snapshot &out, bool with_contacts) const {
 
 void DemEngine::intruders(std::vector<BodyState> &out) const {
   out.resize(intruder_count_);
-  for (int i = 0; i < intruder_count_; ++i)
-    out[i] = body_state(i);
+  for (int i = 0; i < intruder_count_; ++i) out[i] = body_state(i);
 }
 
-} // namespace granbox::dem
+}  // namespace granbox::dem

@@ -17,28 +17,24 @@ void DemEngine::set_velocity(int body_id, const Vec2 &velocity, double omega) {
   predict_all();
 }
 
-} // namespace dem
+}  // namespace dem
 
 DemEngineInfo dem_engine_info(const Engine &engine) {
   const auto *dem_engine = dynamic_cast<const dem::DemEngine *>(&engine);
-  if (!dem_engine)
-    throw std::invalid_argument("not a dem engine");
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
   return dem_engine->info();
 }
 
-void set_dem_body_velocity(Engine &engine, int body, const Vec2 &velocity,
-                           double omega) {
+void set_dem_body_velocity(Engine &engine, int body, const Vec2 &velocity, double omega) {
   auto *dem_engine = dynamic_cast<dem::DemEngine *>(&engine);
-  if (!dem_engine)
-    throw std::invalid_argument("not a dem engine");
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
   dem_engine->set_velocity(body, velocity, omega);
 }
 
 void set_dem_basal_torque(Engine &engine, bool enabled) {
   auto *dem_engine = dynamic_cast<dem::DemEngine *>(&engine);
-  if (!dem_engine)
-    throw std::invalid_argument("not a dem engine");
+  if (!dem_engine) throw std::invalid_argument("not a dem engine");
   dem_engine->set_basal_torque(enabled);
 }
 
-} // namespace granbox
+}  // namespace granbox

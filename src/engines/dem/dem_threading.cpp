@@ -13,8 +13,7 @@ namespace granbox::dem {
 void DemEngine::split_slots() {
   for (int t = 0; t <= threads_; ++t)
     slot_split_[t] =
-        static_cast<int>(std::lower_bound(list_.first.begin(),
-                                          list_.first.end(), body_split_[t]) -
+        static_cast<int>(std::lower_bound(list_.first.begin(), list_.first.end(), body_split_[t]) -
                          list_.first.begin());
 }
 
@@ -24,4 +23,4 @@ void DemEngine::rebalance() {
   balance_steps_ = 0;
 }
 
-} // namespace granbox::dem
+}  // namespace granbox::dem
