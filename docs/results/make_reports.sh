@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The reports under docs/results/ from the study's sweep directories (docs/results/README.md
+# lists the sweeps and the commands that made them). Usage: make_reports.sh RUNS_DIR [GRANBOX]
+set -euo pipefail
+R=${1:?usage: make_reports.sh RUNS_DIR [GRANBOX]}
+G=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/release/src/app/granbox}
+OUT=$(cd "$(dirname "$0")" && pwd)
+have() { for d in "$@"; do [ -f "$R/$d/sweep.json" ] || [ -f "$R/$d/scene.toml" ] || return 1; done; }
+some() { for d in "$@"; do [ -e "$R/$d" ] && echo "$R/$d"; done; }
+
+# Constant velocity: the type IV duo over the 11 separations, box2d 30 s, seeds 1 (and 2);
+# the single-intruder levels (box2d 30 s, dem 20 s on the same packing).
+"$G" report $(some duo_dy_box2d_30s duo_dy_box2d_30s_seed2) \
+  $(for d in single_box2d_30s single_box2d_30s_seed2 single_box2d_30s_seed3 single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
+  --frames gap_1.5 -o "$OUT/velocity_duo_box2d_30s"
+
+# Constant thrust: every type on dem (type IV and III on three seeds), types IV and III on
+# box2d too (three seeds each), type I and II on box2d where they ran.
+"$G" report $(some thrust_IV_dem thrust_IV_dem_seed2 thrust_IV_dem_seed3 thrust_III_dem \
+  thrust_I_dem thrust_II_dem thrust_IV_box2d thrust_IV_box2d_seed2 thrust_IV_box2d_seed3 \
+  thrust_III_box2d) --frames "thrust_type_I/dx_d=3.75_dy_d=1.25" -o "$OUT/thrust"
+
+# The packing-fraction series (type I (3.75, 1.88) under thrust), on dem.
+if have packing_fraction_dem; then
+  "$G" report "$R/packing_fraction_dem" -o "$OUT/packing_fraction_dem"
+fi
