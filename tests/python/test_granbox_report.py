@@ -34,6 +34,16 @@ duration = 0.15
 sample_interval = 0.05
 """
 
+# Two cases of the tiny series: the transverse separation 1.5 and 2.5 d_int.
+NARROW_AND_WIDE = """
+[[sweep.case]]
+name = "narrow"
+intruders.dy_d = 1.5
+[[sweep.case]]
+name = "wide"
+intruders.dy_d = 2.5
+"""
+
 
 def granbox(*args, cwd):
     return subprocess.run([GRANBOX, *args], cwd=cwd, capture_output=True, text=True)
@@ -53,14 +63,7 @@ class LoadSweepTest(unittest.TestCase):
         parts[1] = "0.5"
         lines[k] = " ".join(parts)
         (cls.tmp / "bad.packing").write_text("\n".join(lines) + "\n")
-        (cls.tmp / "series.toml").write_text(BASE + """
-[[sweep.case]]
-name = "narrow"
-intruders.dy_d = 1.5
-[[sweep.case]]
-name = "wide"
-intruders.dy_d = 2.5
-[[sweep.case]]
+        (cls.tmp / "series.toml").write_text(BASE + NARROW_AND_WIDE + """[[sweep.case]]
 name = "broken"
 prep.packing_file = "bad.packing"
 [[sweep.case]]
@@ -142,14 +145,8 @@ name = "never"
         # The narrow and wide cases again, on box2d and on dem, sampled every 0.01 s.
         (self.tmp / "two.toml").write_text(BASE.replace("sample_interval = 0.05",
                                                         "sample_interval = 0.01")
-                                           .replace('name = "pytiny"', 'name = "pytwo"') + """
-[[sweep.case]]
-name = "narrow"
-intruders.dy_d = 1.5
-[[sweep.case]]
-name = "wide"
-intruders.dy_d = 2.5
-""")
+                                           .replace('name = "pytiny"', 'name = "pytwo"')
+                                           + NARROW_AND_WIDE)
         for engine in ("box2d", "dem"):
             done = granbox("sweep", "two.toml", "-o", f"two_{engine}", "--engine", engine,
                            "--jobs", "2", cwd=self.tmp)
