@@ -67,7 +67,8 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
         level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
         colour = ENGINE_COLOURS.get(str(reference.get("engine")), "k")
         ax.axhline(level, color=colour, ls="--",
-                   label=f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s)")
+                   label=f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s"
+                   + (f", seed {reference['seed']})" if reference.get("seed", "") != "" else ")"))
         if _finite(err):
             ax.axhspan(level - err, level + err, color=colour, alpha=0.1)
     ax.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
