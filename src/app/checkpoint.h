@@ -1,10 +1,10 @@
 #pragma once
 // Checkpoint files: RUN_DIR/checkpoint.bin, written atomically. They hold the run loop's own
-// state (end-condition clock, energy ledger), the state of every run observer
+// state (end-condition clock, energy ledger, runaway margins), the state of every run observer
 // (core/run_observer.h: drag accumulators, how much of each output file is valid, ...) and
-// the engine's state (Engine::save_state). Format: magic "GBCKPT3\n", then the loop's fields
-// in order, u64 observer count, per observer its name and bytes (each u64 length + bytes),
-// then u64 length + engine bytes (core/byte_codec.h).
+// the engine's state (Engine::save_state). Format: magic "GBCKPT4\n" ("GBCKPT3\n", without the
+// margins, is still read), then the loop's fields in order, u64 observer count, per observer its
+// name and bytes (each u64 length + bytes), then u64 length + engine bytes (core/byte_codec.h).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,11 +19,13 @@ struct ObserverState {
 };
 
 struct RunLoopState {
-  std::int64_t step = 0;                 // engine steps at the checkpoint
-  double time = 0.0;                     // simulated time at the checkpoint, s
-  double wall_time = 0.0;                // wall time spent before, s
-  double stalled_since = -1.0;           // s
-  EnergyLedger energy;                   // energy given to the run (runaway check)
+  std::int64_t step = 0;           // engine steps at the checkpoint
+  double time = 0.0;               // simulated time at the checkpoint, s
+  double wall_time = 0.0;          // wall time spent before, s
+  double stalled_since = -1.0;     // s
+  EnergyLedger energy;             // energy given to the run (runaway check)
+  double max_overlap_ratio = 0.0;  // runaway margins seen so far (summary.json)
+  double max_energy_ratio = 0.0;
   std::vector<ObserverState> observers;  // in the run's observer order
 };
 

@@ -20,6 +20,7 @@ struct RunArgs {
   bool force = false;   // replace an earlier run in out_dir
   bool quiet = false;   // no progress line
   std::string resume;   // --resume RUN_DIR: continue that run from its checkpoint
+  double duration = 0;  // --duration T (with --resume): continue to T s; 0: the run's own
 };
 
 struct RenderArgs {

@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   add_scene_options(run, run_args.scene, false);
   run->add_option("--resume", run_args.resume,
                   "continue the run in RUN_DIR from its last checkpoint (no scene, no --set)");
+  run->add_option("--duration", run_args.duration,
+                  "with --resume: run on to T s of simulated time, longer than the run's "
+                  "run.duration (also continues a run that completed by its duration)");
   run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
   run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
   run->add_flag("-q,--quiet", run_args.quiet, "no progress line");

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -71,27 +73,78 @@ void check_packing_matches(const Scene& scene, const Packing& packing) {
 
 namespace {
 
-// granbox run --resume RUN_DIR: the run's own scene, packing and checkpoint.
+// The simulated time as the scene reader takes it (shortest text that reads back exactly).
+std::string duration_text(double t) {
+  char text[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, t);
+    if (std::strtod(text, nullptr) == t) break;
+  }
+  return text;
+}
+
+// granbox run --resume RUN_DIR [--duration T]: the run's own scene, packing and checkpoint;
+// with --duration, the scene's run.duration becomes T (longer only) before it goes on.
 int resume_command(const RunArgs& args) {
   namespace fs = std::filesystem;
   const std::string dir = args.resume;
+  const bool extend = args.duration != 0;
   Scene scene;
   Packing packing;
   try {
     if (!args.scene.scene_path.empty() || !args.scene.overrides.empty() ||
         !args.scene.engine.empty() || !args.out_dir.empty())
       throw InputError(dir, 0, "",
-                       "--resume continues a run as it was: give no scene, --set, --engine or -o");
+                       "--resume continues a run as it was: give no scene, --set, --engine or -o "
+                       "(--duration T runs it for longer)");
     if (!fs::is_directory(dir)) throw InputError(dir, 0, "", "no such run directory");
-    if (fs::exists(fs::path(dir) / "DONE"))
-      throw InputError(dir, 0, "", "this run is already completed (DONE exists)");
+    const bool done = fs::exists(fs::path(dir) / "DONE");
+    if (done && !extend)
+      throw InputError(dir, 0, "",
+                       "this run is already completed (DONE exists); to run it for longer: "
+                       "granbox run --resume " +
+                           dir + " --duration T");
+    if (done) {
+      // Only a run that stopped because its time was up can go on; the far wall, a stall or
+      // a failure is where it ended.
+      const fs::path summary_path = fs::path(dir) / "summary.json";
+      std::string reason;
+      try {
+        std::ifstream in(summary_path);
+        reason = nlohmann::json::parse(in).value("end_reason", std::string());
+      } catch (const std::exception& e) {
+        throw InputError(summary_path.string(), 0, "end_reason",
+                         std::string("cannot read why the run ended: ") + e.what());
+      }
+      if (reason != "duration")
+        throw InputError(
+            summary_path.string(), 0, "end_reason",
+            "the run ended by '" + reason + "', not by its duration: there is nothing to continue");
+    }
     if (!fs::exists(fs::path(dir) / "checkpoint.bin"))
-      throw InputError(dir, 0, "", "no checkpoint.bin to resume from");
-    scene = read_scene_file(dir + "/scene.toml");
+      throw InputError(dir, 0, "",
+                       "no checkpoint.bin to resume from (output.checkpoint_interval = 0 writes "
+                       "one only on SIGINT/SIGTERM)");
+    const std::string scene_path = dir + "/scene.toml";
+    scene = read_scene_file(scene_path);
+    if (extend) {
+      if (!(args.duration > scene.run.duration) || !std::isfinite(args.duration))
+        throw InputError(scene_path, 0, "run.duration",
+                         "--duration " + duration_text(args.duration) +
+                             " must be longer than the run's run.duration = " +
+                             duration_text(scene.run.duration) +
+                             " s (a resume cannot shorten a run)");
+      scene = read_scene_file(scene_path, {"run.duration=" + duration_text(args.duration)});
+    }
     packing = load_packing(dir + "/packing.txt");
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  }
+  if (extend) {
+    // The run directory now describes the longer run; it is complete again when it ends.
+    write_file_atomic(dir + "/scene.toml", write_scene_toml(scene));
+    std::filesystem::remove(std::filesystem::path(dir) / "DONE");
   }
   install_signal_handlers();
   try {
@@ -111,6 +164,11 @@ int resume_command(const RunArgs& args) {
 
 int run_command(const RunArgs& args) {
   if (!args.resume.empty()) return resume_command(args);
+  if (args.duration != 0) {
+    std::cerr << "error: --duration goes with --resume RUN_DIR; a new run takes "
+                 "--set run.duration=T\n";
+    return 2;
+  }
   if (args.scene.scene_path.empty()) {
     std::cerr << "error: run needs a scene file (or --resume RUN_DIR)\n";
     return 2;

@@ -122,6 +122,8 @@ void RunLoop::resume_from_checkpoint() {
     throw std::runtime_error("checkpoint '" + path + "' is inconsistent (step count)");
   if (state_.observers.size() != observers_.size())
     throw std::runtime_error("checkpoint '" + path + "' is inconsistent (outputs of the run)");
+  max_overlap_ratio_ = state_.max_overlap_ratio;
+  max_energy_ratio_ = state_.max_energy_ratio;
   std::filesystem::remove(out_dir_ + "/summary.json");
   for (std::size_t k = 0; k < observers_.size(); ++k) {
     if (state_.observers[k].name != observers_[k]->name())
@@ -200,6 +202,8 @@ void RunLoop::write_checkpoint() {
   s.step = engine_->steps();
   s.time = engine_->time();
   s.wall_time = wall_time();
+  s.max_overlap_ratio = max_overlap_ratio_;
+  s.max_energy_ratio = max_energy_ratio_;
   s.observers.clear();
   for (const auto& o : observers_) s.observers.push_back({o->name(), o->save_state()});
   write_file_atomic(out_dir_ + "/checkpoint.bin", encode_checkpoint(s, engine_->save_state()));

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "cli_support.h"
@@ -113,6 +114,98 @@ TEST(RunOutputs, PeriodicCheckpointIsWrittenAndAResumeFromItContinuesExactly) {
   EXPECT_EQ(a["intruder"].dump(), b["intruder"].dump());
   EXPECT_EQ(a["drag_mean_over_intruders_N"], b["drag_mean_over_intruders_N"]);
   EXPECT_EQ(a["snapshots_written"], b["snapshots_written"]);
+  EXPECT_EQ(a["runaway_margins"].dump(), b["runaway_margins"].dump())
+      << "the margins cover the whole run, not only the part after the resume";
+  fs::remove_all(dir);
+}
+
+// The scene text without its comment lines (the first names the file it was read from).
+static std::string without_comment_lines(const std::string& text) {
+  std::string out, line;
+  std::istringstream in(text);
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) out += line.substr(0, line.find('#')) + "\n";
+  return out;
+}
+
+// --resume RUN --duration T runs a run that completed by its duration on to T: the same
+// outputs and summary as a run of T from the start (dem resumes bit for bit), and the run
+// directory describes the longer run (scene.toml, DONE).
+TEST(RunOutputs, CompletedRunIsExtendedWithDurationAsIfItHadRunThatLong) {
+  const fs::path dir = temp_dir("extend");
+  const std::string args = kShortDem + " --set output.checkpoint_interval=0.03 --quiet";
+  ASSERT_EQ(granbox("run " + args + " -o " + (dir / "whole").string()).exit_code, 0);
+  const fs::path part = dir / "part";
+  ASSERT_EQ(granbox("run " + args + " --set run.duration=0.06 -o " + part.string()).exit_code, 0);
+  ASSERT_TRUE(fs::exists(part / "DONE"));
+  const Result r = granbox("run --resume " + part.string() + " --duration 0.1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(part / "DONE"));
+  for (const char* f : {"intruders.csv", "drag.csv", "network.csv", "trajectories.csv"})
+    EXPECT_EQ(slurp(part / f), slurp(dir / "whole" / f)) << f;
+  EXPECT_EQ(without_comment_lines(slurp(part / "scene.toml")),
+            without_comment_lines(slurp(dir / "whole" / "scene.toml")));
+  const auto a = summary_of(dir / "whole");
+  const auto b = summary_of(part);
+  EXPECT_EQ(b["resumed"], true);
+  EXPECT_EQ(b["simulated_time_s"], a["simulated_time_s"]);
+  EXPECT_EQ(a["drag_mean_over_intruders_N"], b["drag_mean_over_intruders_N"]);
+  EXPECT_EQ(a["intruder"].dump(), b["intruder"].dump());
+  EXPECT_EQ(a["runaway_margins"].dump(), b["runaway_margins"].dump());
+  // Once is enough: the run is complete at 0.1 s now.
+  const Result again = granbox("run --resume " + part.string() + " --quiet");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--duration T"), std::string::npos) << again.err;
+  fs::remove_all(dir);
+}
+
+// What --duration refuses, each with exit code 2 and before anything is changed: a shorter or
+// equal duration, a run that ended at the far wall, a run without a checkpoint, and
+// --duration on a new run.
+TEST(RunOutputs, ExtendingRefusesWhatCannotGoOn) {
+  const fs::path dir = temp_dir("extend_refused");
+  const fs::path run = dir / "run";
+  ASSERT_EQ(
+      granbox("run " + kShort + " --set output.checkpoint_interval=0.1 --quiet -o " + run.string())
+          .exit_code,
+      0);
+  const std::string scene_before = slurp(run / "scene.toml");
+  const Result shorter = granbox("run --resume " + run.string() + " --duration 0.3 --quiet");
+  EXPECT_EQ(shorter.exit_code, 2);
+  EXPECT_NE(shorter.err.find("run.duration"), std::string::npos) << shorter.err;
+  EXPECT_NE(shorter.err.find("must be longer than the run's run.duration = 0.3 s"),
+            std::string::npos)
+      << shorter.err;
+  EXPECT_EQ(slurp(run / "scene.toml"), scene_before);
+  EXPECT_TRUE(fs::exists(run / "DONE"));
+
+  const fs::path wall = dir / "wall";
+  ASSERT_EQ(granbox("run " + kShort +
+                    " --set run.duration=1 --set run.stop_at_far_wall=true "
+                    "--set run.far_wall_distance=0.074 --set output.checkpoint_interval=0.1 "
+                    "--quiet -o " +
+                    wall.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(summary_of(wall)["end_reason"], "far_wall");
+  const Result ended = granbox("run --resume " + wall.string() + " --duration 1 --quiet");
+  EXPECT_EQ(ended.exit_code, 2);
+  EXPECT_NE(ended.err.find("ended by 'far_wall'"), std::string::npos) << ended.err;
+
+  const fs::path none = dir / "none";
+  ASSERT_EQ(
+      granbox("run " + kShort + " --set output.checkpoint_interval=0 --quiet -o " + none.string())
+          .exit_code,
+      0);
+  const Result no_checkpoint = granbox("run --resume " + none.string() + " --duration 1 --quiet");
+  EXPECT_EQ(no_checkpoint.exit_code, 2);
+  EXPECT_NE(no_checkpoint.err.find("no checkpoint.bin"), std::string::npos) << no_checkpoint.err;
+
+  const Result fresh =
+      granbox("run " + kShort + " --duration 1 --quiet -o " + (dir / "fresh").string());
+  EXPECT_EQ(fresh.exit_code, 2);
+  EXPECT_NE(fresh.err.find("--duration goes with --resume"), std::string::npos) << fresh.err;
+  EXPECT_FALSE(fs::exists(dir / "fresh"));
   fs::remove_all(dir);
 }
 

@@ -100,6 +100,8 @@ TEST(Checkpoint, RoundTripIsLossless) {
   s.stalled_since = 0.25;
   s.energy.initial = 1.5e-4;
   s.energy.drive_work = 0.0375;
+  s.max_overlap_ratio = 0.037;
+  s.max_energy_ratio = 0.75;
   s.observers = {{"drag", std::string("\0\1drag", 6)}, {"empty", ""}, {"csv", "4096"}};
   const std::string engine_state("\0\1binary engine bytes", 21);
   RunLoopState r;
@@ -111,6 +113,8 @@ TEST(Checkpoint, RoundTripIsLossless) {
   EXPECT_EQ(r.time, s.time);
   EXPECT_EQ(r.wall_time, s.wall_time);
   EXPECT_EQ(r.stalled_since, s.stalled_since);
+  EXPECT_EQ(r.max_overlap_ratio, s.max_overlap_ratio);
+  EXPECT_EQ(r.max_energy_ratio, s.max_energy_ratio);
   ASSERT_EQ(r.observers.size(), s.observers.size());
   for (std::size_t k = 0; k < s.observers.size(); ++k) {
     EXPECT_EQ(r.observers[k].name, s.observers[k].name);
@@ -121,6 +125,33 @@ TEST(Checkpoint, RoundTripIsLossless) {
   EXPECT_THROW(decode_checkpoint(bytes.substr(0, bytes.size() - 1), "cut", r, e),
                std::runtime_error);
   EXPECT_THROW(decode_checkpoint("GBSNAP1\nxxxx", "foreign", r, e), std::runtime_error);
+}
+
+// A checkpoint of layout 3 (written before the runaway margins were kept) is still read: the
+// same fields, margins from zero. Its bytes are layout 4's without the two margin doubles
+// that follow the magic and six 8-byte fields.
+TEST(Checkpoint, ReadsLayout3WithoutTheMargins) {
+  RunLoopState s;
+  s.step = 42;
+  s.time = 0.5;
+  s.energy.drive_work = 0.25;
+  s.max_overlap_ratio = 0.1;
+  s.max_energy_ratio = 0.2;
+  s.observers = {{"drag", "bytes"}};
+  const std::string v4 = encode_checkpoint(s, "engine");
+  ASSERT_EQ(v4.substr(0, 8), std::string("GBCKPT4\n"));
+  const std::string v3 = "GBCKPT3\n" + v4.substr(8, 48) + v4.substr(72);
+  RunLoopState r;
+  std::string e;
+  decode_checkpoint(v3, "v3", r, e);
+  EXPECT_EQ(r.step, 42);
+  EXPECT_EQ(r.time, 0.5);
+  EXPECT_EQ(r.energy.drive_work, 0.25);
+  EXPECT_EQ(r.max_overlap_ratio, 0.0);
+  EXPECT_EQ(r.max_energy_ratio, 0.0);
+  ASSERT_EQ(r.observers.size(), 1u);
+  EXPECT_EQ(r.observers[0].bytes, "bytes");
+  EXPECT_EQ(e, "engine");
 }
 
 TEST(CsvWriter, ContinuesFromARecordedRowBoundary) {
