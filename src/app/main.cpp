@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
                     "run nothing; write a GNU parallel job list (parallel) or a Slurm "
                     "job-array script (slurm)");
   sweep->add_flag("-q,--quiet", sweep_args.quiet, "no progress line");
+  sweep->add_flag("--extend", sweep_args.extend,
+                  "cases that ran here with a shorter run.duration (and otherwise the same "
+                  "scene) go on from their checkpoints to the new one");
   sweep->add_option("--slurm-time", sweep_args.slurm_time, "--emit slurm: time per task");
   sweep->add_option("--slurm-partition", sweep_args.slurm_partition, "--emit slurm: partition");
   sweep->add_option("--slurm-mem", sweep_args.slurm_mem, "--emit slurm: memory per task");

@@ -66,7 +66,33 @@ int max_threads(const Series& series) {
   return threads;
 }
 
-// Writes (or checks against an earlier expansion) the sweep directory of a series.
+// True if the case's earlier scene is `now` but for a shorter run.duration.
+bool only_shorter(const fs::path& scene_file, const Scene& now) {
+  Scene before;
+  try {
+    before = read_scene_file(scene_file.string());
+  } catch (const std::exception&) {
+    return false;
+  }
+  if (!(now.run.duration > before.run.duration)) return false;
+  before.run.duration = now.run.duration;
+  return without_comments(write_scene_toml(before)) == without_comments(write_scene_toml(now));
+}
+
+// Why a completed case's run ended ("" when its summary cannot be read).
+std::string end_reason(const fs::path& run_dir) {
+  try {
+    std::ifstream in(run_dir / "summary.json");
+    return json::parse(in).value("end_reason", std::string());
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+// Writes (or checks against an earlier expansion) the sweep directory of a series. With
+// --extend, a case that ran for a shorter run.duration takes the longer scene: one that
+// completed by its duration loses DONE and goes on from its checkpoint (sweep-case resumes
+// it); one that ended at the far wall or stalled is what the longer run gives, and stays done.
 void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& dir) {
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError(dir.string(), 0, "", "exists and is not a directory");
@@ -75,16 +101,44 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                      "directory is not empty and holds no sweep (no sweep.json); choose another "
                      "with -o");
   std::vector<std::string> texts;
-  for (const SweepCase& c : series.cases) {
+  std::vector<std::size_t> extended;
+  for (std::size_t k = 0; k < series.cases.size(); ++k) {
+    const SweepCase& c = series.cases[k];
     texts.push_back(write_scene_toml(c.scene));
-    const fs::path scene_file = dir / c.name / "scene.toml";
-    if (fs::exists(scene_file) &&
-        without_comments(read_text(scene_file)) != without_comments(texts.back()))
+    const fs::path run_dir = dir / c.name;
+    const fs::path scene_file = run_dir / "scene.toml";
+    if (!fs::exists(scene_file) ||
+        without_comments(read_text(scene_file)) == without_comments(texts.back()))
+      continue;
+    const bool longer = only_shorter(scene_file, c.scene);
+    if (!longer || !args.extend)
       throw InputError(scene_file.string(), 0, "",
                        "case '" + c.name +
                            "' ran here with a different scene (another engine, "
                            "--set or an edited series?); choose another -o, or remove " +
-                           (dir / c.name).string() + " to run it again");
+                           run_dir.string() + " to run it again" +
+                           (longer ? " (only run.duration is longer: --extend continues the "
+                                     "case from its checkpoint)"
+                                   : ""));
+    if (fs::exists(run_dir / "DONE") && end_reason(run_dir) == "duration" &&
+        !fs::exists(run_dir / "checkpoint.bin"))
+      throw InputError(run_dir.string(), 0, "",
+                       "case '" + c.name +
+                           "' completed by its duration without a checkpoint "
+                           "(output.checkpoint_interval = 0): it cannot be extended; remove " +
+                           run_dir.string() + " to run it again");
+    extended.push_back(k);
+  }
+  for (std::size_t k : extended) {
+    const fs::path run_dir = dir / series.cases[k].name;
+    const bool goes_on = !fs::exists(run_dir / "DONE") || end_reason(run_dir) == "duration";
+    write_file_atomic((run_dir / "scene.toml").string(), texts[k]);
+    if (goes_on) fs::remove(run_dir / "DONE");
+    std::cerr << "case " << series.cases[k].name
+              << ": extended to run.duration = " << series.cases[k].scene.run.duration << " s"
+              << (goes_on ? " (goes on from its checkpoint)"
+                          : " (it ended by " + end_reason(run_dir) + ": complete as it is)")
+              << "\n";
   }
   fs::create_directories(dir / "logs");
   json manifest = {{"format", "granbox-sweep 1"},

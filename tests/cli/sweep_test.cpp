@@ -24,6 +24,7 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -125,6 +126,13 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
   const Result other = granbox("sweep series.toml -o out --set run.duration=0.3", dir);
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_THAT(other.err, HasSubstr("ran here with a different scene"));
+  EXPECT_THAT(other.err, HasSubstr("--extend continues the case from its checkpoint"));
+  EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
+  // --extend is for a longer run.duration only: another change is still refused.
+  const Result seed = granbox("sweep series.toml -o out --set run.seed=5 --extend", dir);
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_THAT(seed.err, HasSubstr("ran here with a different scene"));
+  EXPECT_THAT(seed.err, Not(HasSubstr("--extend continues")));
   EXPECT_EQ(slurp(dir / "out" / "dy_d=2" / "summary.json"), summary);
 
   // granbox check lists the cases.
@@ -142,6 +150,38 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
   const Result one = granbox("check series.toml --case dy_d=2.5", dir);
   EXPECT_EQ(one.exit_code, 0);
   EXPECT_THAT(one.err, HasSubstr("dy = 0.04 "));
+  fs::remove_all(dir);
+}
+
+// sweep --extend with a longer run.duration: every case goes on from its checkpoint and ends
+// as a run of the longer duration would (dem: bit for bit); the sweep then skips them again.
+TEST(Sweep, ExtendGoesOnFromEachCaseCheckpointToALongerDuration) {
+  const fs::path dir = temp_dir("extend");
+  const std::string dem = "[sweep]\nparameter = \"run.seed\"\nvalues = [1]\n";
+  spit(dir / "series.toml", tiny_series("0.1", "") + dem);
+  const std::string engine =
+      " --engine dem --set run.sample_interval=0.01 --set run.drag_skip=0.02"
+      " --set output.checkpoint_interval=0.03";
+  ASSERT_EQ(granbox("sweep series.toml -o short -q" + engine, dir).exit_code, 0);
+  ASSERT_EQ(
+      granbox("sweep series.toml -o long -q" + engine + " --set run.duration=0.2", dir).exit_code,
+      0);
+  const Result r =
+      granbox("sweep series.toml -o short -q --extend" + engine + " --set run.duration=0.2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("case seed=1: extended to run.duration = 0.2 s (goes on from "
+                               "its checkpoint)"));
+  const fs::path a = dir / "short" / "seed=1", b = dir / "long" / "seed=1";
+  ASSERT_TRUE(fs::exists(a / "DONE"));
+  EXPECT_EQ(read_json(a / "summary.json")["resumed"], true);
+  EXPECT_EQ(read_json(a / "summary.json")["simulated_time_s"],
+            read_json(b / "summary.json")["simulated_time_s"]);
+  EXPECT_EQ(slurp(a / "intruders.csv"), slurp(b / "intruders.csv"));
+  EXPECT_EQ(slurp(a / "drag.csv"), slurp(b / "drag.csv"));
+  const Result again =
+      granbox("sweep series.toml -o short --extend" + engine + " --set run.duration=0.2", dir);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("1 already complete, 0 to run"));
   fs::remove_all(dir);
 }
 
