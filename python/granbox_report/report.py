@@ -7,8 +7,8 @@ import sys
 from pathlib import Path
 
 from .load import load_sweep, load_sweeps
-from .table import (case_row, engine_pairs, markdown_table, pairs_markdown, seed_spread,
-                    spread_markdown, write_csv)
+from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
+                    parse_windows, seed_spread, spread_markdown, windows_markdown, write_csv)
 
 
 def reference_row(path: str) -> dict | None:
@@ -21,7 +21,8 @@ def reference_row(path: str) -> dict | None:
 
 
 def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str | None = None,
-                 reference: str | list[str] | None = None, granbox: str | None = None) -> int:
+                 reference: str | list[str] | None = None, granbox: str | None = None,
+                 windows: list[float] | None = None) -> int:
     sweep = load_sweeps(sweep_dirs)
     out = Path(out_dir) if out_dir else sweep.path / "report"
     out.mkdir(parents=True, exist_ok=True)
@@ -43,6 +44,15 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
         if row is None:
             print(f"warning: reference {path} has no completed run", file=sys.stderr)
     refs = [(path, row) for path, row in refs if row is not None]
+    window_rows: list[dict] = []
+    if windows:
+        window_rows = drag_windows(sweep.cases, windows)
+        for path, _ in refs:
+            for r in drag_windows(load_sweep(path).cases[:1], windows):
+                r["case"] = f"reference {Path(path).name}"
+                window_rows.append(r)
+        if window_rows:
+            write_csv(window_rows, out / "windows.csv")
     plot_files, notes = [], []
     try:
         from . import plots  # noqa: PLC0415 (matplotlib is optional)
@@ -93,6 +103,13 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                "deviation over the seeds (every column: seeds.csv). A difference between the "
                "engines larger than these spreads is the engine's, not the packing's.", "",
                spread_markdown(spread)]
+    if window_rows:
+        md += ["## Drag in time windows", "",
+               "Mean drag per intruder (N) over each window (t0, t1] of simulated time: the "
+               "mean over every step, from the sample intervals that end in it (intruders.csv), "
+               "averaged over the intruders. A window a run ended inside covers what it ran "
+               "(run length); every column: windows.csv.", "",
+               windows_markdown(window_rows, windows)]
     if plot_files:
         md += ["## Plots", ""] + [f"![{p.stem}]({p.name})" for p in plot_files] + [""]
     if notes:
@@ -114,9 +131,16 @@ def main(argv: list[str] | None = None) -> int:
                    help="run or sweep directory of the single-intruder reference (repeatable: "
                         "one level per engine)")
     p.add_argument("--granbox", help="granbox executable, to draw frames from snapshots")
+    p.add_argument("--windows", help="edges of time windows, s, comma-separated (e.g. "
+                                     "5,20,30,60,100): a table of the mean drag in each")
     a = p.parse_args(argv)
     try:
-        return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox)
+        windows = parse_windows(a.windows) if a.windows else None
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    try:
+        return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows)
     except FileNotFoundError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -273,3 +273,69 @@ def spread_markdown(spread: list[dict]) -> str:
                                         ms("run_length_s", 3), ms("final_gap_d", 3),
                                         ms("Z_cell", 3), d["patterns"]]) + " |")
     return "\n".join(lines) + "\n"
+
+
+def parse_windows(text: str) -> list[float]:
+    """"5,20,30,60" -> [5.0, 20.0, 30.0, 60.0]: the edges of consecutive time windows, s.
+    ValueError unless there are two or more finite, increasing times."""
+    try:
+        edges = [float(t) for t in text.split(",")]
+    except ValueError:
+        raise ValueError(f"--windows '{text}': allowed: increasing times in s, comma-separated "
+                         "(e.g. 5,20,30,60)") from None
+    if len(edges) < 2 or not all(math.isfinite(t) for t in edges) or any(
+            b <= a for a, b in zip(edges, edges[1:])):
+        raise ValueError(f"--windows '{text}': allowed: two or more increasing finite times in "
+                         "s, comma-separated (e.g. 5,20,30,60)")
+    return edges
+
+
+def _seconds(t: float) -> str:
+    return f"{t:g}"
+
+
+def window_key(a: float, b: float) -> str:
+    return f"drag_{_seconds(a)}-{_seconds(b)}s_N"
+
+
+def drag_windows(cases: list[Case], edges: list[float]) -> list[dict]:
+    """The mean drag per intruder in the time windows (edges[i], edges[i+1]] of every completed
+    case: the mean of the sample intervals whose end lies in the window (intruders.csv
+    drag_mean_N, itself the mean over every step of its interval), averaged over the
+    intruders. A window the run did not reach is NaN; one it ended inside is the mean over the
+    part it ran (run_length_s says where it ended)."""
+    out = []
+    for case in cases:
+        if case.status != "completed":
+            continue
+        try:
+            t = case.run.intruders()
+        except OSError:
+            continue
+        by_time: dict[float, list[float]] = {}
+        for tt, v in zip(t.column("t_s"), t.column("drag_mean_N")):
+            by_time.setdefault(tt, []).append(v)
+        means = {tt: sum(v) / len(v) for tt, v in by_time.items()}
+        row = {"case": case.name, "engine": case.engine,
+               "seed": case.run.scene.get("run", {}).get("seed", ""),
+               "run_length_s": max(means) if means else math.nan}
+        for a, b in zip(edges, edges[1:]):
+            values = [m for tt, m in means.items() if a < tt <= b + 1e-9]
+            row[window_key(a, b)] = sum(values) / len(values) if values else math.nan
+        out.append(row)
+    return out
+
+
+def windows_markdown(rows: list[dict], edges: list[float]) -> str:
+    """The drag in time windows as a Markdown table (every column: windows.csv)."""
+    if not rows:
+        return ""
+    keys = [window_key(a, b) for a, b in zip(edges, edges[1:])]
+    head = ["case", "engine", "seed", "run length (s)"] + [
+        f"{_seconds(a)}-{_seconds(b)} s" for a, b in zip(edges, edges[1:])]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        lines.append("| " + " | ".join([str(r["case"]), str(r["engine"]), str(r["seed"]),
+                                        _text(r["run_length_s"], 4)]
+                                       + [_text(r[k], 4) for k in keys]) + " |")
+    return "\n".join(lines) + "\n"

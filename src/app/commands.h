@@ -63,6 +63,7 @@ struct ReportArgs {
   std::string frames;                   // --frames CASE: the case whose frame strip is drawn
   std::vector<std::string> references;  // --reference DIR (repeatable): single-intruder runs or
                                         // sweeps (the drag levels)
+  std::string windows;                  // --windows T0,T1,...: the mean drag in each window, s
 };
 
 // check_case: with a series, print that case's resolved scene instead of the case list.

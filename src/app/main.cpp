@@ -132,6 +132,9 @@ int main(int argc, char** argv) {
                    "run or sweep directory of the single-intruder reference (drag level; "
                    "repeatable: one level per engine)")
       ->allow_extra_args(false);  // one directory per --reference: the sweep dirs stay positional
+  report->add_option("--windows", report_args.windows,
+                     "edges of time windows in s, comma-separated (e.g. 5,20,30,60,100): a "
+                     "table of every case's mean drag in each (windows.csv)");
 
   try {
     app.parse(argc, argv);

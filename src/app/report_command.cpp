@@ -47,6 +47,7 @@ int report_command(const ReportArgs& args) {
   if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
   for (const std::string& r : args.references) argv.insert(argv.end(), {"--reference", r});
+  if (!args.windows.empty()) argv.insert(argv.end(), {"--windows", args.windows});
   argv.push_back("--");
   argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
   std::vector<char*> c_args;

@@ -14,7 +14,7 @@ import unittest
 from pathlib import Path
 
 from granbox_report import load_run, load_sweep, load_sweeps
-from granbox_report.table import engine_pairs, seed_spread
+from granbox_report.table import drag_windows, engine_pairs, seed_spread
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -215,6 +215,37 @@ name = "never"
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertIn("## Spread over seeds", (self.tmp / "three_report" / "report.md").read_text())
         self.assertTrue((self.tmp / "three_report" / "seeds.csv").exists())
+
+    def test_drag_in_time_windows(self):
+        sweep = load_sweep(self.tmp / "sw")
+        rows = drag_windows(sweep.cases, [0.0, 0.1, 0.15, 1.0])
+        self.assertEqual([r["case"] for r in rows], ["narrow", "wide"])  # the completed ones
+        for r in rows:
+            with (self.tmp / "sw" / r["case"] / "intruders.csv").open() as f:
+                samples = [(float(x["t_s"]), float(x["drag_mean_N"])) for x in csv.DictReader(f)]
+            def window(a, b):
+                times = sorted({t for t, _ in samples if a < t <= b + 1e-9})
+                per_time = [sum(v for t, v in samples if t == tt) /
+                            sum(1 for t, _ in samples if t == tt) for tt in times]
+                return sum(per_time) / len(per_time)
+            self.assertAlmostEqual(r["drag_0-0.1s_N"], window(0.0, 0.1), places=14)
+            self.assertAlmostEqual(r["drag_0.1-0.15s_N"], window(0.1, 0.15), places=14)
+            self.assertTrue(math.isnan(r["drag_0.15-1s_N"]))  # the run ended at 0.15 s
+            self.assertAlmostEqual(r["run_length_s"], 0.15, places=9)
+            # Over the run's own averaging window the table is the summary's drag, which the
+            # run computed from every step itself.
+            run = load_run(self.tmp / "sw" / r["case"])
+            skip = run.scene["run"]["drag_skip"]
+            whole = drag_windows([sweep.case(r["case"])], [skip, 0.15])[0]
+            self.assertAlmostEqual(whole[f"drag_{skip:g}-0.15s_N"],
+                                   run.summary["drag_mean_over_intruders_N"], places=9)
+        done = granbox("report", "sw", "--windows", "0,0.1,0.15", "-o", "win", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertTrue((self.tmp / "win" / "windows.csv").exists())
+        self.assertIn("## Drag in time windows", (self.tmp / "win" / "report.md").read_text())
+        bad = granbox("report", "sw", "--windows", "0.1,0.05", "-o", "win2", cwd=self.tmp)
+        self.assertEqual(bad.returncode, 2, bad.stderr)
+        self.assertIn("increasing", bad.stderr)
 
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
