@@ -12,7 +12,16 @@ some() { for d in "$@"; do [ -e "$R/$d" ] && echo "$R/$d"; done; }
 # the single-intruder levels (box2d 30 s, dem 20 s on the same packing).
 "$G" report $(some duo_dy_box2d_30s duo_dy_box2d_30s_seed2) \
   $(for d in single_box2d_30s single_box2d_30s_seed2 single_box2d_30s_seed3 single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
-  --frames gap_1.5 -o "$OUT/velocity_duo_box2d_30s"
+  --frames gap_1.5 --windows 5,20,30 -o "$OUT/velocity_duo_box2d_30s"
+
+# The same series at the paper's length (100 s or the far wall), box2d: gap_0 and gap_1 ran
+# fresh, the other cases and the single intruder were extended from the 30 s runs
+# (docs/results/README.md); the dem single-intruder level over 5-20 s.
+if have duo_dy_box2d_100s; then
+  "$G" report "$R/duo_dy_box2d_100s" \
+    $(for d in single_box2d_100s single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
+    --frames gap_1 --windows 5,20,30,60,100 -o "$OUT/velocity_duo_box2d_100s"
+fi
 
 # Constant thrust: every type on dem (type IV and III on three seeds), types IV and III on
 # box2d too (three seeds each), type I and II on box2d where they ran.
