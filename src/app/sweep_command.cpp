@@ -120,6 +120,12 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                            (longer ? " (only run.duration is longer: --extend continues the "
                                      "case from its checkpoint)"
                                    : ""));
+    if (fs::exists(run_dir / "DONE") && end_reason(run_dir).empty())
+      throw InputError((run_dir / "summary.json").string(), 0, "end_reason",
+                       "case '" + c.name +
+                           "' is complete, but why it ended cannot be read: it cannot be "
+                           "extended; remove " +
+                           run_dir.string() + " to run it again");
     if (fs::exists(run_dir / "DONE") && end_reason(run_dir) == "duration" &&
         !fs::exists(run_dir / "checkpoint.bin"))
       throw InputError(run_dir.string(), 0, "",
