@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -42,6 +44,15 @@ const char* self_exec_file() {
   static const std::string file =
       access("/proc/self/exe", X_OK) == 0 ? std::string("/proc/self/exe") : self_executable();
   return file.c_str();
+}
+
+std::string run_end_reason(const std::string& run_dir) {
+  try {
+    std::ifstream in(std::filesystem::path(run_dir) / "summary.json");
+    return nlohmann::json::parse(in).value("end_reason", std::string());
+  } catch (const std::exception&) {
+    return "";
+  }
 }
 
 }  // namespace granbox

@@ -1,6 +1,7 @@
 #pragma once
-// What the granbox subcommands share: the exit code of refused input, and the path of this
-// executable (for the granbox processes that compare and sweep start or emit).
+// What the granbox subcommands share: the exit code of refused input, the path of this
+// executable (for the granbox processes that compare and sweep start or emit), and why a run
+// directory's run ended.
 #include <functional>
 #include <string>
 
@@ -23,5 +24,9 @@ std::string self_executable();
 // its cases on one build); self_executable() where /proc is absent. Give self_executable()
 // as argv[0] (what logs show).
 const char* self_exec_file();
+
+// summary.json's end_reason of the run in run_dir ("duration", "far_wall", "stalled", ...);
+// "" when there is no readable summary.
+std::string run_end_reason(const std::string& run_dir);
 
 }  // namespace granbox

@@ -6,9 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +14,7 @@
 #include "app/commands.h"
 #include "app/run_loop.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "engines/engine.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
@@ -73,16 +72,6 @@ void check_packing_matches(const Scene& scene, const Packing& packing) {
 
 namespace {
 
-// The simulated time as the scene reader takes it (shortest text that reads back exactly).
-std::string duration_text(double t) {
-  char text[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, t);
-    if (std::strtod(text, nullptr) == t) break;
-  }
-  return text;
-}
-
 // granbox run --resume RUN_DIR [--duration T]: the run's own scene, packing and checkpoint;
 // with --duration, the scene's run.duration becomes T (longer only) before it goes on.
 int resume_command(const RunArgs& args) {
@@ -107,18 +96,13 @@ int resume_command(const RunArgs& args) {
     if (done) {
       // Only a run that stopped because its time was up can go on; the far wall, a stall or
       // a failure is where it ended.
-      const fs::path summary_path = fs::path(dir) / "summary.json";
-      std::string reason;
-      try {
-        std::ifstream in(summary_path);
-        reason = nlohmann::json::parse(in).value("end_reason", std::string());
-      } catch (const std::exception& e) {
-        throw InputError(summary_path.string(), 0, "end_reason",
-                         std::string("cannot read why the run ended: ") + e.what());
-      }
+      const std::string summary_path = dir + "/summary.json";
+      const std::string reason = run_end_reason(dir);
+      if (reason.empty())
+        throw InputError(summary_path, 0, "end_reason", "cannot read why the run ended");
       if (reason != "duration")
         throw InputError(
-            summary_path.string(), 0, "end_reason",
+            summary_path, 0, "end_reason",
             "the run ended by '" + reason + "', not by its duration: there is nothing to continue");
     }
     if (!fs::exists(fs::path(dir) / "checkpoint.bin"))
@@ -130,11 +114,11 @@ int resume_command(const RunArgs& args) {
     if (extend) {
       if (!(args.duration > scene.run.duration) || !std::isfinite(args.duration))
         throw InputError(scene_path, 0, "run.duration",
-                         "--duration " + duration_text(args.duration) +
+                         "--duration " + format_plain(args.duration) +
                              " must be longer than the run's run.duration = " +
-                             duration_text(scene.run.duration) +
+                             format_plain(scene.run.duration) +
                              " s (a resume cannot shorten a run)");
-      scene = read_scene_file(scene_path, {"run.duration=" + duration_text(args.duration)});
+      scene = read_scene_file(scene_path, {"run.duration=" + format_plain(args.duration)});
     }
     packing = load_packing(dir + "/packing.txt");
   } catch (const InputError& e) {

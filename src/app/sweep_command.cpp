@@ -79,16 +79,6 @@ bool only_shorter(const fs::path& scene_file, const Scene& now) {
   return without_comments(write_scene_toml(before)) == without_comments(write_scene_toml(now));
 }
 
-// Why a completed case's run ended ("" when its summary cannot be read).
-std::string end_reason(const fs::path& run_dir) {
-  try {
-    std::ifstream in(run_dir / "summary.json");
-    return json::parse(in).value("end_reason", std::string());
-  } catch (const std::exception&) {
-    return "";
-  }
-}
-
 // Writes (or checks against an earlier expansion) the sweep directory of a series. With
 // --extend, a case that ran for a shorter run.duration takes the longer scene: one that
 // completed by its duration loses DONE and goes on from its checkpoint (sweep-case resumes
@@ -120,13 +110,13 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                            (longer ? " (only run.duration is longer: --extend continues the "
                                      "case from its checkpoint)"
                                    : ""));
-    if (fs::exists(run_dir / "DONE") && end_reason(run_dir).empty())
+    if (fs::exists(run_dir / "DONE") && run_end_reason(run_dir.string()).empty())
       throw InputError((run_dir / "summary.json").string(), 0, "end_reason",
                        "case '" + c.name +
                            "' is complete, but why it ended cannot be read: it cannot be "
                            "extended; remove " +
                            run_dir.string() + " to run it again");
-    if (fs::exists(run_dir / "DONE") && end_reason(run_dir) == "duration" &&
+    if (fs::exists(run_dir / "DONE") && run_end_reason(run_dir.string()) == "duration" &&
         !fs::exists(run_dir / "checkpoint.bin"))
       throw InputError(run_dir.string(), 0, "",
                        "case '" + c.name +
@@ -137,13 +127,15 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
   }
   for (std::size_t k : extended) {
     const fs::path run_dir = dir / series.cases[k].name;
-    const bool goes_on = !fs::exists(run_dir / "DONE") || end_reason(run_dir) == "duration";
+    const bool goes_on =
+        !fs::exists(run_dir / "DONE") || run_end_reason(run_dir.string()) == "duration";
     write_file_atomic((run_dir / "scene.toml").string(), texts[k]);
     if (goes_on) fs::remove(run_dir / "DONE");
     std::cerr << "case " << series.cases[k].name
               << ": extended to run.duration = " << series.cases[k].scene.run.duration << " s"
               << (goes_on ? " (goes on from its checkpoint)"
-                          : " (it ended by " + end_reason(run_dir) + ": complete as it is)")
+                          : " (it ended by " + run_end_reason(run_dir.string()) +
+                                ": complete as it is)")
               << "\n";
   }
   fs::create_directories(dir / "logs");
