@@ -91,7 +91,7 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                      "directory is not empty and holds no sweep (no sweep.json); choose another "
                      "with -o");
   std::vector<std::string> texts;
-  std::vector<std::size_t> extended;
+  std::vector<std::pair<std::size_t, std::string>> extended;  // case, why it ended
   for (std::size_t k = 0; k < series.cases.size(); ++k) {
     const SweepCase& c = series.cases[k];
     texts.push_back(write_scene_toml(c.scene));
@@ -110,32 +110,31 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                            (longer ? " (only run.duration is longer: --extend continues the "
                                      "case from its checkpoint)"
                                    : ""));
-    if (fs::exists(run_dir / "DONE") && run_end_reason(run_dir.string()).empty())
+    const bool done = fs::exists(run_dir / "DONE");
+    const std::string reason = done ? run_end_reason(run_dir.string()) : "";
+    if (done && reason.empty())
       throw InputError((run_dir / "summary.json").string(), 0, "end_reason",
                        "case '" + c.name +
                            "' is complete, but why it ended cannot be read: it cannot be "
                            "extended; remove " +
                            run_dir.string() + " to run it again");
-    if (fs::exists(run_dir / "DONE") && run_end_reason(run_dir.string()) == "duration" &&
-        !fs::exists(run_dir / "checkpoint.bin"))
+    if (done && reason == "duration" && !fs::exists(run_dir / "checkpoint.bin"))
       throw InputError(run_dir.string(), 0, "",
                        "case '" + c.name +
                            "' completed by its duration without a checkpoint "
                            "(output.checkpoint_interval = 0): it cannot be extended; remove " +
                            run_dir.string() + " to run it again");
-    extended.push_back(k);
+    extended.push_back({k, reason});
   }
-  for (std::size_t k : extended) {
+  for (const auto& [k, reason] : extended) {
     const fs::path run_dir = dir / series.cases[k].name;
-    const bool goes_on =
-        !fs::exists(run_dir / "DONE") || run_end_reason(run_dir.string()) == "duration";
+    const bool goes_on = reason.empty() || reason == "duration";  // "": not complete
     write_file_atomic((run_dir / "scene.toml").string(), texts[k]);
     if (goes_on) fs::remove(run_dir / "DONE");
     std::cerr << "case " << series.cases[k].name
               << ": extended to run.duration = " << series.cases[k].scene.run.duration << " s"
               << (goes_on ? " (goes on from its checkpoint)"
-                          : " (it ended by " + run_end_reason(run_dir.string()) +
-                                ": complete as it is)")
+                          : " (it ended by " + reason + ": complete as it is)")
               << "\n";
   }
   fs::create_directories(dir / "logs");
