@@ -31,7 +31,7 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     for c in sweep.cases:
         value_keys += [k for k in c.values if k not in value_keys]
     write_csv(rows, out / "cases.csv")
-    pairs = engine_pairs(rows)
+    pairs = engine_pairs(rows, cases=sweep.cases)
     if pairs:
         write_csv(pairs, out / "engines.csv")
     spread = seed_spread(rows)
@@ -96,7 +96,9 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                "rel = (other - reference)/|reference|; \"in stderr\": the drag difference in "
                "combined standard errors; run length: simulated time to the end condition "
                "(under thrust, the crossing time to the far wall); gap diff: difference of the "
-               "final (Dy - d_int)/d_int.", "", pairs_markdown(pairs)]
+               "final (Dy - d_int)/d_int. Where the two runs differ in length, the drag is also "
+               "given over the window both ran (the latest drag_skip to the shorter run's "
+               "end, from intruders.csv as in the time windows).", "", pairs_markdown(pairs)]
     if spread:
         md += ["## Spread over seeds", "",
                "The same case on several seeds (packings), per engine: mean ± sample standard "

@@ -149,12 +149,21 @@ PAIR_QUANTITIES = ["drag_mean_N", "Z_cell", "Z_moving_roi", "rho_moving_roi", "r
                    "final_gap_d"]
 
 
-def engine_pairs(rows: list[dict], reference: str = "dem") -> list[dict]:
+def engine_pairs(rows: list[dict], reference: str = "dem",
+                 cases: list[Case] | None = None) -> list[dict]:
     """The cases run on two engines, side by side: one row per (series, case) completed on
     the reference engine and on another, with both values of PAIR_QUANTITIES, the relative
     difference (other - reference)/|reference| ("_rel"; final_gap_d: the plain difference,
     "_diff", a separation of 0 being meaningful), the drag difference in combined standard
-    errors, and both patterns and end reasons."""
+    errors, and both patterns and end reasons.
+
+    Each run's drag_mean_N is its own averaging window (run.drag_skip to its end), so two runs
+    of different lengths (box2d for 30 s, dem for 20 s) are not compared like for like there.
+    With ``cases`` (the Case of every row, by name) each pair also has the drag over the window
+    both runs cover, (latest drag_skip, shorter run length]: "common_window_s" ("5-20") and
+    drag_common_N_<engine>, drag_common_N_<reference>, drag_common_N_rel, computed from the
+    runs' intruders.csv as in ``drag_windows``."""
+    by_name = {c.name: c for c in cases or []}
     groups: dict[tuple, dict[str, dict]] = {}
     for r in rows:
         if r.get("status") == "completed" and r.get("engine"):
@@ -190,8 +199,25 @@ def engine_pairs(rows: list[dict], reference: str = "dem") -> list[dict]:
             p[f"end_reason_{reference}"] = ref.get("end_reason", "")
             p[f"wall_time_s_{engine}"] = other.get("wall_time_s", math.nan)
             p[f"wall_time_s_{reference}"] = ref.get("wall_time_s", math.nan)
+            ca, cb = by_name.get(other["case"]), by_name.get(ref["case"])
+            if ca is not None and cb is not None:
+                t0 = max(_drag_skip(ca), _drag_skip(cb))
+                t1 = min(other.get("run_length_s", math.nan), ref.get("run_length_s", math.nan))
+                a = b = math.nan
+                if t1 > t0:  # False for NaN too
+                    a, b = window_drag(ca, t0, t1), window_drag(cb, t0, t1)
+                    p["common_window_s"] = f"{_seconds(t0)}-{_seconds(round(t1, 6))}"
+                else:
+                    p["common_window_s"] = ""
+                p[f"drag_common_N_{engine}"], p[f"drag_common_N_{reference}"] = a, b
+                p["drag_common_N_rel"] = _rel(a, b)
             out.append(p)
     return out
+
+
+def _drag_skip(case: Case) -> float:
+    """The start-up time the run left out of its averages (run.drag_skip of its scene)."""
+    return float(case.run.scene.get("run", {}).get("drag_skip", 0.0))
 
 
 def pairs_markdown(pairs: list[dict]) -> str:
@@ -199,9 +225,15 @@ def pairs_markdown(pairs: list[dict]) -> str:
     if not pairs:
         return ""
     e, ref = pairs[0]["engine"], pairs[0]["reference"]
+    # Runs of different lengths: their drags are also shown over the window both cover.
+    common = any(p.get("common_window_s") and not math.isclose(
+        p[f"run_length_s_{p['engine']}"], p[f"run_length_s_{p['reference']}"], rel_tol=1e-6)
+        for p in pairs)
     head = ["case", "seed", f"drag {e} / {ref} (N)", "drag rel", "in stderr",
             f"Z cell {e} / {ref}", "Z rel", f"run length {e} / {ref} (s)", "length rel",
             f"final gap {e} / {ref}", "gap diff", f"pattern {e} / {ref}"]
+    if common:
+        head += ["common window (s)", f"drag there {e} / {ref} (N)", "rel there"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for p in pairs:
         e, ref = p["engine"], p["reference"]
@@ -218,7 +250,8 @@ def pairs_markdown(pairs: list[dict]) -> str:
             both("Z_cell", 3), pct(p["Z_cell_rel"]), both("run_length_s", 3),
             pct(p["run_length_s_rel"]), both("final_gap_d", 3), _text(p["final_gap_d_diff"], 2),
             f"{p[f'pattern_{e}']} / {p[f'pattern_{ref}']}" + ("" if p["same_pattern"] else " **(differ)**"),
-        ]) + " |")
+        ] + ([p.get("common_window_s", ""), both("drag_common_N") if "drag_common_N_rel" in p else "",
+              pct(p.get("drag_common_N_rel"))] if common else [])) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -298,6 +331,27 @@ def window_key(a: float, b: float) -> str:
     return f"drag_{_seconds(a)}-{_seconds(b)}s_N"
 
 
+def _drag_samples(case: Case) -> dict[float, float] | None:
+    """Sample time -> the drag per intruder over the sample interval ending then (intruders.csv
+    drag_mean_N averaged over the intruders); None without intruders.csv."""
+    try:
+        t = case.run.intruders()
+    except OSError:
+        return None
+    by_time: dict[float, list[float]] = {}
+    for tt, v in zip(t.column("t_s"), t.column("drag_mean_N")):
+        by_time.setdefault(tt, []).append(v)
+    return {tt: sum(v) / len(v) for tt, v in by_time.items()}
+
+
+def window_drag(case: Case, t0: float, t1: float) -> float:
+    """The mean drag per intruder of one run over (t0, t1], as in ``drag_windows``; NaN where
+    no sample interval ends in it."""
+    means = _drag_samples(case) or {}
+    values = [m for tt, m in means.items() if t0 < tt <= t1 + 1e-9]
+    return sum(values) / len(values) if values else math.nan
+
+
 def drag_windows(cases: list[Case], edges: list[float]) -> list[dict]:
     """The mean drag per intruder in the time windows (edges[i], edges[i+1]] of every completed
     case: the mean of the sample intervals whose end lies in the window (intruders.csv
@@ -308,14 +362,9 @@ def drag_windows(cases: list[Case], edges: list[float]) -> list[dict]:
     for case in cases:
         if case.status != "completed":
             continue
-        try:
-            t = case.run.intruders()
-        except OSError:
+        means = _drag_samples(case)
+        if means is None:
             continue
-        by_time: dict[float, list[float]] = {}
-        for tt, v in zip(t.column("t_s"), t.column("drag_mean_N")):
-            by_time.setdefault(tt, []).append(v)
-        means = {tt: sum(v) / len(v) for tt, v in by_time.items()}
         row = {"case": case.name, "engine": case.engine,
                "seed": case.run.scene.get("run", {}).get("seed", ""),
                "run_length_s": max(means) if means else math.nan}

@@ -216,6 +216,50 @@ name = "never"
         self.assertIn("## Spread over seeds", (self.tmp / "three_report" / "report.md").read_text())
         self.assertTrue((self.tmp / "three_report" / "seeds.csv").exists())
 
+        # dem run shorter (0.1 s against box2d's 0.15 s): the drags are also set side by side
+        # over the window both ran, (drag_skip, 0.1], from the runs' intruders.csv.
+        done = granbox("sweep", "two.toml", "-o", "two_dem_short", "--engine", "dem",
+                       "--set", "run.duration=0.1", "--jobs", "2", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        short = load_sweeps([self.tmp / "two_box2d", self.tmp / "two_dem_short"])
+        pairs = engine_pairs(short.table(), cases=short.cases)
+        self.assertEqual([p["case"] for p in pairs], ["narrow", "wide"])
+        for p in pairs:
+            skip = load_run(self.tmp / "two_dem_short" / p["case"]).scene["run"]["drag_skip"]
+            self.assertLess(skip, 0.1)
+            self.assertEqual(p["common_window_s"], f"{skip:g}-0.1")
+            for engine, sw in (("box2d", "two_box2d"), ("dem", "two_dem_short")):
+                with (self.tmp / sw / p["case"] / "intruders.csv").open() as f:
+                    samples = [(float(x["t_s"]), float(x["drag_mean_N"]))
+                               for x in csv.DictReader(f)]
+                times = sorted({t for t, _ in samples if skip < t <= 0.1 + 1e-9})
+                self.assertGreater(len(times), 2)
+                per_time = [sum(v for t, v in samples if t == tt) /
+                            sum(1 for t, _ in samples if t == tt) for tt in times]
+                self.assertAlmostEqual(p[f"drag_common_N_{engine}"],
+                                       sum(per_time) / len(per_time), places=14)
+            # The dem run's own window is the common one: its summary's drag, to the
+            # precision of the sample means; box2d's summary covers 0.05 s more.
+            d = json.loads((self.tmp / "two_dem_short" / p["case"] / "summary.json").read_text())
+            self.assertAlmostEqual(p["drag_common_N_dem"], d["drag_mean_over_intruders_N"],
+                                   places=9)
+            self.assertAlmostEqual(p["drag_common_N_rel"],
+                                   (p["drag_common_N_box2d"] - p["drag_common_N_dem"])
+                                   / abs(p["drag_common_N_dem"]), places=12)
+        done = granbox("report", "two_box2d", "two_dem_short", "-o", "short_report",
+                       cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("| common window (s) |",
+                      (self.tmp / "short_report" / "report.md").read_text())
+        with (self.tmp / "short_report" / "engines.csv").open() as f:
+            written = list(csv.DictReader(f))
+        self.assertEqual(float(written[1]["drag_common_N_box2d"]), pairs[1]["drag_common_N_box2d"])
+        # Runs of the same length: no extra columns in the Markdown.
+        heads = [line for line in (self.tmp / "two_report" / "report.md").read_text().splitlines()
+                 if line.startswith("| case | seed | drag box2d / dem")]
+        self.assertEqual(len(heads), 1)
+        self.assertNotIn("common window", heads[0])
+
     def test_drag_in_time_windows(self):
         sweep = load_sweep(self.tmp / "sw")
         rows = drag_windows(sweep.cases, [0.0, 0.1, 0.15, 1.0])
