@@ -50,6 +50,7 @@ struct SweepArgs {
   std::string emit;        // "", "parallel" (job list) or "slurm" (array script)
   bool quiet = false;      // no progress line
   bool extend = false;     // --extend: cases run for a shorter run.duration go on from checkpoints
+  std::vector<std::string> cases;  // --cases A,B: run (or emit) only these cases of the series
   std::string slurm_time;  // --slurm-time, #SBATCH --time
   std::string slurm_partition;             // --slurm-partition
   std::string slurm_mem;                   // --slurm-mem, #SBATCH --mem

@@ -165,24 +165,45 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
   write_file_atomic((dir / "sweep.json").string(), manifest.dump(2) + "\n");
 }
 
-int emit_parallel(const Series& series, const SweepArgs& args, const fs::path& dir, int jobs) {
+// The positions in series.cases of the cases --cases names (every case without it), in
+// series order. A name the series lacks is refused, with the names it has.
+std::vector<std::size_t> selected_cases(const Series& series, const SweepArgs& args) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t k = 0; k < series.cases.size(); ++k)
+    if (args.cases.empty() || std::find(args.cases.begin(), args.cases.end(),
+                                        series.cases[k].name) != args.cases.end())
+      chosen.push_back(k);
+  for (const std::string& name : args.cases) {
+    const bool known = std::any_of(series.cases.begin(), series.cases.end(),
+                                   [&](const SweepCase& c) { return c.name == name; });
+    if (known) continue;
+    std::string names;
+    for (const SweepCase& c : series.cases) names += (names.empty() ? "" : ", ") + c.name;
+    throw InputError(series.source_path, 0, "--cases",
+                     "series " + series.name + " has no case '" + name + "'; allowed: " + names);
+  }
+  return chosen;
+}
+
+int emit_parallel(const Series& series, const std::vector<std::size_t>& chosen,
+                  const fs::path& dir, int jobs) {
   std::string lines;
   const std::string self = self_executable();
-  for (const SweepCase& c : series.cases)
+  for (const std::size_t k : chosen)
     lines += shell_quote(self) + " sweep-case " + shell_quote(dir.string()) + " " +
-             shell_quote(c.name) + "\n";
+             shell_quote(series.cases[k].name) + "\n";
   write_file_atomic((dir / "jobs.txt").string(), lines);
-  std::cerr << "wrote " << (dir / "jobs.txt").string() << ": " << series.cases.size()
+  std::cerr << "wrote " << (dir / "jobs.txt").string() << ": " << chosen.size()
             << " jobs, one `granbox sweep-case` per case. Run them with\n  parallel --jobs " << jobs
             << " --joblog " << shell_quote((dir / "logs" / "parallel.joblog").string())
             << " --resume < " << shell_quote((dir / "jobs.txt").string())
             << "\n(--resume-failed also reruns failed jobs; complete cases are skipped either "
                "way)\n";
-  (void)args;
   return 0;
 }
 
-int emit_slurm(const Series& series, const SweepArgs& args, const fs::path& dir) {
+int emit_slurm(const Series& series, const std::vector<std::size_t>& chosen, const SweepArgs& args,
+               const fs::path& dir) {
   const int threads = max_threads(series);
   std::string script = "#!/bin/bash\n";
   script += "# granbox sweep " + series.name + ": one Slurm array task per case of " +
@@ -190,8 +211,16 @@ int emit_slurm(const Series& series, const SweepArgs& args, const fs::path& dir)
   script += "# Submit: sbatch " + (dir / "sweep.sbatch").string() +
             "   (resubmitting skips complete cases, resumes interrupted ones)\n";
   script += "#SBATCH --job-name=granbox-" + series.name + "\n";
-  std::string array = "1-";
-  array.append(std::to_string(series.cases.size()));
+  // The array task ids are the cases' indices in sweep.json (1-based, series order).
+  std::string array;
+  if (chosen.size() == series.cases.size()) {
+    array = "1-" + std::to_string(series.cases.size());
+  } else {
+    for (const std::size_t k : chosen) {
+      if (!array.empty()) array += ',';
+      array += std::to_string(k + 1);
+    }
+  }
   if (args.slurm_max_running > 0) array.append("%").append(std::to_string(args.slurm_max_running));
   script += "#SBATCH --array=" + array + "\n";
   script += "#SBATCH --ntasks=1\n";
@@ -207,7 +236,7 @@ int emit_slurm(const Series& series, const SweepArgs& args, const fs::path& dir)
   write_file_atomic(path, script);
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
-  std::cerr << "wrote " << path << ": a " << series.cases.size()
+  std::cerr << "wrote " << path << ": a " << chosen.size()
             << "-task Slurm job array; submit it with\n  sbatch " << shell_quote(path) << "\n";
   return 0;
 }
@@ -243,6 +272,7 @@ void print_series(const Series& series) {
 
 int sweep_command(const SweepArgs& args) {
   Series series;
+  std::vector<std::size_t> chosen;
   fs::path dir;
   int jobs = args.jobs;
   const int refused = check_input([&] {
@@ -250,6 +280,7 @@ int sweep_command(const SweepArgs& args) {
       throw InputError("", 0, "", "--emit '" + args.emit + "': allowed: parallel, slurm");
     if (args.jobs < 0) throw InputError("", 0, "", "--jobs must be >= 1 (0: automatic)");
     series = load_series(args.series);
+    chosen = selected_cases(series, args);
     for (const std::string& w : scene_warnings(series.cases.front().scene))
       std::cerr << "warning: " << w << "\n";
     dir = fs::absolute(args.out_dir.empty() ? "runs/" + series.name : args.out_dir)
@@ -262,9 +293,14 @@ int sweep_command(const SweepArgs& args) {
   });
   if (refused != 0) return refused;
   try {
-    if (args.emit == "parallel") return emit_parallel(series, args, dir, jobs);
-    if (args.emit == "slurm") return emit_slurm(series, args, dir);
-    return run_local_sweep(series, dir.string(), jobs, args.quiet);
+    if (args.emit == "parallel") return emit_parallel(series, chosen, dir, jobs);
+    if (args.emit == "slurm") return emit_slurm(series, chosen, args, dir);
+    if (chosen.size() == series.cases.size())
+      return run_local_sweep(series, dir.string(), jobs, args.quiet);
+    Series some = series;  // the sweep directory holds every case; these run
+    some.cases.clear();
+    for (const std::size_t k : chosen) some.cases.push_back(series.cases[k]);
+    return run_local_sweep(some, dir.string(), jobs, args.quiet);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -153,6 +153,46 @@ TEST(Sweep, RunsEveryCaseInItsOwnDirectoryThenSkipsThem) {
   fs::remove_all(dir);
 }
 
+// --cases runs (or emits) only the named cases; the sweep directory holds the whole series, and
+// a later sweep without --cases runs the rest.
+TEST(Sweep, CasesRunsOnlyTheNamedCasesOfTheSeries) {
+  const fs::path dir = temp_dir("cases");
+  spit(dir / "series.toml", tiny_series() + kThreeGaps);
+  const Result bad = granbox("sweep series.toml -o out --cases dy_d=2,dy_d=9", dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("key '--cases': series tiny has no case 'dy_d=9'; allowed: "
+                                 "dy_d=1.5, dy_d=2, dy_d=2.5"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+
+  const Result some = granbox("sweep series.toml -o out --cases dy_d=2.5,dy_d=1.5 --jobs 2", dir);
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  EXPECT_THAT(some.err, HasSubstr("2 of 2 cases complete"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=1.5" / "DONE"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "dy_d=2" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=2" / "scene.toml"));  // expanded, not run
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=2.5" / "DONE"));
+  EXPECT_EQ(read_json(dir / "out" / "sweep.json")["cases"].size(), 3u);
+
+  // The emitted jobs and array tasks are the named cases, with their series indices.
+  ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel --cases dy_d=2,dy_d=2.5", dir)
+                .exit_code,
+            0);
+  const std::string jobs = slurp(dir / "out" / "jobs.txt");
+  EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 2) << jobs;
+  EXPECT_THAT(jobs, HasSubstr(" dy_d=2\n"));
+  EXPECT_THAT(jobs, HasSubstr(" dy_d=2.5\n"));
+  ASSERT_EQ(
+      granbox("sweep series.toml -o out --emit slurm --cases dy_d=1.5,dy_d=2.5", dir).exit_code,
+      0);
+  EXPECT_THAT(slurp(dir / "out" / "sweep.sbatch"), HasSubstr("#SBATCH --array=1,3\n"));
+
+  const Result rest = granbox("sweep series.toml -o out", dir);
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_THAT(rest.err, HasSubstr("2 already complete, 1 to run"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "dy_d=2" / "DONE"));
+  fs::remove_all(dir);
+}
+
 // sweep --extend with a longer run.duration: every case goes on from its checkpoint and ends
 // as a run of the longer duration would (dem: bit for bit); the sweep then skips them again.
 TEST(Sweep, ExtendGoesOnFromEachCaseCheckpointToALongerDuration) {
