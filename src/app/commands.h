@@ -44,17 +44,17 @@ struct CompareArgs {
 
 int compare_command(const CompareArgs& args);
 struct SweepArgs {
-  SceneArgs series;        // the series file, --set and --engine for every case
-  std::string out_dir;     // -o DIR; default runs/<series name>
-  int jobs = 0;            // --jobs N worker processes; 0: cores / run.threads
-  std::string emit;        // "", "parallel" (job list) or "slurm" (array script)
-  bool quiet = false;      // no progress line
-  bool extend = false;     // --extend: cases run for a shorter run.duration go on from checkpoints
+  SceneArgs series;     // the series file, --set and --engine for every case
+  std::string out_dir;  // -o DIR; default runs/<series name>
+  int jobs = 0;         // --jobs N worker processes; 0: cores / run.threads
+  std::string emit;     // "", "parallel" (job list) or "slurm" (array script)
+  bool quiet = false;   // no progress line
+  bool extend = false;  // --extend: cases run for a shorter run.duration go on from checkpoints
   std::vector<std::string> cases;  // --cases A,B: run (or emit) only these cases of the series
-  std::string slurm_time;  // --slurm-time, #SBATCH --time
-  std::string slurm_partition;             // --slurm-partition
-  std::string slurm_mem;                   // --slurm-mem, #SBATCH --mem
-  int slurm_max_running = 0;               // --slurm-max-running: array %N limit; 0: none
+  std::string slurm_time;          // --slurm-time, #SBATCH --time
+  std::string slurm_partition;     // --slurm-partition
+  std::string slurm_mem;           // --slurm-mem, #SBATCH --mem
+  int slurm_max_running = 0;       // --slurm-max-running: array %N limit; 0: none
   std::vector<std::string> slurm_options;  // --slurm-option, verbatim #SBATCH lines
 };
 

@@ -99,9 +99,10 @@ int main(int argc, char** argv) {
   sweep->add_flag("--extend", sweep_args.extend,
                   "cases that ran here with a shorter run.duration (and otherwise the same "
                   "scene) go on from their checkpoints to the new one");
-  sweep->add_option("--cases", sweep_args.cases,
-                    "run (or emit) only these cases of the series, by name, comma-separated; "
-                    "the sweep directory still holds every case")
+  sweep
+      ->add_option("--cases", sweep_args.cases,
+                   "run (or emit) only these cases of the series, by name, comma-separated; "
+                   "the sweep directory still holds every case")
       ->delimiter(',');
   sweep->add_option("--slurm-time", sweep_args.slurm_time, "--emit slurm: time per task");
   sweep->add_option("--slurm-partition", sweep_args.slurm_partition, "--emit slurm: partition");

@@ -170,8 +170,8 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
 std::vector<std::size_t> selected_cases(const Series& series, const SweepArgs& args) {
   std::vector<std::size_t> chosen;
   for (std::size_t k = 0; k < series.cases.size(); ++k)
-    if (args.cases.empty() || std::find(args.cases.begin(), args.cases.end(),
-                                        series.cases[k].name) != args.cases.end())
+    if (args.cases.empty() ||
+        std::find(args.cases.begin(), args.cases.end(), series.cases[k].name) != args.cases.end())
       chosen.push_back(k);
   for (const std::string& name : args.cases) {
     const bool known = std::any_of(series.cases.begin(), series.cases.end(),
@@ -185,8 +185,8 @@ std::vector<std::size_t> selected_cases(const Series& series, const SweepArgs& a
   return chosen;
 }
 
-int emit_parallel(const Series& series, const std::vector<std::size_t>& chosen,
-                  const fs::path& dir, int jobs) {
+int emit_parallel(const Series& series, const std::vector<std::size_t>& chosen, const fs::path& dir,
+                  int jobs) {
   std::string lines;
   const std::string self = self_executable();
   for (const std::size_t k : chosen)

@@ -174,16 +174,15 @@ TEST(Sweep, CasesRunsOnlyTheNamedCasesOfTheSeries) {
   EXPECT_EQ(read_json(dir / "out" / "sweep.json")["cases"].size(), 3u);
 
   // The emitted jobs and array tasks are the named cases, with their series indices.
-  ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel --cases dy_d=2,dy_d=2.5", dir)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      granbox("sweep series.toml -o out --emit parallel --cases dy_d=2,dy_d=2.5", dir).exit_code,
+      0);
   const std::string jobs = slurp(dir / "out" / "jobs.txt");
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 2) << jobs;
   EXPECT_THAT(jobs, HasSubstr(" dy_d=2\n"));
   EXPECT_THAT(jobs, HasSubstr(" dy_d=2.5\n"));
   ASSERT_EQ(
-      granbox("sweep series.toml -o out --emit slurm --cases dy_d=1.5,dy_d=2.5", dir).exit_code,
-      0);
+      granbox("sweep series.toml -o out --emit slurm --cases dy_d=1.5,dy_d=2.5", dir).exit_code, 0);
   EXPECT_THAT(slurp(dir / "out" / "sweep.sbatch"), HasSubstr("#SBATCH --array=1,3\n"));
 
   const Result rest = granbox("sweep series.toml -o out", dir);
