@@ -23,6 +23,14 @@ if have duo_dy_box2d_100s; then
     --frames gap_1 --windows 5,20,30,60,100 -o "$OUT/velocity_duo_box2d_100s"
 fi
 
+# The duo on both engines over the first 20 s: box2d's 30 s runs beside dem's 20 s runs of the
+# same packings (only some separations ran on dem); engines.csv compares them over 5-20 s.
+if have duo_dy_box2d_30s duo_dy_dem_20s; then
+  "$G" report "$R/duo_dy_box2d_30s" "$R/duo_dy_dem_20s" \
+    $(for d in single_box2d_30s single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
+    --frames "duo_velocity_dy@dem/gap_1" --windows 5,10,15,20 -o "$OUT/velocity_duo_engines_20s"
+fi
+
 # Constant thrust: every type on dem (type IV and III on three seeds), types IV and III on
 # box2d too (three seeds each), type I and II on box2d where they ran.
 "$G" report $(some thrust_IV_dem thrust_IV_dem_seed2 thrust_IV_dem_seed3 thrust_III_dem \
