@@ -202,11 +202,14 @@ def engine_pairs(rows: list[dict], reference: str = "dem",
             ca, cb = by_name.get(other["case"]), by_name.get(ref["case"])
             if ca is not None and cb is not None:
                 t0 = max(_drag_skip(ca), _drag_skip(cb))
-                t1 = min(other.get("run_length_s", math.nan), ref.get("run_length_s", math.nan))
+                # A run's length is its summed steps (19.99999999832 s for 20 s of dem
+                # steps): rounded to the microsecond, so the sample at 20 s is in the window.
+                t1 = round(min(other.get("run_length_s", math.nan),
+                               ref.get("run_length_s", math.nan)), 6)
                 a = b = math.nan
                 if t1 > t0:  # False for NaN too
                     a, b = window_drag(ca, t0, t1), window_drag(cb, t0, t1)
-                    p["common_window_s"] = f"{_seconds(t0)}-{_seconds(round(t1, 6))}"
+                    p["common_window_s"] = f"{_seconds(t0)}-{_seconds(t1)}"
                 else:
                     p["common_window_s"] = ""
                 p[f"drag_common_N_{engine}"], p[f"drag_common_N_{reference}"] = a, b

@@ -246,6 +246,16 @@ name = "never"
             self.assertAlmostEqual(p["drag_common_N_rel"],
                                    (p["drag_common_N_box2d"] - p["drag_common_N_dem"])
                                    / abs(p["drag_common_N_dem"]), places=12)
+        # A run length a few ns short of the duration (the sum of its steps) keeps the last
+        # sample in the common window.
+        rows = short.table()
+        for r in rows:
+            if r["engine"] == "dem":
+                r["run_length_s"] -= 5e-9
+        for p, q in zip(engine_pairs(rows, cases=short.cases), pairs):
+            self.assertEqual(p["common_window_s"], q["common_window_s"])
+            self.assertEqual(p["drag_common_N_box2d"], q["drag_common_N_box2d"])
+            self.assertEqual(p["drag_common_N_dem"], q["drag_common_N_dem"])
         done = granbox("report", "two_box2d", "two_dem_short", "-o", "short_report",
                        cwd=self.tmp)
         self.assertEqual(done.returncode, 0, done.stderr)
