@@ -347,12 +347,16 @@ def _drag_samples(case: Case) -> dict[float, float] | None:
     return {tt: sum(v) / len(v) for tt, v in by_time.items()}
 
 
+def _window_mean(means: dict[float, float], t0: float, t1: float) -> float:
+    """The mean of the sample drags whose interval ends in (t0, t1]; NaN if none does."""
+    values = [m for tt, m in means.items() if t0 < tt <= t1 + 1e-9]
+    return sum(values) / len(values) if values else math.nan
+
+
 def window_drag(case: Case, t0: float, t1: float) -> float:
     """The mean drag per intruder of one run over (t0, t1], as in ``drag_windows``; NaN where
     no sample interval ends in it."""
-    means = _drag_samples(case) or {}
-    values = [m for tt, m in means.items() if t0 < tt <= t1 + 1e-9]
-    return sum(values) / len(values) if values else math.nan
+    return _window_mean(_drag_samples(case) or {}, t0, t1)
 
 
 def drag_windows(cases: list[Case], edges: list[float]) -> list[dict]:
@@ -372,8 +376,7 @@ def drag_windows(cases: list[Case], edges: list[float]) -> list[dict]:
                "seed": case.run.scene.get("run", {}).get("seed", ""),
                "run_length_s": max(means) if means else math.nan}
         for a, b in zip(edges, edges[1:]):
-            values = [m for tt, m in means.items() if a < tt <= b + 1e-9]
-            row[window_key(a, b)] = sum(values) / len(values) if values else math.nan
+            row[window_key(a, b)] = _window_mean(means, a, b)
         out.append(row)
     return out
 
