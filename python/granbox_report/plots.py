@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .load import Sweep  # noqa: E402
-from .table import TRANSVERSE_PAIR  # noqa: E402
+from .table import TRANSVERSE_PAIR, over_seeds  # noqa: E402
 
 
 def _finite(*values) -> bool:
@@ -48,7 +48,21 @@ def _by_engine(pts: list[dict]) -> list[tuple[str, list[dict]]]:
     return [(e, [r for r in pts if str(r.get("engine", "")) == e]) for e in engines]
 
 
+def _seeds_label(curve: list[dict]) -> str:
+    seeds = sorted({seed for point in curve for seed in point["seeds"]}, key=lambda v: (len(v), v))
+    return ", ".join(seeds)
+
+
+def _reference_levels(references) -> list[tuple[str, list[dict]]]:
+    finite = [r for r in references or () if _finite(r.get("drag_mean_N"))]
+    return _by_engine(finite)
+
+
 def drag_vs_separation(sweep, rows, out, written, references=()):
+    """Mean drag per intruder against (Dy - d_int)/d_int, per engine. A series run on one seed
+    plots each case with its blocked standard error; on several seeds, every seed's value (small
+    markers) and the mean over the seeds with their sample standard deviation. Single-intruder
+    references: one level per run, or per engine the mean over its seeds with a +/- sd band."""
     pts = [r for r in rows if r.get("arrangement") == "type_IV" and r.get("mode") == "velocity"
            and _finite(r.get("gap_d"), r.get("drag_mean_N"))]
     if not pts:
@@ -57,45 +71,71 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for engine, sel in _by_engine(pts):
         lengths = sorted({f"{r['run_length_s']:.3g}" for r in sel if _finite(r.get("run_length_s"))})
-        ax.errorbar([r["gap_d"] for r in sel], [r["drag_mean_N"] for r in sel],
-                    yerr=[r["drag_stderr_N"] if _finite(r["drag_stderr_N"]) else 0 for r in sel],
-                    fmt="o-", capsize=3, color=ENGINE_COLOURS.get(engine),
-                    label=f"duo, mean over the two intruders ({engine}, {'/'.join(lengths)} s)")
-    for reference in references or ():
-        if not _finite(reference.get("drag_mean_N")):
+        colour = ENGINE_COLOURS.get(engine)
+        curve = over_seeds(sel, "gap_d", "drag_mean_N")
+        if max(point["n"] for point in curve) == 1:
+            ax.errorbar([r["gap_d"] for r in sel], [r["drag_mean_N"] for r in sel],
+                        yerr=[r["drag_stderr_N"] if _finite(r["drag_stderr_N"]) else 0 for r in sel],
+                        fmt="o-", capsize=3, color=colour,
+                        label=f"duo, mean over the two intruders ({engine}, {'/'.join(lengths)} s)")
             continue
-        level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
-        colour = ENGINE_COLOURS.get(str(reference.get("engine")), "k")
-        ax.axhline(level, color=colour, ls="--",
-                   label=f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s"
-                   + (f", seed {reference['seed']})" if reference.get("seed", "") != "" else ")"))
+        ax.plot([point["x"] for point in curve for _ in point["values"]],
+                [v for point in curve for v in point["values"]], ".", color=colour, alpha=0.45,
+                label=f"duo, each seed ({engine})")
+        ax.errorbar([point["x"] for point in curve], [point["mean"] for point in curve],
+                    yerr=[point["sd"] if _finite(point["sd"]) else 0 for point in curve],
+                    fmt="o-", capsize=3, color=colour,
+                    label=f"duo, mean ± sd over seeds {_seeds_label(curve)} ({engine}, "
+                    f"{'/'.join(lengths)} s)")
+    for engine, levels in _reference_levels(references):
+        colour = ENGINE_COLOURS.get(str(engine), "k")
+        if len(levels) == 1:
+            reference = levels[0]
+            level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
+            label = (f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s"
+                     + (f", seed {reference['seed']})" if reference.get("seed", "") != "" else ")"))
+        else:
+            values = [r["drag_mean_N"] for r in levels]
+            level = sum(values) / len(values)
+            err = math.sqrt(sum((v - level) ** 2 for v in values) / (len(values) - 1))
+            lengths = sorted({f"{r['run_length_s']:.3g}" for r in levels if _finite(r.get("run_length_s"))})
+            seeds = ", ".join(str(r.get("seed", "?")) for r in levels)
+            label = f"single intruder, mean ± sd over seeds {seeds} ({engine}, {'/'.join(lengths)} s)"
+        ax.axhline(level, color=colour, ls="--", label=label)
         if _finite(err):
             ax.axhspan(level - err, level + err, color=colour, alpha=0.1)
     ax.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
     ax.set_ylabel("mean drag per intruder (N)")
     ax.set_title("Drag vs separation\n" + describe(sweep, pts), fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     _save(fig, out / "drag_vs_separation.png", written)
 
 
 def network_vs_separation(sweep, rows, out, written):
+    """Z and rho (whole cell and moving region of interest) against the separation, per engine;
+    on several seeds, the mean over the seeds with their sample standard deviation."""
     pts = [r for r in rows if r.get("mode") == "velocity" and r.get("arrangement") == "type_IV"
            and _finite(r.get("gap_d"), r.get("Z_cell"))]
     if not pts:
         return
     pts.sort(key=lambda r: r["gap_d"])
     groups = _by_engine(pts)
+    several = False
     fig, (az, ar) = plt.subplots(1, 2, figsize=(9, 3.8))
     for engine, sel in groups:
-        x = [r["gap_d"] for r in sel]
         tag = f", {engine}" if len(groups) > 1 else ""
         for region, style in (("cell", "o-"), ("moving_roi", "s--")):
             kw = {"color": ENGINE_COLOURS.get(engine)} if len(groups) > 1 else {}
-            az.plot(x, [r[f"Z_{region}"] for r in sel], style, label=region.replace("_", " ") + tag, **kw)
-            ar.plot(x, [r[f"rho_{region}"] for r in sel], style, label=region.replace("_", " ") + tag, **kw)
+            for axis, quantity in ((az, "Z"), (ar, "rho")):
+                curve = over_seeds(sel, "gap_d", f"{quantity}_{region}")
+                several = several or any(point["n"] > 1 for point in curve)
+                sd = [point["sd"] if _finite(point["sd"]) else 0 for point in curve]
+                axis.errorbar([point["x"] for point in curve], [point["mean"] for point in curve],
+                              yerr=sd if any(sd) else None, fmt=style, capsize=2,
+                              label=region.replace("_", " ") + tag, **kw)
     for a, name in ((az, "coordination number Z"), (ar, r"fabric anisotropy $\rho$")):
         a.set_xlabel(r"$(\Delta y - d_{int})/d_{int}$")
-        a.set_ylabel(name)
+        a.set_ylabel(name + (" (mean ± sd over seeds)" if several else ""))
         a.legend(fontsize=8)
     fig.suptitle("Z and rho vs separation\n" + describe(sweep, pts), fontsize=9)
     _save(fig, out / "network_vs_separation.png", written)

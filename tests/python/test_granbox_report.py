@@ -14,7 +14,7 @@ import unittest
 from pathlib import Path
 
 from granbox_report import load_run, load_sweep, load_sweeps
-from granbox_report.table import drag_windows, engine_pairs, seed_spread
+from granbox_report.table import drag_windows, engine_pairs, over_seeds, seed_spread
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -210,10 +210,22 @@ name = "never"
             self.assertAlmostEqual(d["drag_mean_N_mean"], sum(drags) / 2, places=12)
             self.assertAlmostEqual(d["drag_mean_N_sd"], abs(drags[0] - drags[1]) / math.sqrt(2),
                                    places=12)
+        # The curve that drag_vs_separation plots on several seeds: per separation the mean and
+        # sd over the two box2d packings; dem (one seed) gives one value per separation.
+        box2d_curve = over_seeds([r for r in rows if r["engine"] == "box2d"], "gap_d", "drag_mean_N")
+        self.assertEqual([(round(p["x"], 12), p["n"]) for p in box2d_curve], [(0.5, 2), (1.5, 2)])
+        for p, d in zip(box2d_curve, spread):
+            self.assertAlmostEqual(p["mean"], d["drag_mean_N_mean"], places=12)
+            self.assertAlmostEqual(p["sd"], d["drag_mean_N_sd"], places=12)
+        dem_curve = over_seeds([r for r in rows if r["engine"] == "dem"], "gap_d", "drag_mean_N")
+        self.assertEqual([p["n"] for p in dem_curve], [1, 1])
+        self.assertTrue(all(math.isnan(p["sd"]) for p in dem_curve))
         done = granbox("report", "two_box2d", "two_dem", "two_box2d_s2", "-o", "three_report",
                        cwd=self.tmp)
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertIn("## Spread over seeds", (self.tmp / "three_report" / "report.md").read_text())
+        for png in ("drag_vs_separation.png", "network_vs_separation.png"):
+            self.assertGreater((self.tmp / "three_report" / png).stat().st_size, 1000)
         self.assertTrue((self.tmp / "three_report" / "seeds.csv").exists())
 
         # dem run shorter (0.1 s against box2d's 0.15 s): the drags are also set side by side
