@@ -8,7 +8,8 @@ from pathlib import Path
 
 from .load import load_sweep, load_sweeps
 from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
-                    parse_windows, seed_spread, spread_markdown, windows_markdown, write_csv)
+                    parse_windows, seed_spread, series_variation, spread_markdown,
+                    variation_markdown, windows_markdown, write_csv)
 
 
 def reference_row(path: str) -> dict | None:
@@ -37,6 +38,9 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     spread = seed_spread(rows)
     if spread:
         write_csv(spread, out / "seeds.csv")
+    variation = series_variation(rows)
+    if variation:
+        write_csv(variation, out / "variation.csv")
 
     references = [reference] if isinstance(reference, str) else list(reference or [])
     refs = [(r, reference_row(r)) for r in references]
@@ -105,6 +109,16 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                "deviation over the seeds (every column: seeds.csv). A difference between the "
                "engines larger than these spreads is the engine's, not the packing's.", "",
                spread_markdown(spread)]
+    if variation:
+        md += ["## Variation along the series against the spread over seeds", "",
+               "Per series, engine and quantity, over the cases completed on two seeds or more: "
+               "a one-way analysis of variance. \"sd between the cases\": the standard deviation "
+               "of the cases' means over their seeds; \"sd over seeds\": the pooled standard "
+               "deviation of one run about its case's mean; F: the ratio of their mean squares; "
+               "p: the chance that the packings alone spread the cases' means this much (normal "
+               "errors of equal spread). A small p (say below 0.05) says the cases differ beyond "
+               "the packing; a large one, that this many seeds cannot tell them apart (every "
+               "column: variation.csv).", "", variation_markdown(variation)]
     if window_rows:
         md += ["## Drag in time windows", "",
                "Mean drag per intruder (N) over each window (t0, t1] of simulated time: the "

@@ -315,6 +315,109 @@ def seed_spread(rows: list[dict]) -> list[dict]:
     return out
 
 
+def _betacf(a: float, b: float, x: float) -> float:
+    """Continued fraction of the incomplete beta function (modified Lentz)."""
+    tiny, qab, qap, qam = 1e-300, a + b, a + 1.0, a - 1.0
+    c, d = 1.0, 1.0 - qab * x / qap
+    d = 1.0 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 500):
+        m2 = 2 * m
+        for aa in (m * (b - m) * x / ((qam + m2) * (a + m2)),
+                   -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
+            d = 1.0 + aa * d
+            d = 1.0 / (d if abs(d) > tiny else tiny)
+            c = 1.0 + aa / c
+            c = c if abs(c) > tiny else tiny
+            h *= d * c
+        if abs(d * c - 1.0) < 1e-15:
+            break
+    return h
+
+
+def betainc(a: float, b: float, x: float) -> float:
+    """The regularized incomplete beta function I_x(a, b), 0 <= x <= 1."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
+                     + a * math.log(x) + b * math.log1p(-x))
+    if x < (a + 1.0) / (a + b + 2.0):
+        return front * _betacf(a, b, x) / a
+    return 1.0 - front * _betacf(b, a, 1.0 - x) / b
+
+
+def f_survival(f: float, df1: float, df2: float) -> float:
+    """P(F > f) for Fisher's F distribution with (df1, df2) degrees of freedom."""
+    if not math.isfinite(f):
+        return 0.0 if f > 0 else math.nan
+    if f <= 0.0:
+        return 1.0
+    return betainc(df2 / 2.0, df1 / 2.0, df2 / (df2 + df1 * f))
+
+
+VARIATION_QUANTITIES = ["drag_mean_N", "final_gap_d", "Z_moving_roi"]
+
+
+def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[dict]:
+    """Is the variation along a series larger than the spread over seeds? Per series, engine
+    and quantity, over the cases of the series that completed on two seeds (packings) or more:
+    a one-way analysis of variance. k cases, n runs; between_sd: the sample standard deviation
+    of the cases' means over their seeds; within_sd: the pooled standard deviation over the
+    seeds; F = (between mean square) / (within mean square) with (k - 1, n - k) degrees of
+    freedom, and p = P(F' > F): the chance that the packings alone spread the cases this much
+    (normal errors, the same spread for every case). Needs two cases or more and a nonzero
+    spread over seeds."""
+    groups: dict[tuple, dict[str, list[dict]]] = {}
+    for r in rows:
+        if r.get("status") == "completed":
+            key = (str(r.get("series", "")), str(r.get("engine", "")))
+            groups.setdefault(key, {}).setdefault(r.get("group", r["case"]), []).append(r)
+    out = []
+    for (series, engine), cases in sorted(groups.items()):
+        for q in quantities:
+            samples = []
+            for sel in cases.values():
+                values = [r[q] for r in sel if isinstance(r.get(q), float) and math.isfinite(r[q])]
+                if len(values) >= 2:
+                    samples.append(values)
+            k = len(samples)
+            n = sum(len(v) for v in samples)
+            if k < 2:
+                continue
+            means = [sum(v) / len(v) for v in samples]
+            grand = sum(sum(v) for v in samples) / n
+            ss_between = sum(len(v) * (m - grand) ** 2 for v, m in zip(samples, means))
+            ss_within = sum(sum((x - m) ** 2 for x in v) for v, m in zip(samples, means))
+            df1, df2 = k - 1, n - k
+            if ss_within <= 0.0:
+                continue
+            f = (ss_between / df1) / (ss_within / df2)
+            mean_of_means = sum(means) / k
+            out.append({"series": series, "engine": engine, "quantity": q, "cases": k, "runs": n,
+                        "mean": grand,
+                        "between_sd": math.sqrt(sum((m - mean_of_means) ** 2 for m in means) / df1),
+                        "within_sd": math.sqrt(ss_within / df2),
+                        "F": f, "df1": df1, "df2": df2, "p": f_survival(f, df1, df2)})
+    return out
+
+
+def variation_markdown(variation: list[dict]) -> str:
+    """series_variation as a Markdown table (every column: variation.csv)."""
+    if not variation:
+        return ""
+    head = ["series", "engine", "quantity", "cases", "runs", "mean", "sd between the cases",
+            "sd over seeds (pooled)", "F (df)", "p"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for d in variation:
+        lines.append("| " + " | ".join([
+            d["series"], d["engine"], d["quantity"], str(d["cases"]), str(d["runs"]),
+            _text(d["mean"], 4), _text(d["between_sd"], 2), _text(d["within_sd"], 2),
+            f"{_text(d['F'], 3)} ({d['df1']}, {d['df2']})", _text(d["p"], 2)]) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def spread_markdown(spread: list[dict]) -> str:
     """The spread over seeds as a Markdown table (every column: seeds.csv)."""
     if not spread:

@@ -14,7 +14,8 @@ import unittest
 from pathlib import Path
 
 from granbox_report import load_run, load_sweep, load_sweeps
-from granbox_report.table import drag_windows, engine_pairs, over_seeds, seed_spread
+from granbox_report.table import (drag_windows, engine_pairs, f_survival, over_seeds, seed_spread,
+                                  series_variation)
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
 D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
@@ -224,6 +225,9 @@ name = "never"
                        cwd=self.tmp)
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertIn("## Spread over seeds", (self.tmp / "three_report" / "report.md").read_text())
+        [v] = [v for v in series_variation(rows) if v["quantity"] == "drag_mean_N"]
+        self.assertEqual((v["engine"], v["cases"], v["runs"]), ("box2d", 2, 4))
+        self.assertTrue((self.tmp / "three_report" / "variation.csv").exists())
         for png in ("drag_vs_separation.png", "network_vs_separation.png"):
             self.assertGreater((self.tmp / "three_report" / png).stat().st_size, 1000)
         self.assertTrue((self.tmp / "three_report" / "seeds.csv").exists())
@@ -316,6 +320,41 @@ name = "never"
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
             load_sweep(self.tmp)
+
+
+class SeriesVariationTest(unittest.TestCase):
+    """The analysis of variance against analytic results (no runs needed)."""
+
+    def test_f_survival_against_closed_forms_and_tables(self):
+        for d in (1, 3, 10, 40):  # F(d, d) has its median at 1 (F and 1/F are alike)
+            self.assertAlmostEqual(f_survival(1.0, d, d), 0.5, places=12)
+        for f, d2 in ((0.3, 5), (2.0, 11), (7.5, 30)):  # F(2, d2): (1 + 2f/d2)^(-d2/2)
+            self.assertAlmostEqual(f_survival(f, 2, d2), (1 + 2 * f / d2) ** (-d2 / 2), places=12)
+        # F(1, d2) is t^2 with d2 degrees of freedom; t = 2.2281 is the two-sided 5 % point of
+        # t(10) in the tables; the 5 % point of F(10, 11) is 2.854 in the tables (4 digits).
+        self.assertAlmostEqual(f_survival(2.2281 ** 2, 1, 10), 0.05, places=4)
+        self.assertAlmostEqual(f_survival(2.854, 10, 11), 0.05, places=3)
+        self.assertEqual(f_survival(0.0, 3, 4), 1.0)
+
+    def test_one_way_analysis_of_two_cases(self):
+        def row(group, seed, drag, engine="box2d"):
+            return {"status": "completed", "series": "s", "engine": engine, "group": group,
+                    "case": f"{group}#{seed}", "drag_mean_N": drag, "final_gap_d": 1.0,
+                    "Z_moving_roi": math.nan}
+        rows = [row("A", 1, 1.0), row("A", 2, 3.0), row("B", 1, 4.0), row("B", 2, 6.0),
+                row("C", 1, 9.0),                     # one seed: left out
+                row("A", 1, 2.0, engine="dem")]       # another engine, one seed: left out
+        [v] = series_variation(rows)  # final_gap_d has no spread over seeds, Z no values
+        self.assertEqual((v["series"], v["engine"], v["quantity"], v["cases"], v["runs"]),
+                         ("s", "box2d", "drag_mean_N", 2, 4))
+        # Means 2 and 5, grand mean 3.5: between SS 2*1.5^2*2 = 9 on 1 df, within SS 4 on 2 df.
+        self.assertAlmostEqual(v["F"], 4.5, places=12)
+        self.assertEqual((v["df1"], v["df2"]), (1, 2))
+        self.assertAlmostEqual(v["between_sd"], math.sqrt(4.5), places=12)
+        self.assertAlmostEqual(v["within_sd"], math.sqrt(2.0), places=12)
+        # F(1, 2) = t(2)^2, and P(|t(2)| > t) = 1 - t / sqrt(2 + t^2).
+        t = math.sqrt(4.5)
+        self.assertAlmostEqual(v["p"], 1 - t / math.sqrt(2 + t * t), places=10)
 
 
 if __name__ == "__main__":
