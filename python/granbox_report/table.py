@@ -262,23 +262,26 @@ SPREAD_QUANTITIES = ["drag_mean_N", "run_length_s", "final_gap_d", "Z_cell", "Z_
 
 
 def over_seeds(rows: list[dict], x_key: str, y_key: str) -> list[dict]:
-    """One point per x (e.g. gap_d) of rows of one engine: the values of y_key on every seed
+    """One point per case apart from its seed (the report's group: the same scene but for
+    run.seed) of rows of one engine, at its x (e.g. gap_d): the values of y_key on every seed
     (packing) that has it, their number n, mean and sample standard deviation (NaN for one
-    seed), and the seeds. Sorted by x; rows without a finite x or y are left out. This is what
-    a curve over a series run on several seeds plots."""
-    groups: dict[float, list[dict]] = {}
+    seed), and the seeds. Sorted by x; rows without a finite x or y are left out. Cases that
+    differ in anything but the seed stay apart even at the same x. This is what a curve over a
+    series run on several seeds plots."""
+    groups: dict[tuple, list[dict]] = {}
     for r in rows:
         x, y = r.get(x_key), r.get(y_key)
         if isinstance(x, float) and isinstance(y, float) and math.isfinite(x) and math.isfinite(y):
-            groups.setdefault(x, []).append(r)
+            groups.setdefault((x, str(r.get("group", r.get("case", "")))), []).append(r)
     out = []
-    for x in sorted(groups):
-        values = [r[y_key] for r in groups[x]]
+    for x, group in sorted(groups):
+        sel = groups[(x, group)]
+        values = [r[y_key] for r in sel]
         mean = sum(values) / len(values)
         sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
               if len(values) > 1 else math.nan)
-        out.append({"x": x, "n": len(values), "mean": mean, "sd": sd, "values": values,
-                    "seeds": [str(r.get("seed", "")) for r in groups[x]]})
+        out.append({"x": x, "group": group, "n": len(values), "mean": mean, "sd": sd,
+                    "values": values, "seeds": [str(r.get("seed", "")) for r in sel]})
     return out
 
 

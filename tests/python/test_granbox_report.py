@@ -221,6 +221,11 @@ name = "never"
         dem_curve = over_seeds([r for r in rows if r["engine"] == "dem"], "gap_d", "drag_mean_N")
         self.assertEqual([p["n"] for p in dem_curve], [1, 1])
         self.assertTrue(all(math.isnan(p["sd"]) for p in dem_curve))
+        # Cases that differ in more than the seed stay apart at the same x.
+        other = [dict(r, group="another scene", seed=9) for r in rows if r["engine"] == "box2d"]
+        self.assertEqual([p["n"] for p in over_seeds(
+            [r for r in rows if r["engine"] == "box2d"] + other, "gap_d", "drag_mean_N")],
+            [2, 2, 2, 2])
         done = granbox("report", "two_box2d", "two_dem", "two_box2d_s2", "-o", "three_report",
                        cwd=self.tmp)
         self.assertEqual(done.returncode, 0, done.stderr)
