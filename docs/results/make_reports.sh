@@ -8,11 +8,13 @@ OUT=$(cd "$(dirname "$0")" && pwd)
 have() { for d in "$@"; do [ -f "$R/$d/sweep.json" ] || [ -f "$R/$d/scene.toml" ] || return 1; done; }
 some() { for d in "$@"; do [ -e "$R/$d" ] && echo "$R/$d"; done; }
 
-# Constant velocity: the type IV duo over the 11 separations, box2d 30 s, seeds 1 (and 2);
-# the single-intruder levels (box2d 30 s, dem 20 s on the same packing).
-"$G" report $(some duo_dy_box2d_30s duo_dy_box2d_30s_seed2) \
-  $(for d in single_box2d_30s single_box2d_30s_seed2 single_box2d_30s_seed3 single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
-  --frames gap_1.5 --windows 5,20,30 -o "$OUT/velocity_duo_box2d_30s"
+# Constant velocity: the type IV duo over the 11 separations, box2d 30 s, seeds 1, 2 and 3
+# (three packings per separation: the spread over seeds and the variation along the series);
+# the single-intruder levels on the same three seeds (box2d 30 s). The dem single-intruder
+# level is in the engines report below.
+"$G" report $(some duo_dy_box2d_30s duo_dy_box2d_30s_seed2 duo_dy_box2d_30s_seed3) \
+  $(for d in single_box2d_30s single_box2d_30s_seed2 single_box2d_30s_seed3; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
+  --frames "duo_velocity_dy@box2d/gap_1.5" --windows 5,20,30 -o "$OUT/velocity_duo_box2d_30s"
 
 # The same series at the paper's length (100 s or the far wall), box2d: gap_0 and gap_1 ran
 # fresh, the other cases and the single intruder were extended from the 30 s runs
@@ -40,4 +42,22 @@ fi
 # The packing-fraction series (type I (3.75, 1.88) under thrust), on dem.
 if have packing_fraction_dem; then
   "$G" report "$R/packing_fraction_dem" -o "$OUT/packing_fraction_dem"
+fi
+
+# The packing-fraction series on both engines (the same packings).
+if have packing_fraction_dem packing_fraction_box2d; then
+  "$G" report "$R/packing_fraction_box2d" "$R/packing_fraction_dem" -o "$OUT/packing_fraction_engines"
+fi
+
+# Type II under thrust on both engines (the same packings; the dem runs are those of thrust/).
+if have thrust_II_dem thrust_II_box2d; then
+  "$G" report "$R/thrust_II_box2d" "$R/thrust_II_dem" -o "$OUT/thrust_type_II_engines"
+fi
+
+# The sensitivity runs on box2d for the first 30 s (V = 7.5 mm/s, 5/6 mm grains, Lx doubled),
+# beside the reference case (gap 1.5 of the 30 s series, seed 1) in the drag windows.
+if have sensitivity_box2d_30s; then
+  "$G" report "$R/sensitivity_box2d_30s" \
+    $([ -e "$R/duo_dy_box2d_30s/gap_1.5" ] && echo --reference "$R/duo_dy_box2d_30s/gap_1.5") \
+    --windows 5,10,20,30 -o "$OUT/sensitivity_box2d_30s"
 fi
