@@ -53,6 +53,13 @@ def _seeds_label(curve: list[dict]) -> str:
     return ", ".join(seeds)
 
 
+def _reference_name(reference: dict) -> str:
+    """"single intruder" for a single-intruder reference, else what the reference run is."""
+    if reference.get("arrangement") == "single":
+        return "single intruder"
+    return f"reference {reference.get('case', '')} ({reference.get('arrangement', '')})"
+
+
 def _reference_levels(references) -> list[tuple[str, list[dict]]]:
     finite = [r for r in references or () if _finite(r.get("drag_mean_N"))]
     return _by_engine(finite)
@@ -68,6 +75,9 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
     if not pts:
         return
     pts.sort(key=lambda r: r["gap_d"])
+    if len({round(r["gap_d"], 9) for r in pts}) == 1 and len(pts) > 1:
+        drag_by_case(sweep, pts, out, written, references)  # a series at one separation
+        return
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for engine, sel in _by_engine(pts):
         lengths = sorted({f"{r['run_length_s']:.3g}" for r in sel if _finite(r.get("run_length_s"))})
@@ -92,7 +102,7 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
         if len(levels) == 1:
             reference = levels[0]
             level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
-            label = (f"single intruder ({reference['engine']}, {reference['run_length_s']:.3g} s"
+            label = (f"{_reference_name(reference)} ({reference['engine']}, {reference['run_length_s']:.3g} s"
                      + (f", seed {reference['seed']})" if reference.get("seed", "") != "" else ")"))
         else:
             values = [r["drag_mean_N"] for r in levels]
@@ -100,7 +110,9 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
             err = math.sqrt(sum((v - level) ** 2 for v in values) / (len(values) - 1))
             lengths = sorted({f"{r['run_length_s']:.3g}" for r in levels if _finite(r.get("run_length_s"))})
             seeds = ", ".join(str(r.get("seed", "?")) for r in levels)
-            label = f"single intruder, mean ± sd over seeds {seeds} ({engine}, {'/'.join(lengths)} s)"
+            names = sorted({_reference_name(r) for r in levels})
+            label = (f"{' / '.join(names)}, mean ± sd over seeds {seeds} ({engine}, "
+                     f"{'/'.join(lengths)} s)")
         ax.axhline(level, color=colour, ls="--", label=label)
         if _finite(err):
             ax.axhspan(level - err, level + err, color=colour, alpha=0.1)
@@ -109,6 +121,37 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
     ax.set_title("Drag vs separation\n" + describe(sweep, pts), fontsize=9)
     ax.legend(fontsize=7)
     _save(fig, out / "drag_vs_separation.png", written)
+
+
+def drag_by_case(sweep, pts, out, written, references=()):
+    """drag_by_case.png: the mean drag per intruder of every case (blocked standard error) for
+    a series whose cases share one separation (the sensitivity runs), with the references."""
+    pts = sorted(pts, key=lambda r: (str(r.get("engine", "")), str(r.get("case", ""))))
+    fig, ax = plt.subplots(figsize=(max(6.4, 1.2 * len(pts) + 2), 4.4))
+    x = list(range(len(pts)))
+    for i, r in enumerate(pts):
+        ax.errorbar([i], [r["drag_mean_N"]],
+                    yerr=[r["drag_stderr_N"] if _finite(r.get("drag_stderr_N")) else 0], fmt="o",
+                    capsize=3, color=ENGINE_COLOURS.get(str(r.get("engine", ""))))
+    for reference in references or ():
+        if not _finite(reference.get("drag_mean_N")):
+            continue
+        colour = ENGINE_COLOURS.get(str(reference.get("engine")), "k")
+        level, err = reference["drag_mean_N"], reference.get("drag_stderr_N", math.nan)
+        ax.axhline(level, color=colour, ls="--",
+                   label=f"{_reference_name(reference)} ({reference['engine']}, "
+                   f"{reference['run_length_s']:.3g} s)")
+        if _finite(err):
+            ax.axhspan(level - err, level + err, color=colour, alpha=0.1)
+    ax.set_xticks(x)
+    ax.set_xticklabels([f"{r['case']}\n({r.get('engine', '')}, {r['run_length_s']:.3g} s)"
+                        for r in pts], fontsize=7)
+    ax.set_ylabel("mean drag per intruder (N)")
+    ax.set_title(f"Drag per case, (Dy - d_int)/d_int = {pts[0]['gap_d']:.3g}\n"
+                 + describe(sweep, pts), fontsize=9)
+    if references:
+        ax.legend(fontsize=7)
+    _save(fig, out / "drag_by_case.png", written)
 
 
 def network_vs_separation(sweep, rows, out, written):

@@ -322,6 +322,25 @@ name = "never"
         self.assertEqual(bad.returncode, 2, bad.stderr)
         self.assertIn("increasing", bad.stderr)
 
+    def test_a_series_at_one_separation_plots_drag_per_case(self):
+        # Sensitivity-like: two cases at the same separation that differ in the drive.
+        (self.tmp / "sens.toml").write_text(BASE.replace('name = "pytiny"', 'name = "pysens"') + """
+[[sweep.case]]
+name = "slow"
+driving.velocity = 5e-3
+[[sweep.case]]
+name = "fast"
+""")
+        done = granbox("sweep", "sens.toml", "-o", "sens", "--jobs", "2", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        done = granbox("report", "sens", "--reference", "sw/narrow", "-o", "sens_report",
+                       cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        out = self.tmp / "sens_report"
+        self.assertGreater((out / "drag_by_case.png").stat().st_size, 1000)
+        self.assertFalse((out / "drag_vs_separation.png").exists())
+        self.assertIn("drag_by_case.png", (out / "report.md").read_text())
+
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
             load_sweep(self.tmp)
