@@ -370,8 +370,8 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
     of the cases' means over their seeds; within_sd: the pooled standard deviation over the
     seeds; F = (between mean square) / (within mean square) with (k - 1, n - k) degrees of
     freedom, and p = P(F' > F): the chance that the packings alone spread the cases this much
-    (normal errors, the same spread for every case). Needs two cases or more and a nonzero
-    spread over seeds."""
+    (normal errors, the same spread for every case). Needs two cases or more and a spread over
+    seeds above rounding (a pooled sd of more than 1e-9 of the values)."""
     groups: dict[tuple, dict[str, list[dict]]] = {}
     for r in rows:
         if r.get("status") == "completed":
@@ -394,8 +394,9 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
             ss_between = sum(len(v) * (m - grand) ** 2 for v, m in zip(samples, means))
             ss_within = sum(sum((x - m) ** 2 for x in v) for v, m in zip(samples, means))
             df1, df2 = k - 1, n - k
-            if ss_within <= 0.0:
-                continue
+            scale = max(abs(grand), max(abs(m) for m in means))
+            if ss_within <= (1e-9 * scale) ** 2 * df2:
+                continue  # no spread over seeds (a quantity the scene fixes, up to rounding)
             f = (ss_between / df1) / (ss_within / df2)
             mean_of_means = sum(means) / k
             out.append({"series": series, "engine": engine, "quantity": q, "cases": k, "runs": n,

@@ -366,19 +366,24 @@ class SeriesVariationTest(unittest.TestCase):
                     "case": f"{group}#{seed}", "drag_mean_N": drag, "final_gap_d": 1.0,
                     "Z_moving_roi": math.nan}
         rows = [row("A", 1, 1.0), row("A", 2, 3.0), row("B", 1, 4.0), row("B", 2, 6.0),
+                row("B", 3, 5.0),
                 row("C", 1, 9.0),                     # one seed: left out
                 row("A", 1, 2.0, engine="dem")]       # another engine, one seed: left out
+        # A quantity equal on every seed up to rounding has no spread over seeds: left out.
+        rows[0]["final_gap_d"] = 1.0 + 2e-16
         [v] = series_variation(rows)  # final_gap_d has no spread over seeds, Z no values
         self.assertEqual((v["series"], v["engine"], v["quantity"], v["cases"], v["runs"]),
-                         ("s", "box2d", "drag_mean_N", 2, 4))
-        # Means 2 and 5, grand mean 3.5: between SS 2*1.5^2*2 = 9 on 1 df, within SS 4 on 2 df.
-        self.assertAlmostEqual(v["F"], 4.5, places=12)
-        self.assertEqual((v["df1"], v["df2"]), (1, 2))
-        self.assertAlmostEqual(v["between_sd"], math.sqrt(4.5), places=12)
-        self.assertAlmostEqual(v["within_sd"], math.sqrt(2.0), places=12)
-        # F(1, 2) = t(2)^2, and P(|t(2)| > t) = 1 - t / sqrt(2 + t^2).
-        t = math.sqrt(4.5)
-        self.assertAlmostEqual(v["p"], 1 - t / math.sqrt(2 + t * t), places=10)
+                         ("s", "box2d", "drag_mean_N", 2, 5))
+        # Means 2 (A: 1, 3) and 5 (B: 4, 6, 5), grand mean 19/5 = 3.8: between SS
+        # 2*1.8^2 + 3*1.2^2 = 10.8 on 1 df; within SS 2 + 2 = 4 on 3 df; F = 10.8/(4/3) = 8.1.
+        self.assertAlmostEqual(v["F"], 8.1, places=12)
+        self.assertEqual((v["df1"], v["df2"]), (1, 3))
+        self.assertAlmostEqual(v["between_sd"], math.sqrt(4.5), places=12)  # sd of 2 and 5
+        self.assertAlmostEqual(v["within_sd"], math.sqrt(4 / 3), places=12)
+        # F(1, 3) = t(3)^2, and P(|t(3)| > t) = 1 - (2/pi) (atan(u) + u/(1 + u^2)), u = t/sqrt(3).
+        u = math.sqrt(8.1) / math.sqrt(3)
+        self.assertAlmostEqual(v["p"], 1 - 2 / math.pi * (math.atan(u) + u / (1 + u * u)),
+                               places=10)
 
 
 if __name__ == "__main__":
