@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .load import Sweep  # noqa: E402
-from .table import TRANSVERSE_PAIR, over_seeds  # noqa: E402
+from .table import TRANSVERSE_PAIR, mean_sd, over_seeds  # noqa: E402
 
 
 def _finite(*values) -> bool:
@@ -105,9 +105,7 @@ def drag_vs_separation(sweep, rows, out, written, references=()):
             label = (f"{_reference_name(reference)} ({reference['engine']}, {reference['run_length_s']:.3g} s"
                      + (f", seed {reference['seed']})" if reference.get("seed", "") != "" else ")"))
         else:
-            values = [r["drag_mean_N"] for r in levels]
-            level = sum(values) / len(values)
-            err = math.sqrt(sum((v - level) ** 2 for v in values) / (len(values) - 1))
+            level, err = mean_sd([r["drag_mean_N"] for r in levels])
             lengths = sorted({f"{r['run_length_s']:.3g}" for r in levels if _finite(r.get("run_length_s"))})
             seeds = ", ".join(str(r.get("seed", "?")) for r in levels)
             names = sorted({_reference_name(r) for r in levels})

@@ -261,6 +261,17 @@ def pairs_markdown(pairs: list[dict]) -> str:
 SPREAD_QUANTITIES = ["drag_mean_N", "run_length_s", "final_gap_d", "Z_cell", "Z_moving_roi"]
 
 
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    """The mean and the sample standard deviation (NaN for fewer than two values; both NaN for
+    none)."""
+    if not values:
+        return math.nan, math.nan
+    mean = sum(values) / len(values)
+    sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+          if len(values) > 1 else math.nan)
+    return mean, sd
+
+
 def over_seeds(rows: list[dict], x_key: str, y_key: str) -> list[dict]:
     """One point per case apart from its seed (the report's group: the same scene but for
     run.seed) of rows of one engine, at its x (e.g. gap_d): the values of y_key on every seed
@@ -277,9 +288,7 @@ def over_seeds(rows: list[dict], x_key: str, y_key: str) -> list[dict]:
     for x, group in sorted(groups):
         sel = groups[(x, group)]
         values = [r[y_key] for r in sel]
-        mean = sum(values) / len(values)
-        sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
-              if len(values) > 1 else math.nan)
+        mean, sd = mean_sd(values)
         out.append({"x": x, "group": group, "n": len(values), "mean": mean, "sd": sd,
                     "values": values, "seeds": [str(r.get("seed", "")) for r in sel]})
     return out
@@ -305,10 +314,7 @@ def seed_spread(rows: list[dict]) -> list[dict]:
             d[key] = first.get(key, math.nan)
         for q in SPREAD_QUANTITIES:
             values = [r[q] for r in sel if isinstance(r.get(q), float) and math.isfinite(r[q])]
-            mean = sum(values) / len(values) if values else math.nan
-            sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
-                  if len(values) > 1 else math.nan)
-            d[f"{q}_mean"], d[f"{q}_sd"] = mean, sd
+            d[f"{q}_mean"], d[f"{q}_sd"] = mean_sd(values)
         counts: dict[str, int] = {}
         for r in sel:
             counts[str(r.get("pattern", ""))] = counts.get(str(r.get("pattern", "")), 0) + 1
