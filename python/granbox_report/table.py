@@ -386,11 +386,12 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
     out = []
     for (series, engine), cases in sorted(groups.items()):
         for q in quantities:
-            samples = []
+            samples, seeded = [], []
             for sel in cases.values():
-                values = [r[q] for r in sel if isinstance(r.get(q), float) and math.isfinite(r[q])]
-                if len(values) >= 2:
-                    samples.append(values)
+                kept = [r for r in sel if isinstance(r.get(q), float) and math.isfinite(r[q])]
+                if len(kept) >= 2:
+                    samples.append([r[q] for r in kept])
+                    seeded.append([(str(r.get("seed", "")), r[q]) for r in kept])
             k = len(samples)
             n = sum(len(v) for v in samples)
             if k < 2:
@@ -405,12 +406,47 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
                 continue  # no spread over seeds (a quantity the scene fixes, up to rounding)
             f = (ss_between / df1) / (ss_within / df2)
             mean_of_means = sum(means) / k
-            out.append({"series": series, "engine": engine, "quantity": q, "cases": k, "runs": n,
-                        "mean": grand,
-                        "between_sd": math.sqrt(sum((m - mean_of_means) ** 2 for m in means) / df1),
-                        "within_sd": math.sqrt(ss_within / df2),
-                        "F": f, "df1": df1, "df2": df2, "p": f_survival(f, df1, df2)})
+            d = {"series": series, "engine": engine, "quantity": q, "cases": k, "runs": n,
+                 "mean": grand,
+                 "between_sd": math.sqrt(sum((m - mean_of_means) ** 2 for m in means) / df1),
+                 "within_sd": math.sqrt(ss_within / df2),
+                 "F": f, "df1": df1, "df2": df2, "p": f_survival(f, df1, df2)}
+            d.update(_seeds_as_blocks(seeded, scale))
+            out.append(d)
     return out
+
+
+def _seeds_as_blocks(seeded_runs: list[list[tuple[str, float]]], scale: float) -> dict:
+    """The same cases with the seed as a second factor, where every case ran on the same seeds
+    (once each): a two-way analysis of variance without interaction. Packings made from one seed
+    are alike across the cases (the grains are placed by the same random sequence; only the
+    intruders' places differ), so a seed can shift every case together; taking that shift out
+    leaves the residual spread. F_blocked with (k - 1, (k - 1)(b - 1)) degrees of freedom for
+    the cases, F_seeds with (b - 1, (k - 1)(b - 1)) for the seeds; NaN where the seeds differ
+    between the cases."""
+    nan = {"blocked_df2": math.nan, "F_blocked": math.nan, "p_blocked": math.nan,
+           "F_seeds": math.nan, "p_seeds": math.nan}
+    seeds = sorted(seed for seed, _ in seeded_runs[0]) if seeded_runs else []
+    if len(seeds) < 2 or len(set(seeds)) != len(seeds) or any(
+            sorted(seed for seed, _ in runs) != seeds for runs in seeded_runs):
+        return nan  # not every case on the same seeds, once each
+    seeded = [dict(runs) for runs in seeded_runs]
+    k, b = len(seeded), len(seeds)
+    grand = sum(sum(c.values()) for c in seeded) / (k * b)
+    case_means = [sum(c.values()) / b for c in seeded]
+    seed_means = {s: sum(c[s] for c in seeded) / k for s in seeds}
+    ss_cases = b * sum((m - grand) ** 2 for m in case_means)
+    ss_seeds = k * sum((m - grand) ** 2 for m in seed_means.values())
+    ss_error = sum((c[s] - m - seed_means[s] + grand) ** 2
+                   for c, m in zip(seeded, case_means) for s in seeds)
+    df_error = (k - 1) * (b - 1)
+    if ss_error <= (1e-9 * scale) ** 2 * df_error:
+        return nan
+    ms_error = ss_error / df_error
+    f_cases, f_seeds = ss_cases / (k - 1) / ms_error, ss_seeds / (b - 1) / ms_error
+    return {"blocked_df2": df_error, "F_blocked": f_cases,
+            "p_blocked": f_survival(f_cases, k - 1, df_error),
+            "F_seeds": f_seeds, "p_seeds": f_survival(f_seeds, b - 1, df_error)}
 
 
 def variation_markdown(variation: list[dict]) -> str:
@@ -418,13 +454,19 @@ def variation_markdown(variation: list[dict]) -> str:
     if not variation:
         return ""
     head = ["series", "engine", "quantity", "cases", "runs", "mean", "sd between the cases",
-            "sd over seeds (pooled)", "F (df)", "p"]
+            "sd over seeds (pooled)", "F (df)", "p", "seeds as blocks: F (df)", "p",
+            "seed effect: F, p"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for d in variation:
+        blocked = ["", "", ""]
+        if isinstance(d.get("F_blocked"), float) and math.isfinite(d["F_blocked"]):
+            blocked = [f"{_text(d['F_blocked'], 3)} ({d['df1']}, {d['blocked_df2']})",
+                       _text(d["p_blocked"], 2),
+                       f"{_text(d['F_seeds'], 3)}, {_text(d['p_seeds'], 2)}"]
         lines.append("| " + " | ".join([
             d["series"], d["engine"], d["quantity"], str(d["cases"]), str(d["runs"]),
             _text(d["mean"], 4), _text(d["between_sd"], 2), _text(d["within_sd"], 2),
-            f"{_text(d['F'], 3)} ({d['df1']}, {d['df2']})", _text(d["p"], 2)]) + " |")
+            f"{_text(d['F'], 3)} ({d['df1']}, {d['df2']})", _text(d["p"], 2)] + blocked) + " |")
     return "\n".join(lines) + "\n"
 
 

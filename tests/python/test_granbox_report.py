@@ -363,7 +363,8 @@ class SeriesVariationTest(unittest.TestCase):
     def test_one_way_analysis_of_two_cases(self):
         def row(group, seed, drag, engine="box2d"):
             return {"status": "completed", "series": "s", "engine": engine, "group": group,
-                    "case": f"{group}#{seed}", "drag_mean_N": drag, "final_gap_d": 1.0,
+                    "case": f"{group}#{seed}", "seed": seed, "drag_mean_N": drag,
+                    "final_gap_d": 1.0,
                     "Z_moving_roi": math.nan}
         rows = [row("A", 1, 1.0), row("A", 2, 3.0), row("B", 1, 4.0), row("B", 2, 6.0),
                 row("B", 3, 5.0),
@@ -384,6 +385,22 @@ class SeriesVariationTest(unittest.TestCase):
         u = math.sqrt(8.1) / math.sqrt(3)
         self.assertAlmostEqual(v["p"], 1 - 2 / math.pi * (math.atan(u) + u / (1 + u * u)),
                                places=10)
+        self.assertTrue(math.isnan(v["F_blocked"]))  # A on seeds 1, 2; B on 1, 2, 3
+
+    def test_seeds_as_blocks(self):
+        # Three cases on the same two seeds. Case means 2, 5, 3.5; seed means 7/3, 14/3; grand
+        # 3.5. Residuals +-1/6 (A, B) and -+1/3 (C): error SS 1/3 on 2 df. Cases: SS 9 on 2 df,
+        # F = 4.5 / (1/6) = 27; seeds: SS 3 * 2 * (7/6)^2 = 49/6 on 1 df, F = 49.
+        rows = [{"status": "completed", "series": "s", "engine": "box2d", "group": g,
+                 "case": f"{g}#{seed}", "seed": seed, "drag_mean_N": y}
+                for g, ys in (("A", (1.0, 3.0)), ("B", (4.0, 6.0)), ("C", (2.0, 5.0)))
+                for seed, y in zip((1, 2), ys)]
+        [v] = series_variation(rows, quantities=["drag_mean_N"])
+        self.assertEqual(v["blocked_df2"], 2)
+        self.assertAlmostEqual(v["F_blocked"], 27.0, places=10)
+        self.assertAlmostEqual(v["F_seeds"], 49.0, places=10)
+        self.assertAlmostEqual(v["p_blocked"], 1 / 28, places=12)  # F(2, 2): 1/(1 + f)
+        self.assertAlmostEqual(v["p_seeds"], 1 - 7 / math.sqrt(51), places=10)  # t(2), t = 7
 
 
 if __name__ == "__main__":
