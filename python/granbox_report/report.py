@@ -119,8 +119,8 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                "errors of equal spread). A small p (say below 0.05) says the cases differ beyond "
                "the packing; a large one, that this many seeds cannot tell them apart. Where "
                "every case ran on the same seeds, the seed is also taken as a second factor "
-               "(a two-way analysis without interaction): packings made from one seed are alike "
-               "across the cases, so a seed can shift every case together. \"Seeds as blocks\" "
+               "(a two-way analysis without interaction): packings made from one seed start from "
+               "the same random draws, so a seed can shift every case together. \"Seeds as blocks\" "
                "tests the cases once that shift is taken out; \"seed effect\" tests the shift "
                "itself (every column: variation.csv).", "", variation_markdown(variation)]
     if window_rows:

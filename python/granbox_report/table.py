@@ -419,9 +419,8 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
 def _seeds_as_blocks(seeded_runs: list[list[tuple[str, float]]], scale: float) -> dict:
     """The same cases with the seed as a second factor, where every case ran on the same seeds
     (once each): a two-way analysis of variance without interaction. Packings made from one seed
-    are alike across the cases (the grains are placed by the same random sequence; only the
-    intruders' places differ), so a seed can shift every case together; taking that shift out
-    leaves the residual spread. F_blocked with (k - 1, (k - 1)(b - 1)) degrees of freedom for
+    start from the same random draws (only the intruders' places differ), so a seed can shift
+    every case together; taking that shift out leaves the residual spread. F_blocked with (k - 1, (k - 1)(b - 1)) degrees of freedom for
     the cases, F_seeds with (b - 1, (k - 1)(b - 1)) for the seeds; NaN where the seeds differ
     between the cases."""
     nan = {"blocked_df2": math.nan, "F_blocked": math.nan, "p_blocked": math.nan,
