@@ -54,6 +54,12 @@ if have thrust_II_dem thrust_II_box2d; then
   "$G" report "$R/thrust_II_box2d" "$R/thrust_II_dem" -o "$OUT/thrust_type_II_engines"
 fi
 
+# Type I under thrust on both engines (the same packings; the dem runs are those of thrust/).
+if have thrust_I_dem thrust_I_box2d; then
+  "$G" report "$R/thrust_I_box2d" "$R/thrust_I_dem" \
+    --frames "thrust_type_I@box2d/dx_d=3.75_dy_d=1.25" -o "$OUT/thrust_type_I_engines"
+fi
+
 # The sensitivity runs on box2d for the first 30 s (V = 7.5 mm/s, 5/6 mm grains, Lx doubled),
 # beside the reference case (gap 1.5 of the 30 s series, seed 1) in the drag windows.
 if have sensitivity_box2d_30s; then
