@@ -165,6 +165,24 @@ class Sweep:
         """The cases that are not complete (failed, interrupted, not started, ...)."""
         return [c for c in self.cases if c.status != "completed"]
 
+    def select(self, names: list[str]) -> "Sweep":
+        """The named cases only, in series order (``granbox report --cases A,B``, the report
+        of a sweep run with ``granbox sweep --cases``). A name is a case's name within its
+        series (``gap_1.5``, not ``duo_velocity_dy@dem/gap_1.5``); an unknown one is a
+        ValueError that lists the names there are."""
+        wanted = list(dict.fromkeys(names))
+        known = list(dict.fromkeys(c.local_name or c.name for c in self.cases))
+        unknown = [n for n in wanted if n not in known]
+        if unknown:
+            raise ValueError(f"--cases: no case named {', '.join(unknown)} "
+                             f"(the cases: {', '.join(known)})")
+        cases = [replace(c, index=k + 1) for k, c in
+                 enumerate(c for c in self.cases if (c.local_name or c.name) in wanted)]
+        manifest = dict(self.manifest)
+        manifest["cases"] = [{"index": c.index, "name": c.name, "values": c.values}
+                             for c in cases]
+        return Sweep(path=self.path, manifest=manifest, cases=cases)
+
     def table(self) -> list[dict]:
         """One row per case: values, engine, run length, drag, Z, N, rho, separations,
         pattern, times (the columns are described in docs/sweep.md)."""
@@ -181,6 +199,25 @@ def load_sweep(path: str | Path) -> Sweep:
         if not (path / "scene.toml").exists():
             raise FileNotFoundError(f"{path}: neither a sweep (sweep.json) nor a run (scene.toml)")
         run = load_run(path)
+        # A case directory of a sweep keeps its case's name and values (the sweep's manifest
+        # one level up), so that the same case from several sweeps (seeds) groups as in the
+        # sweep, and two cases of one series do not.
+        parent = _read_json(path.parent / "sweep.json") or {}
+        entry = next((e for e in parent.get("cases", [])
+                      if e.get("run_dir", e.get("name")) == path.name), None)
+        if entry is not None:
+            name = entry["name"]
+            record = _read_json(path.parent / "logs" / f"{name}.json") or {}
+            log = path.parent / "logs" / f"{name}.log"
+            manifest = {"series": parent.get("series", run.scene.get("name", path.name)),
+                        "form": "case", "source": parent.get("source", str(path)),
+                        "overrides": list(parent.get("overrides", [])),
+                        "cases": [{"index": 1, "name": name, "values": entry.get("values", {})}]}
+            return Sweep(path=path, manifest=manifest,
+                         cases=[Case(index=1, name=name, values=dict(entry.get("values", {})),
+                                     run=run, attempts=list(record.get("attempts", [])),
+                                     log=log if log.exists() else None,
+                                     series=manifest["series"], local_name=name)])
         manifest = {"series": run.scene.get("name", path.name), "form": "run",
                     "cases": [{"index": 1, "name": path.name, "values": {}}]}
         return Sweep(path=path, manifest=manifest,

@@ -23,8 +23,10 @@ def reference_row(path: str) -> dict | None:
 
 def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str | None = None,
                  reference: str | list[str] | None = None, granbox: str | None = None,
-                 windows: list[float] | None = None) -> int:
+                 windows: list[float] | None = None, cases: list[str] | None = None) -> int:
     sweep = load_sweeps(sweep_dirs)
+    if cases:
+        sweep = sweep.select(cases)
     out = Path(out_dir) if out_dir else sweep.path / "report"
     out.mkdir(parents=True, exist_ok=True)
     rows = sweep.table()
@@ -153,14 +155,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--granbox", help="granbox executable, to draw frames from snapshots")
     p.add_argument("--windows", help="edges of time windows, s, comma-separated (e.g. "
                                      "5,20,30,60,100): a table of the mean drag in each")
+    p.add_argument("--cases", help="only these cases, comma-separated names within their "
+                                   "series (e.g. gap_0.5,gap_1.5): the report of a sweep run "
+                                   "with granbox sweep --cases")
     a = p.parse_args(argv)
     try:
         windows = parse_windows(a.windows) if a.windows else None
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    cases = [n.strip() for n in a.cases.split(",")] if a.cases is not None else None
+    if cases is not None and (not cases or any(not n for n in cases)):
+        print(f"error: --cases {a.cases!r}: a comma-separated list of case names", file=sys.stderr)
+        return 2
     try:
-        return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows)
+        sweep = load_sweeps(a.sweep_dirs)
+        if cases:
+            sweep.select(cases)  # every name known, before anything is written
+    except (FileNotFoundError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    try:
+        return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows,
+                            cases)
     except FileNotFoundError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -65,6 +65,8 @@ struct ReportArgs {
   std::vector<std::string> references;  // --reference DIR (repeatable): single-intruder runs or
                                         // sweeps (the drag levels)
   std::string windows;                  // --windows T0,T1,...: the mean drag in each window, s
+  std::string cases;                    // --cases A,B: only these cases (names in their series)
+  bool cases_given = false;             // --cases was given (an empty list is an error)
 };
 
 // check_case: with a series, print that case's resolved scene instead of the case list.

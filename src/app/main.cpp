@@ -140,6 +140,11 @@ int main(int argc, char** argv) {
   report->add_option("--windows", report_args.windows,
                      "edges of time windows in s, comma-separated (e.g. 5,20,30,60,100): a "
                      "table of every case's mean drag in each (windows.csv)");
+  CLI::Option* report_cases =
+      report->add_option("--cases", report_args.cases,
+                         "only these cases, comma-separated names within their series (e.g. "
+                         "gap_0.5,gap_1.5; the report of a sweep run with sweep --cases); an "
+                         "unknown name is an error that lists the names");
 
   try {
     app.parse(argc, argv);
@@ -149,7 +154,10 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args, check_case);
   if (*sweep) return granbox::sweep_command(sweep_args);
-  if (*report) return granbox::report_command(report_args);
+  if (*report) {
+    report_args.cases_given = report_cases->count() > 0;
+    return granbox::report_command(report_args);
+  }
   if (*sweep_case) {
     if (case_name.empty() == (case_index == 0)) {
       std::cerr << "error: sweep-case needs a case name or --index K, not both\n";

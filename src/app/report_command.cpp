@@ -48,6 +48,7 @@ int report_command(const ReportArgs& args) {
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
   for (const std::string& r : args.references) argv.insert(argv.end(), {"--reference", r});
   if (!args.windows.empty()) argv.insert(argv.end(), {"--windows", args.windows});
+  if (args.cases_given) argv.insert(argv.end(), {"--cases", args.cases});
   argv.push_back("--");
   argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
   std::vector<char*> c_args;

@@ -129,6 +129,46 @@ name = "never"
         self.assertEqual(len(sweep.cases), 1)
         self.assertEqual(sweep.cases[0].status, "completed")
 
+    def test_a_case_directory_keeps_its_case(self):
+        # A case directory of a sweep is that case: its name, values and series from the
+        # sweep's manifest, so that the same case from several sweeps (seeds) is one group
+        # and two cases of one series are two.
+        narrow = load_sweep(self.tmp / "sw" / "narrow").cases[0]
+        self.assertEqual((narrow.name, narrow.values, narrow.series),
+                         ("narrow", {"intruders.dy_d": 1.5}, "pytiny"))
+        self.assertEqual(len(narrow.attempts), 1)
+        rows = load_sweeps([self.tmp / "sw" / "narrow", self.tmp / "sw" / "wide"]).table()
+        self.assertEqual([r["group"] for r in rows],
+                         ["pytiny intruders.dy_d=1.5", "pytiny intruders.dy_d=2.5"])
+        whole = {r["case"]: r["group"] for r in load_sweep(self.tmp / "sw").table()}
+        self.assertEqual(whole["narrow"], rows[0]["group"])
+        # A run directory outside any sweep knows no values: the scene's name is its group.
+        bare = self.tmp / "bare_run"
+        shutil.copytree(self.tmp / "sw" / "narrow", bare, dirs_exist_ok=True)
+        case = load_sweep(bare).cases[0]
+        self.assertEqual((case.name, case.values, case.series), ("bare_run", {}, "pytiny"))
+
+    def test_report_of_named_cases(self):
+        sweep = load_sweep(self.tmp / "sw").select(["wide", "narrow"])
+        self.assertEqual([(c.index, c.name) for c in sweep.cases], [(1, "narrow"), (2, "wide")])
+        two = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"]).select(["wide"])
+        self.assertEqual([c.name for c in two.cases], ["pytiny@box2d/wide", "pytiny@box2d#2/wide"])
+        with self.assertRaises(ValueError):
+            load_sweep(self.tmp / "sw").select(["wide", "nope"])
+        done = granbox("report", "sw", "--cases", "wide,narrow", "-o", "sel", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with (self.tmp / "sel" / "cases.csv").open() as f:
+            self.assertEqual([r["case"] for r in csv.DictReader(f)], ["narrow", "wide"])
+        self.assertNotIn("Cases not complete", (self.tmp / "sel" / "report.md").read_text())
+        for bad in ("nope", "wide,,narrow", ""):
+            out = f"sel_bad_{len(bad)}"
+            done = granbox("report", "sw", "--cases", bad, "-o", out, cwd=self.tmp)
+            self.assertEqual(done.returncode, 2, (bad, done.stderr))
+            self.assertEqual(done.stderr.count("error:"), 1, done.stderr)
+            self.assertFalse((self.tmp / out).exists(), bad)
+        done = granbox("report", "sw", "--cases", "nope", "-o", "sel_bad", cwd=self.tmp)
+        self.assertIn("narrow, wide, broken, never", done.stderr)
+
     def test_several_sweeps_make_one_table(self):
         both = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"])
         # The same series twice on the same engine: series@engine, then "#2".
