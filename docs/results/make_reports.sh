@@ -28,7 +28,9 @@ fi
 # The duo on both engines over the first 20 s: box2d's 30 s runs beside dem's 20 s runs of the
 # same packings (only some separations ran on dem); engines.csv compares them over 5-20 s.
 # (velocity_duo_engines_20s_gap_0.5/ is the same report, made in a later session on run
-# directories that held gap 0.5 only on dem: with every run directory this block makes one report.)
+# directories that held gap 0.5 only on dem, and velocity_duo_engines_20s_gaps_0.25-1.5/ with
+# --cases gap_0.25,gap_0.5,gap_1.5, a session later: with every run directory this block makes
+# one report.)
 if have duo_dy_box2d_30s duo_dy_dem_20s; then
   "$G" report "$R/duo_dy_box2d_30s" "$R/duo_dy_dem_20s" \
     $(for d in single_box2d_30s single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
@@ -68,4 +70,15 @@ if have sensitivity_box2d_30s; then
   "$G" report "$R/sensitivity_box2d_30s" \
     $([ -e "$R/duo_dy_box2d_30s/gap_1.5" ] && echo --reference "$R/duo_dy_box2d_30s/gap_1.5") \
     --windows 5,10,20,30 -o "$OUT/sensitivity_box2d_30s"
+fi
+
+# The two thrust patterns in doubt on three seeds, both engines: type I (3.75, 1.25), the one
+# dem clump of seed 1, and type I (3.75, 1.88) at phi = 0.72, where dem's seed-1 trailers
+# caught the leader. Seeds 2 and 3 ran with --set run.seed=N --cases NAME (docs/results/README.md).
+if have thrust_I_box2d_seed2 thrust_I_box2d_seed3 thrust_I_dem_seed2 thrust_I_dem_seed3 \
+  phi_box2d_seed2 phi_box2d_seed3 phi_dem_seed2 phi_dem_seed3; then
+  "$G" report $(some thrust_I_box2d thrust_I_box2d_seed2 thrust_I_box2d_seed3 thrust_I_dem \
+    thrust_I_dem_seed2 thrust_I_dem_seed3 packing_fraction_box2d phi_box2d_seed2 phi_box2d_seed3 \
+    packing_fraction_dem phi_dem_seed2 phi_dem_seed3) --cases "dx_d=3.75_dy_d=1.25,phi_0.72" \
+    --frames "thrust_type_I@dem#2/dx_d=3.75_dy_d=1.25" -o "$OUT/thrust_patterns_3_seeds"
 fi
