@@ -7,7 +7,16 @@
 
 #include <filesystem>
 #include <fstream>
+// GCC 12 warns -Wmaybe-uninitialized inside libstdc++'s std::regex (its std::function states)
+// under the sanitizer build: a false positive in the library's code, silenced for it alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <regex>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <sstream>
 #include <string>
 

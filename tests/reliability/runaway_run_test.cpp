@@ -3,9 +3,10 @@
 // docs/box2d-engine.md, "Runaway detection"). Shipped scenes at the paper's size: label long.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <regex>
+#include <string>
 
 #include "app/run_loop.h"
 #include "engines/engine.h"
@@ -26,10 +27,17 @@ std::string temp_dir(const std::string& name) {
   return d.string();
 }
 
+// The N of the first "at step N" in the reason, or -1. (Not std::regex: GCC 12 warns
+// -Wmaybe-uninitialized inside libstdc++'s regex under the sanitizer build.)
 std::int64_t reported_step(const std::string& reason) {
-  std::smatch m;
-  if (!std::regex_search(reason, m, std::regex("at step ([0-9]+)"))) return -1;
-  return std::stoll(m[1]);
+  const std::string key = "at step ";
+  for (std::size_t at = reason.find(key); at != std::string::npos; at = reason.find(key, at + 1)) {
+    std::size_t end = at + key.size();
+    while (end < reason.size() && std::isdigit(static_cast<unsigned char>(reason[end]))) ++end;
+    if (end > at + key.size())
+      return std::stoll(reason.substr(at + key.size(), end - at - key.size()));
+  }
+  return -1;
 }
 
 bool finite_state(const Snapshot& s) {
