@@ -28,8 +28,8 @@ fi
 # The duo on both engines over the first 20 s: box2d's 30 s runs beside dem's 20 s runs of the
 # same packings (only some separations ran on dem); engines.csv compares them over 5-20 s.
 # (velocity_duo_engines_20s_gap_0.5/ is the same report, made in a later session on run
-# directories that held gap 0.5 only on dem, and velocity_duo_engines_20s_gaps_0.25-1.5/ with
-# --cases gap_0.25,gap_0.5,gap_1.5, a session later: with every run directory this block makes
+# directories that held gap 0.5 only on dem, and velocity_duo_engines_20s_gaps_0.25-3/ with
+# --cases gap_0.25,gap_0.5,gap_1.5,gap_3, a session later: with every run directory this block makes
 # one report.)
 if have duo_dy_box2d_30s duo_dy_dem_20s; then
   "$G" report "$R/duo_dy_box2d_30s" "$R/duo_dy_dem_20s" \
