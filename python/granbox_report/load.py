@@ -190,50 +190,45 @@ class Sweep:
         return [case_row(c) for c in self.cases]
 
 
+def _case(sweep_dir: Path, manifest: dict, entry: dict, index: int) -> Case:
+    """The case of a sweep's manifest entry: its run directory, attempts and log."""
+    name = entry["name"]
+    record = _read_json(sweep_dir / "logs" / f"{name}.json") or {}
+    log = sweep_dir / "logs" / f"{name}.log"
+    return Case(index=index, name=name, values=dict(entry.get("values", {})),
+                run=load_run(sweep_dir / entry.get("run_dir", name)),
+                attempts=list(record.get("attempts", [])), log=log if log.exists() else None,
+                series=manifest.get("series", sweep_dir.name), local_name=name)
+
+
 def load_sweep(path: str | Path) -> Sweep:
     """Reads a sweep directory. A run directory (no sweep.json) is read as a sweep of one
-    case, so the report works on single runs too."""
+    case, so the report works on single runs too. A case directory of a sweep keeps its
+    case's name, values and series (the sweep's manifest one level up), so that the same case
+    from several sweeps (seeds) groups as in the sweep, and two cases of one series do not."""
     path = Path(path)
     manifest = _read_json(path / "sweep.json")
     if manifest is None:
         if not (path / "scene.toml").exists():
             raise FileNotFoundError(f"{path}: neither a sweep (sweep.json) nor a run (scene.toml)")
-        run = load_run(path)
-        # A case directory of a sweep keeps its case's name and values (the sweep's manifest
-        # one level up), so that the same case from several sweeps (seeds) groups as in the
-        # sweep, and two cases of one series do not.
         parent = _read_json(path.parent / "sweep.json") or {}
         entry = next((e for e in parent.get("cases", [])
                       if e.get("run_dir", e.get("name")) == path.name), None)
         if entry is not None:
-            name = entry["name"]
-            record = _read_json(path.parent / "logs" / f"{name}.json") or {}
-            log = path.parent / "logs" / f"{name}.log"
-            manifest = {"series": parent.get("series", run.scene.get("name", path.name)),
-                        "form": "case", "source": parent.get("source", str(path)),
+            case = _case(path.parent, parent, entry, 1)
+            manifest = {"series": case.series, "form": "case",
+                        "source": parent.get("source", str(path)),
                         "overrides": list(parent.get("overrides", [])),
-                        "cases": [{"index": 1, "name": name, "values": entry.get("values", {})}]}
-            return Sweep(path=path, manifest=manifest,
-                         cases=[Case(index=1, name=name, values=dict(entry.get("values", {})),
-                                     run=run, attempts=list(record.get("attempts", [])),
-                                     log=log if log.exists() else None,
-                                     series=manifest["series"], local_name=name)])
+                        "cases": [{"index": 1, "name": case.name, "values": case.values}]}
+            return Sweep(path=path, manifest=manifest, cases=[case])
+        run = load_run(path)
         manifest = {"series": run.scene.get("name", path.name), "form": "run",
                     "cases": [{"index": 1, "name": path.name, "values": {}}]}
         return Sweep(path=path, manifest=manifest,
                      cases=[Case(index=1, name=path.name, values={}, run=run,
                                  series=manifest["series"], local_name=path.name)])
-    cases = []
-    for entry in manifest.get("cases", []):
-        name = entry["name"]
-        record = _read_json(path / "logs" / f"{name}.json") or {}
-        log = path / "logs" / f"{name}.log"
-        cases.append(Case(index=int(entry.get("index", len(cases) + 1)), name=name,
-                          values=dict(entry.get("values", {})),
-                          run=load_run(path / entry.get("run_dir", name)),
-                          attempts=list(record.get("attempts", [])),
-                          log=log if log.exists() else None,
-                          series=manifest.get("series", path.name), local_name=name))
+    cases = [_case(path, manifest, entry, int(entry.get("index", k + 1)))
+             for k, entry in enumerate(manifest.get("cases", []))]
     return Sweep(path=path, manifest=manifest, cases=cases)
 
 
