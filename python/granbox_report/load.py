@@ -118,6 +118,10 @@ def load_run(path: str | Path) -> Run:
                complete=(path / "DONE").exists())
 
 
+class UnknownCaseError(ValueError):
+    """``Sweep.select`` was given a case name the sweep does not have."""
+
+
 @dataclass
 class Case:
     """One case of a sweep: its name, the values it sets over the base scene, its run."""
@@ -168,13 +172,13 @@ class Sweep:
     def select(self, names: list[str]) -> "Sweep":
         """The named cases only, in series order (``granbox report --cases A,B``, the report
         of a sweep run with ``granbox sweep --cases``). A name is a case's name within its
-        series (``gap_1.5``, not ``duo_velocity_dy@dem/gap_1.5``); an unknown one is a
-        ValueError that lists the names there are."""
+        series (``gap_1.5``, not ``duo_velocity_dy@dem/gap_1.5``); an unknown one is an
+        UnknownCaseError (a ValueError) that lists the names there are."""
         wanted = list(dict.fromkeys(names))
         known = list(dict.fromkeys(c.local_name or c.name for c in self.cases))
         unknown = [n for n in wanted if n not in known]
         if unknown:
-            raise ValueError(f"--cases: no case named {', '.join(unknown)} "
+            raise UnknownCaseError(f"--cases: no case named {', '.join(unknown)} "
                              f"(the cases: {', '.join(known)})")
         cases = [replace(c, index=k + 1) for k, c in
                  enumerate(c for c in self.cases if (c.local_name or c.name) in wanted)]

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .load import load_sweep, load_sweeps
+from .load import UnknownCaseError, load_sweep, load_sweeps
 from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
                     parse_windows, seed_spread, series_variation, spread_markdown,
                     variation_markdown, windows_markdown, write_csv)
@@ -168,16 +168,9 @@ def main(argv: list[str] | None = None) -> int:
     if cases is not None and (not cases or any(not n for n in cases)):
         print(f"error: --cases {a.cases!r}: a comma-separated list of case names", file=sys.stderr)
         return 2
-    try:
-        sweep = load_sweeps(a.sweep_dirs)
-        if cases:
-            sweep.select(cases)  # every name known, before anything is written
-    except (FileNotFoundError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    try:
+    try:  # write_report selects the cases before it writes anything
         return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows,
                             cases)
-    except FileNotFoundError as e:
+    except (FileNotFoundError, UnknownCaseError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
