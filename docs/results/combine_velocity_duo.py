@@ -1,0 +1,245 @@
+#!/usr/bin/python3
+"""The velocity duo's drag over 5-20 s on both engines, gathered from several reports.
+
+The dem runs of the velocity duo ran over several sessions, and each session's report holds
+the separations whose run directories were on its machine (docs/results/README.md). This
+script reads those reports' tables (windows.csv and cases.csv, as `granbox report` wrote them;
+no run directory is needed) and puts every separation and every single-intruder level in one
+table and one plot:
+
+    /usr/bin/python3 docs/results/combine_velocity_duo.py OUT_DIR REPORT_DIR...
+
+The drag of a run over 5-20 s is its report's 5-20 s window (--windows 5,20,...), or the mean
+of its 5-10, 10-15 and 15-20 s windows (--windows 5,10,15,20; the three windows hold the same
+number of samples). The
+standard error is given where the run's own averaging window is 5-20 s (the dem 20 s runs):
+it is the report's blocked standard error of the mean drag. A case found in two reports must
+have the same value in both (the same run), or the script stops with an error.
+
+Writes OUT_DIR/curve.csv (one row per run), OUT_DIR/curve.md (the table by separation) and
+OUT_DIR/drag_vs_separation.png.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import sys
+from pathlib import Path
+
+WINDOWS = ("drag_5-10s_N", "drag_10-15s_N", "drag_15-20s_N")
+ENGINES = ("dem", "box2d")
+
+
+def read_rows(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text: str | None) -> float:
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def runs_of_report(report: Path) -> list[dict]:
+    """One entry per run of the report: engine, seed, gap (None: single intruder), drag 5-20 s."""
+    for name in ("windows.csv", "cases.csv"):
+        if not (report / name).is_file():
+            raise SystemExit(f"error: {report}: no {name} (not a granbox report made with "
+                             "--windows)")
+    cases = {r["case"]: r for r in read_rows(report / "cases.csv")}
+    runs = []
+    for w in read_rows(report / "windows.csv"):
+        if "drag_5-20s_N" in w:
+            values = [number(w["drag_5-20s_N"])]
+        elif all(k in w for k in WINDOWS):
+            values = [number(w[k]) for k in WINDOWS]
+        else:
+            raise SystemExit(f"error: {report / 'windows.csv'}: no 5-20 s window (made with "
+                             f"neither --windows 5,10,15,20 nor 5,20,...; columns {', '.join(w)})")
+        if not all(math.isfinite(v) for v in values):
+            continue
+        name = w["case"]
+        row = cases.get(name, {})
+        single = name.startswith("reference ") or "single" in name
+        gap = None if single else number(row.get("gap_d"))
+        if gap is not None and not math.isfinite(gap):
+            continue
+        own_window = (number(row.get("run_length_s")) > 19.99 and number(row.get("run_length_s")) < 20.01)
+        runs.append({
+            "engine": w["engine"],
+            "seed": int(float(w["seed"])),
+            "gap_d": gap,
+            "drag_5_20_N": sum(values) / len(values),
+            "stderr_N": number(row.get("drag_stderr_N")) if own_window else math.nan,
+            "report": report.name,
+            "case": name,
+        })
+    return runs
+
+
+def gather(reports: list[Path]) -> list[dict]:
+    seen: dict[tuple, dict] = {}
+    for report in reports:
+        for run in runs_of_report(report):
+            gap = None if run["gap_d"] is None else round(run["gap_d"], 6)
+            key = (run["engine"], run["seed"], gap)
+            if key in seen:
+                first = seen[key]["drag_5_20_N"]
+                if abs(first - run["drag_5_20_N"]) > 1e-9 * abs(first):
+                    raise SystemExit(
+                        f"error: {run['engine']} seed {run['seed']} "
+                        f"{'single' if gap is None else f'gap {gap:g}'}: {first} in "
+                        f"{seen[key]['report']} but {run['drag_5_20_N']} in {run['report']} "
+                        "(two different runs of one case)")
+                continue
+            seen[key] = run
+    return sorted(seen.values(), key=lambda r: (r["gap_d"] is None, r["gap_d"] or 0.0,
+                                                 r["engine"], r["seed"]))
+
+
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    if not values:
+        return math.nan, math.nan
+    m = sum(values) / len(values)
+    if len(values) < 2:
+        return m, math.nan
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
+
+
+def fmt(v: float, digits: int = 4) -> str:
+    return "" if not math.isfinite(v) else f"{v:.{digits}f}"
+
+
+def pct(a: float, b: float) -> str:
+    return "" if not (math.isfinite(a) and math.isfinite(b) and b) else f"{100 * (a - b) / b:+.1f} %"
+
+
+def write(runs: list[dict], out: Path) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "curve.csv", "w", newline="") as f:
+        keys = ["gap_d", "engine", "seed", "drag_5_20_N", "stderr_N", "report", "case"]
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in runs:
+            w.writerow({k: ("single" if k == "gap_d" and r[k] is None else r[k]) for k in keys})
+
+    singles = {e: [r for r in runs if r["gap_d"] is None and r["engine"] == e] for e in ENGINES}
+    levels = {e: mean_sd([r["drag_5_20_N"] for r in singles[e]]) for e in ENGINES}
+    gaps = sorted({r["gap_d"] for r in runs if r["gap_d"] is not None})
+
+    def value(engine, gap, seed=1):
+        for r in runs:
+            if r["engine"] == engine and r["gap_d"] == gap and r["seed"] == seed:
+                return r
+        return None
+
+    def over_seeds(engine, gap):
+        vals = [r["drag_5_20_N"] for r in runs if r["engine"] == engine and r["gap_d"] == gap]
+        return len(vals), *mean_sd(vals)
+
+    def single(engine, seed):
+        for r in singles[engine]:
+            if r["seed"] == seed:
+                return r["drag_5_20_N"]
+        return math.nan
+
+    def all_seeds(engine, gap):
+        n, m, sd = over_seeds(engine, gap)
+        return ("", math.nan) if n < 2 else (f"{fmt(m)} ± {fmt(sd)} ({n})", m)
+
+    lines = [
+        "# The velocity duo over 5-20 s on both engines, every separation that ran on dem",
+        "",
+        "Gathered by combine_velocity_duo.py from the reports " +
+        ", ".join(f"`{n}`" for n in sorted({r['report'] for r in runs})) + ".",
+        "",
+        "- Drag per intruder (N), the mean over 5-20 s: dem's 20 s runs, box2d's 30 s runs.",
+        "- Seed 1 is one packing per separation, the same for both engines; ± is the dem run's "
+        "blocked standard error.",
+        "- \"single, seed 1\": against the single intruder on the seed-1 packing of the same engine; "
+        "\"single, mean\": against the mean of the single intruder over the seeds below.",
+        "- The last two columns: box2d over every seed the reports hold (mean ± sd over the seeds, "
+        "their number), against box2d's single-intruder mean.",
+        "",
+        "| (Dy - d_int)/d_int | dem, seed 1 (N) | box2d, seed 1 (N) | box2d against dem | "
+        "dem against its single, seed 1 | dem against its single, mean | box2d against its "
+        "single, seed 1 | box2d, all seeds (N) | box2d all seeds against its single, mean |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for g in gaps:
+        d, b = value("dem", g), value("box2d", g)
+        dv = d["drag_5_20_N"] if d else math.nan
+        bv = b["drag_5_20_N"] if b else math.nan
+        de = f" ± {fmt(d['stderr_N'])}" if d and math.isfinite(d["stderr_N"]) else ""
+        text, bm = all_seeds("box2d", g)
+        lines.append(f"| {g:g} | {fmt(dv)}{de} | {fmt(bv)} | {pct(bv, dv)} | "
+                     f"{pct(dv, single('dem', 1))} | {pct(dv, levels['dem'][0])} | "
+                     f"{pct(bv, single('box2d', 1))} | {text} | {pct(bm, levels['box2d'][0])} |")
+    for e in ENGINES:
+        seeds = ", ".join(f"seed {r['seed']} {fmt(r['drag_5_20_N'])}" for r in singles[e])
+        m, s = levels[e]
+        n = len(singles[e])
+        lines.append("")
+        lines.append(f"Single intruder, {e}: {seeds}; mean {fmt(m)} N" +
+                     (f", sd {fmt(s)} N, standard error {fmt(s / math.sqrt(n))} N." if n > 1 else "."))
+    (out / "curve.md").write_text("\n".join(lines) + "\n")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    colours = {"dem": "tab:red", "box2d": "tab:blue"}
+    for e, off in (("dem", 0.0), ("box2d", 0.04)):
+        pts = [value(e, g) for g in gaps]
+        xs = [g + off for g, p in zip(gaps, pts) if p]
+        ys = [p["drag_5_20_N"] for p in pts if p]
+        es = [p["stderr_N"] if math.isfinite(p["stderr_N"]) else 0.0 for p in pts if p]
+        label = {"dem": "dem, 20 s runs", "box2d": "box2d, 30 s runs (seed 1)"}[e]
+        ax.errorbar(xs, ys, yerr=es if any(es) else None, fmt="o-" if e == "dem" else "s--",
+                    color=colours[e], capsize=3, label=label)
+        if e == "box2d":
+            stats = [(g, *over_seeds(e, g)) for g in gaps]
+            stats = [t for t in stats if t[1] >= 2]
+            if stats:
+                ax.errorbar([t[0] + 2 * off for t in stats], [t[2] for t in stats],
+                            yerr=[t[3] for t in stats], fmt="^:", color=colours[e], alpha=0.45,
+                            capsize=2, label=f"box2d, mean ± sd of {max(t[1] for t in stats)} seeds")
+        m, s = levels[e]
+        if math.isfinite(m):
+            n = len(singles[e])
+            ax.axhline(m, color=colours[e], lw=1, ls=":",
+                       label=f"{e} single intruder, mean of {n} seed{'s' if n > 1 else ''}")
+            if math.isfinite(s):
+                ax.axhspan(m - s, m + s, color=colours[e], alpha=0.08)
+    ax.set_xlabel("(Dy - d_int)/d_int")
+    ax.set_ylabel("mean drag per intruder, 5-20 s (N)")
+    ax.set_title("duo_velocity_dy (type IV duo, V = 2.7 mm/s), drag over 5-20 s: dem 20 s runs and\n"
+                 "box2d 30 s runs on the seed-1 packings, box2d over all seeds; band: single sd",
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "drag_vs_separation.png", dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) < 2:
+        print(__doc__.strip().splitlines()[0], file=sys.stderr)
+        print("usage: combine_velocity_duo.py OUT_DIR REPORT_DIR...", file=sys.stderr)
+        return 2
+    reports = [Path(p) for p in argv[1:]]
+    for r in reports:
+        if not r.is_dir():
+            print(f"error: {r}: not a directory", file=sys.stderr)
+            return 2
+    runs = gather(reports)
+    write(runs, Path(argv[0]))
+    print(f"{len(runs)} runs -> {argv[0]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
