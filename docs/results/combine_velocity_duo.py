@@ -94,6 +94,7 @@ def gather(reports: list[Path]) -> list[dict]:
                         f"{seen[key]['report']} but {run['drag_5_20_N']} in {run['report']} "
                         "(two different runs of one case)")
                 continue
+            run["gap_d"] = gap  # 3.5000000000000004 in a case table is gap 3.5
             seen[key] = run
     return sorted(seen.values(), key=lambda r: (r["gap_d"] is None, r["gap_d"] or 0.0,
                                                  r["engine"], r["seed"]))

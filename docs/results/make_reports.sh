@@ -28,9 +28,9 @@ fi
 # The duo on both engines over the first 20 s: box2d's 30 s runs beside dem's 20 s runs of the
 # same packings (only some separations ran on dem); engines.csv compares them over 5-20 s.
 # (velocity_duo_engines_20s_gap_0.5/ is the same report, made in a later session on run
-# directories that held gap 0.5 only on dem, and velocity_duo_engines_20s_gaps_0.25-3/ with
-# --cases gap_0.25,gap_0.5,gap_1.5,gap_3, a session later: with every run directory this block makes
-# one report.)
+# directories that held gap 0.5 only on dem, and velocity_duo_engines_20s_gaps_0.25-4/ with
+# --cases gap_0.25,gap_0.5,gap_1.5,gap_2.5,gap_3,gap_3.5,gap_4, two sessions later: with every
+# run directory this block makes one report.)
 if have duo_dy_box2d_30s duo_dy_dem_20s; then
   "$G" report "$R/duo_dy_box2d_30s" "$R/duo_dy_dem_20s" \
     $(for d in single_box2d_30s single_dem_20s; do [ -e "$R/$d" ] && echo --reference "$R/$d"; done) \
@@ -82,3 +82,17 @@ if have thrust_I_box2d_seed2 thrust_I_box2d_seed3 thrust_I_dem_seed2 thrust_I_de
     packing_fraction_dem phi_dem_seed2 phi_dem_seed3) --cases "dx_d=3.75_dy_d=1.25,phi_0.72" \
     --frames "thrust_type_I@dem#2/dx_d=3.75_dy_d=1.25" -o "$OUT/thrust_patterns_3_seeds"
 fi
+
+# The single intruder on seeds 2 and 3 on both engines (box2d 30 s, dem 20 s, the same packing
+# per seed); seed 1 is the reference of the engines report above.
+if have single_box2d_30s_seed2 single_box2d_30s_seed3 single_dem_20s_seed2 single_dem_20s_seed3; then
+  "$G" report "$R/single_box2d_30s_seed2" "$R/single_box2d_30s_seed3" "$R/single_dem_20s_seed2" \
+    "$R/single_dem_20s_seed3" --windows 5,10,15,20 -o "$OUT/single_engines_20s_seeds_2-3"
+fi
+
+# The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
+# ran on dem, gathered from the reports above (their tables; no run directory needed). Run after
+# them: the dem separations are spread over the reports of several sessions.
+/usr/bin/python3 "$OUT/combine_velocity_duo.py" "$OUT/velocity_duo_engines_20s_all" \
+  $(for d in velocity_duo_engines_20s velocity_duo_engines_20s_gap_0.5 velocity_duo_engines_20s_gaps_0.25-4 \
+    velocity_duo_box2d_30s single_engines_20s_seeds_2-3; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
