@@ -26,6 +26,10 @@ import math
 import sys
 from pathlib import Path
 
+class InputError(Exception):
+    """A report directory this script cannot read, or two reports that disagree (exit 2)."""
+
+
 WINDOWS = ("drag_5-10s_N", "drag_10-15s_N", "drag_15-20s_N")
 ENGINES = ("dem", "box2d")
 
@@ -46,7 +50,7 @@ def runs_of_report(report: Path) -> list[dict]:
     """One entry per run of the report: engine, seed, gap (None: single intruder), drag 5-20 s."""
     for name in ("windows.csv", "cases.csv"):
         if not (report / name).is_file():
-            raise SystemExit(f"error: {report}: no {name} (not a granbox report made with "
+            raise InputError(f"error: {report}: no {name} (not a granbox report made with "
                              "--windows)")
     cases = {r["case"]: r for r in read_rows(report / "cases.csv")}
     runs = []
@@ -56,7 +60,7 @@ def runs_of_report(report: Path) -> list[dict]:
         elif all(k in w for k in WINDOWS):
             values = [number(w[k]) for k in WINDOWS]
         else:
-            raise SystemExit(f"error: {report / 'windows.csv'}: no 5-20 s window (made with "
+            raise InputError(f"error: {report / 'windows.csv'}: no 5-20 s window (made with "
                              f"neither --windows 5,10,15,20 nor 5,20,...; columns {', '.join(w)})")
         if not all(math.isfinite(v) for v in values):
             continue
@@ -88,7 +92,7 @@ def gather(reports: list[Path]) -> list[dict]:
             if key in seen:
                 first = seen[key]["drag_5_20_N"]
                 if abs(first - run["drag_5_20_N"]) > 1e-9 * abs(first):
-                    raise SystemExit(
+                    raise InputError(
                         f"error: {run['engine']} seed {run['seed']} "
                         f"{'single' if gap is None else f'gap {gap:g}'}: {first} in "
                         f"{seen[key]['report']} but {run['drag_5_20_N']} in {run['report']} "
@@ -236,7 +240,11 @@ def main(argv: list[str]) -> int:
         if not r.is_dir():
             print(f"error: {r}: not a directory", file=sys.stderr)
             return 2
-    runs = gather(reports)
+    try:
+        runs = gather(reports)
+    except InputError as e:
+        print(e, file=sys.stderr)
+        return 2
     write(runs, Path(argv[0]))
     print(f"{len(runs)} runs -> {argv[0]}")
     return 0
