@@ -26,6 +26,10 @@ import math
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from granbox_report.table import mean_sd  # noqa: E402  (the report's own mean and sample sd)
+
+
 class InputError(Exception):
     """A report directory this script cannot read, or two reports that disagree (exit 2)."""
 
@@ -70,7 +74,7 @@ def runs_of_report(report: Path) -> list[dict]:
         gap = None if single else number(row.get("gap_d"))
         if gap is not None and not math.isfinite(gap):
             continue
-        own_window = (number(row.get("run_length_s")) > 19.99 and number(row.get("run_length_s")) < 20.01)
+        own_window = abs(number(row.get("run_length_s")) - 20.0) < 0.01  # its mean is over 5-20 s
         runs.append({
             "engine": w["engine"],
             "seed": int(float(w["seed"])),
@@ -102,15 +106,6 @@ def gather(reports: list[Path]) -> list[dict]:
             seen[key] = run
     return sorted(seen.values(), key=lambda r: (r["gap_d"] is None, r["gap_d"] or 0.0,
                                                  r["engine"], r["seed"]))
-
-
-def mean_sd(values: list[float]) -> tuple[float, float]:
-    if not values:
-        return math.nan, math.nan
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, math.nan
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
 
 
 def fmt(v: float, digits: int = 4) -> str:
