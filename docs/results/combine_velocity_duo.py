@@ -74,6 +74,8 @@ def runs_of_report(report: Path) -> list[dict]:
         gap = None if single else number(row.get("gap_d"))
         if gap is not None and not math.isfinite(gap):
             continue
+        if gap is not None:
+            gap = round(gap, 6)  # 3.5000000000000004 in a case table is gap 3.5
         own_window = abs(number(row.get("run_length_s")) - 20.0) < 0.01  # its mean is over 5-20 s
         runs.append({
             "engine": w["engine"],
@@ -91,7 +93,7 @@ def gather(reports: list[Path]) -> list[dict]:
     seen: dict[tuple, dict] = {}
     for report in reports:
         for run in runs_of_report(report):
-            gap = None if run["gap_d"] is None else round(run["gap_d"], 6)
+            gap = run["gap_d"]
             key = (run["engine"], run["seed"], gap)
             if key in seen:
                 first = seen[key]["drag_5_20_N"]
@@ -102,7 +104,6 @@ def gather(reports: list[Path]) -> list[dict]:
                         f"{seen[key]['report']} but {run['drag_5_20_N']} in {run['report']} "
                         "(two different runs of one case)")
                 continue
-            run["gap_d"] = gap  # 3.5000000000000004 in a case table is gap 3.5
             seen[key] = run
     return sorted(seen.values(), key=lambda r: (r["gap_d"] is None, r["gap_d"] or 0.0,
                                                  r["engine"], r["seed"]))
