@@ -16,8 +16,9 @@ standard error is given where the run's own averaging window is 5-20 s (the dem 
 it is the report's blocked standard error of the mean drag. A case found in two reports must
 have the same value in both (the same run), or the script stops with an error.
 
-Writes OUT_DIR/curve.csv (one row per run), OUT_DIR/curve.md (the table by separation) and
-OUT_DIR/drag_vs_separation.png.
+Writes OUT_DIR/curve.csv (one row per run), OUT_DIR/curve.md (the table by separation, and
+each packing's pair against the single intruder of the same seed and engine),
+OUT_DIR/drag_vs_separation.png and OUT_DIR/drag_against_own_single.png.
 """
 from __future__ import annotations
 
@@ -185,6 +186,47 @@ def write(runs: list[dict], out: Path) -> None:
         lines.append("")
         lines.append(f"Single intruder, {e}: {seeds}; mean {fmt(m)} N" +
                      (f", sd {fmt(s)} N, standard error {fmt(s / math.sqrt(n))} N." if n > 1 else "."))
+    # Each packing against its own single intruder: the pair and the single intruder of one
+    # seed start from packings made by that seed, on the same engine.
+    columns = [(e, r["seed"]) for e in ENGINES for r in singles[e]
+               if any(p["engine"] == e and p["seed"] == r["seed"] and p["gap_d"] is not None
+                      for p in runs)]
+    if columns:
+        lines += [
+            "",
+            "## Each packing against its own single intruder",
+            "",
+            "Drag per intruder of the pair over 5-20 s against the single intruder's on the packing "
+            "of the same seed and engine (a packing is made from its seed with its intruders in "
+            "place, so the pair and the single intruder of one seed share the granular "
+            "preparation, not the grains' positions). Blank: that run is not in the reports.",
+            "",
+            "| (Dy - d_int)/d_int | " +
+            " | ".join(f"{e} seed {s}: drag (N), against its single" for e, s in columns) + " |",
+            "|---|" + "---|" * len(columns),
+        ]
+        for g in gaps:
+            cells = []
+            for e, s in columns:
+                r = value(e, g, s)
+                cells.append("" if r is None else
+                             f"{fmt(r['drag_5_20_N'])}, {pct(r['drag_5_20_N'], single(e, s))}")
+            lines.append(f"| {g:g} | " + " | ".join(cells) + " |")
+        lines.append("| single | " + " | ".join(f"{fmt(single(e, s))}" for e, s in columns) + " |")
+    # box2d against dem on each packing both engines ran (seed 1 is the first table's column)
+    both = sorted({r["seed"] for r in runs if r["engine"] == "dem" and r["seed"] != 1} &
+                  {r["seed"] for r in runs if r["engine"] == "box2d"})
+    for s in both:
+        lines += ["", f"## box2d against dem on the seed-{s} packings", "",
+                  "| (Dy - d_int)/d_int | dem (N) | box2d (N) | box2d against dem |",
+                  "|---|---|---|---|"]
+        for g in gaps + [None]:
+            d, b = value("dem", g, s), value("box2d", g, s)
+            if d is None or b is None:
+                continue
+            de = f" ± {fmt(d['stderr_N'])}" if math.isfinite(d["stderr_N"]) else ""
+            lines.append(f"| {'single' if g is None else f'{g:g}'} | {fmt(d['drag_5_20_N'])}{de} | "
+                         f"{fmt(b['drag_5_20_N'])} | {pct(b['drag_5_20_N'], d['drag_5_20_N'])} |")
     (out / "curve.md").write_text("\n".join(lines) + "\n")
 
     import matplotlib
@@ -197,9 +239,18 @@ def write(runs: list[dict], out: Path) -> None:
         xs = [g + off for g, p in zip(gaps, pts) if p]
         ys = [p["drag_5_20_N"] for p in pts if p]
         es = [p["stderr_N"] if math.isfinite(p["stderr_N"]) else 0.0 for p in pts if p]
-        label = {"dem": "dem, 20 s runs", "box2d": "box2d, 30 s runs (seed 1)"}[e]
+        label = {"dem": "dem, 20 s runs (seed 1)", "box2d": "box2d, 30 s runs (seed 1)"}[e]
         ax.errorbar(xs, ys, yerr=es if any(es) else None, fmt="o-" if e == "dem" else "s--",
                     color=colours[e], capsize=3, label=label)
+        if e == "dem":  # dem's other packings, where a report holds them
+            for s in sorted({r["seed"] for r in runs if r["engine"] == e and r["seed"] != 1
+                             and r["gap_d"] is not None}):
+                pts = [(g, value(e, g, s)) for g in gaps]
+                pts = [(g, r) for g, r in pts if r is not None]
+                ax.errorbar([g - 0.04 for g, _ in pts], [r["drag_5_20_N"] for _, r in pts],
+                            yerr=[r["stderr_N"] if math.isfinite(r["stderr_N"]) else 0.0
+                                  for _, r in pts], fmt="o", mfc="none", color=colours[e],
+                            capsize=2, label=f"dem, 20 s runs (seed {s})")
         if e == "box2d":
             stats = [(g, *over_seeds(e, g)) for g in gaps]
             stats = [t for t in stats if t[1] >= 2]
@@ -217,12 +268,35 @@ def write(runs: list[dict], out: Path) -> None:
     ax.set_xlabel("(Dy - d_int)/d_int")
     ax.set_ylabel("mean drag per intruder, 5-20 s (N)")
     ax.set_title("duo_velocity_dy (type IV duo, V = 2.7 mm/s), drag over 5-20 s: dem 20 s runs and\n"
-                 "box2d 30 s runs on the seed-1 packings, box2d over all seeds; band: single sd",
-                 fontsize=9)
+                 "box2d 30 s runs on the seed-1 packings (open: dem on other seeds), box2d over all "
+                 "seeds; band: single sd", fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out / "drag_vs_separation.png", dpi=110)
+    plt.close(fig)
+
+    if not columns:
+        return
+    fig, ax = plt.subplots(figsize=(8.5, 4.5))
+    markers = {1: "o", 2: "s", 3: "^"}
+    for i, (e, s) in enumerate(columns):
+        ref = single(e, s)
+        pts = [(g, value(e, g, s)) for g in gaps]
+        pts = [(g, r["drag_5_20_N"] / ref) for g, r in pts if r is not None]
+        off = 0.03 * (i - (len(columns) - 1) / 2)
+        ax.plot([g + off for g, _ in pts], [v for _, v in pts], ls="-" if e == "dem" else "--",
+                marker=markers.get(s, "D"), color=colours[e], alpha=1.0 if e == "dem" else 0.55,
+                mfc="none" if s != 1 else colours[e], label=f"{e}, seed {s}")
+    ax.axhline(1.0, color="k", lw=1, ls=":", label="the single intruder on the same packing")
+    ax.set_xlabel("(Dy - d_int)/d_int")
+    ax.set_ylabel("drag per intruder / single intruder's, 5-20 s")
+    ax.set_title("duo_velocity_dy (type IV duo, V = 2.7 mm/s): each packing against its own single\n"
+                 "intruder, 5-20 s; dem 20 s runs, box2d 30 s runs", fontsize=9)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "drag_against_own_single.png", dpi=110)
     plt.close(fig)
 
 

@@ -90,9 +90,16 @@ if have single_box2d_30s_seed2 single_box2d_30s_seed3 single_dem_20s_seed2 singl
     "$R/single_dem_20s_seed3" --windows 5,10,15,20 -o "$OUT/single_engines_20s_seeds_2-3"
 fi
 
+# The velocity duo on dem on the seed-2 packings, 20 s, beside dem's single intruder on seed 2:
+# the separations that ran (docs/results/README.md); box2d's seed 2 is in velocity_duo_box2d_30s.
+if have duo_dy_dem_20s_seed2 single_dem_20s_seed2; then
+  "$G" report "$R/duo_dy_dem_20s_seed2" --reference "$R/single_dem_20s_seed2" \
+    --cases gap_0,gap_0.5,gap_1.5,gap_2,gap_5 --windows 5,10,15,20 -o "$OUT/velocity_duo_dem_20s_seed2"
+fi
+
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
 # ran on dem, gathered from the reports above (their tables; no run directory needed). Run after
 # them: the dem separations are spread over the reports of several sessions.
 /usr/bin/python3 "$OUT/combine_velocity_duo.py" "$OUT/velocity_duo_engines_20s_all" \
   $(for d in velocity_duo_engines_20s velocity_duo_engines_20s_gap_0.5 velocity_duo_engines_20s_gaps_0.25-4 \
-    velocity_duo_box2d_30s single_engines_20s_seeds_2-3; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
+    velocity_duo_box2d_30s single_engines_20s_seeds_2-3 velocity_duo_dem_20s_seed2; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
