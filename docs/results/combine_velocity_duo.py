@@ -267,9 +267,9 @@ def write(runs: list[dict], out: Path) -> None:
                 ax.axhspan(m - s, m + s, color=colours[e], alpha=0.08)
     ax.set_xlabel("(Dy - d_int)/d_int")
     ax.set_ylabel("mean drag per intruder, 5-20 s (N)")
-    ax.set_title("duo_velocity_dy (type IV duo, V = 2.7 mm/s), drag over 5-20 s: dem 20 s runs and\n"
-                 "box2d 30 s runs on the seed-1 packings (open: dem on other seeds), box2d over all "
-                 "seeds; band: single sd", fontsize=9)
+    ax.set_title("duo_velocity_dy (type IV duo, V = 2.7 mm/s), drag over 5-20 s: dem 20 s and box2d\n"
+                 "30 s runs on seed 1 (open: dem, other seeds), box2d over all seeds; band: single sd",
+                 fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
