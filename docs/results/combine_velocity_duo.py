@@ -114,6 +114,11 @@ def fmt(v: float, digits: int = 4) -> str:
     return "" if not math.isfinite(v) else f"{v:.{digits}f}"
 
 
+def plus_minus(run: dict | None) -> str:
+    """ ± the run's standard error, where it has one."""
+    return f" ± {fmt(run['stderr_N'])}" if run and math.isfinite(run["stderr_N"]) else ""
+
+
 def pct(a: float, b: float) -> str:
     return "" if not (math.isfinite(a) and math.isfinite(b) and b) else f"{100 * (a - b) / b:+.1f} %"
 
@@ -174,7 +179,7 @@ def write(runs: list[dict], out: Path) -> None:
         d, b = value("dem", g), value("box2d", g)
         dv = d["drag_5_20_N"] if d else math.nan
         bv = b["drag_5_20_N"] if b else math.nan
-        de = f" ± {fmt(d['stderr_N'])}" if d and math.isfinite(d["stderr_N"]) else ""
+        de = plus_minus(d)
         text, bm = all_seeds("box2d", g)
         lines.append(f"| {g:g} | {fmt(dv)}{de} | {fmt(bv)} | {pct(bv, dv)} | "
                      f"{pct(dv, single('dem', 1))} | {pct(dv, levels['dem'][0])} | "
@@ -224,8 +229,7 @@ def write(runs: list[dict], out: Path) -> None:
             d, b = value("dem", g, s), value("box2d", g, s)
             if d is None or b is None:
                 continue
-            de = f" ± {fmt(d['stderr_N'])}" if math.isfinite(d["stderr_N"]) else ""
-            lines.append(f"| {'single' if g is None else f'{g:g}'} | {fmt(d['drag_5_20_N'])}{de} | "
+            lines.append(f"| {'single' if g is None else f'{g:g}'} | {fmt(d['drag_5_20_N'])}{plus_minus(d)} | "
                          f"{fmt(b['drag_5_20_N'])} | {pct(b['drag_5_20_N'], d['drag_5_20_N'])} |")
     (out / "curve.md").write_text("\n".join(lines) + "\n")
 
