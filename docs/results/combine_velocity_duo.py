@@ -16,9 +16,11 @@ standard error is given where the run's own averaging window is 5-20 s (the dem 
 it is the report's blocked standard error of the mean drag. A case found in two reports must
 have the same value in both (the same run), or the script stops with an error.
 
-Writes OUT_DIR/curve.csv (one row per run), OUT_DIR/curve.md (the table by separation, and
-each packing's pair against the single intruder of the same seed and engine),
-OUT_DIR/drag_vs_separation.png and OUT_DIR/drag_against_own_single.png.
+Writes OUT_DIR/curve.csv (one row per run), OUT_DIR/curve.md (the table by separation;
+each packing's pair against the single intruder of the same seed and engine, and the mean of
+that ratio over the packings; each packing's curve against its own widest gap),
+OUT_DIR/drag_vs_separation.png, OUT_DIR/drag_against_own_single.png and
+OUT_DIR/drag_against_widest_gap.png.
 """
 from __future__ import annotations
 
@@ -231,6 +233,76 @@ def write(runs: list[dict], out: Path) -> None:
                 continue
             lines.append(f"| {'single' if g is None else f'{g:g}'} | {fmt(d['drag_5_20_N'])}{plus_minus(d)} | "
                          f"{fmt(b['drag_5_20_N'])} | {pct(b['drag_5_20_N'], d['drag_5_20_N'])} |")
+    # The pair against the single intruder over the packings: per packing the ratio to its own
+    # single intruder, then their mean and standard error over the packings that hold both.
+    paired = {e: [s for e2, s in columns if e2 == e] for e in ENGINES}
+    if any(len(v) >= 2 for v in paired.values()):
+        lines += [
+            "",
+            "## The pair against the single intruder, over the packings",
+            "",
+            "Per packing (seed), the pair's drag per intruder over 5-20 s against the single "
+            "intruder's on the same seed and engine; then the mean of those ratios over the seeds "
+            "that hold both runs, ± its standard error (sd / sqrt(n)), and the range. A gap with "
+            "one seed gives that seed's figure alone.",
+            "",
+            "| (Dy - d_int)/d_int | " + " | ".join(
+                f"{e}: seeds | {e}: pair against own single, mean ± se | {e}: range"
+                for e in ENGINES if paired[e]) + " |",
+            "|---|" + "---|---|---|" * sum(1 for e in ENGINES if paired[e]),
+        ]
+        for g in gaps:
+            cells = []
+            for e in ENGINES:
+                if not paired[e]:
+                    continue
+                ratios = [(s, value(e, g, s)["drag_5_20_N"] / single(e, s) - 1.0)
+                          for s in paired[e] if value(e, g, s) is not None]
+                if not ratios:
+                    cells += ["", "", ""]
+                    continue
+                rs = [r for _, r in ratios]
+                m, sd = mean_sd(rs)
+                se = f" ± {100 * sd / math.sqrt(len(rs)):.1f}" if len(rs) > 1 else ""
+                cells += [", ".join(str(s) for s, _ in ratios), f"{100 * m:+.1f}{se} %",
+                          f"{100 * min(rs):+.1f} to {100 * max(rs):+.1f} %" if len(rs) > 1 else ""]
+            lines.append(f"| {g:g} | " + " | ".join(cells) + " |")
+    # The curve's shape on each packing: every gap against the widest gap of the same seed and
+    # engine, which leaves the single intruder (and its spread over packings) out.
+    if gaps:
+        wide = gaps[-1]
+        seeds_of = {e: sorted({r["seed"] for r in runs if r["engine"] == e and r["gap_d"] == wide})
+                    for e in ENGINES}
+        if any(len(v) >= 2 for v in seeds_of.values()):
+            lines += [
+                "",
+                f"## The curve on each packing against its widest gap ({wide:g})",
+                "",
+                f"Per seed, the pair's drag per intruder over 5-20 s at each gap against the pair's "
+                f"at gap {wide:g} on the same seed and engine; then the mean over the seeds that "
+                "hold both runs, ± its standard error, and the seeds.",
+                "",
+                "| (Dy - d_int)/d_int | " + " | ".join(
+                    f"{e}: against gap {wide:g}, mean ± se | {e}: per seed"
+                    for e in ENGINES if seeds_of[e]) + " |",
+                "|---|" + "---|---|" * sum(1 for e in ENGINES if seeds_of[e]),
+            ]
+            for g in gaps[:-1]:
+                cells = []
+                for e in ENGINES:
+                    if not seeds_of[e]:
+                        continue
+                    ratios = [(s, value(e, g, s)["drag_5_20_N"] / value(e, wide, s)["drag_5_20_N"]
+                               - 1.0) for s in seeds_of[e] if value(e, g, s) is not None]
+                    if not ratios:
+                        cells += ["", ""]
+                        continue
+                    rs = [r for _, r in ratios]
+                    m, sd = mean_sd(rs)
+                    se = f" ± {100 * sd / math.sqrt(len(rs)):.1f}" if len(rs) > 1 else ""
+                    cells += [f"{100 * m:+.1f}{se} %",
+                              ", ".join(f"{s}: {100 * r:+.1f} %" for s, r in ratios)]
+                lines.append(f"| {g:g} | " + " | ".join(cells) + " |")
     (out / "curve.md").write_text("\n".join(lines) + "\n")
 
     import matplotlib
@@ -279,6 +351,31 @@ def write(runs: list[dict], out: Path) -> None:
     fig.tight_layout()
     fig.savefig(out / "drag_vs_separation.png", dpi=110)
     plt.close(fig)
+
+    if gaps:  # each packing's curve against its own widest gap
+        wide = gaps[-1]
+        fig, ax = plt.subplots(figsize=(8.5, 4.5))
+        markers = {1: "o", 2: "s", 3: "^"}
+        pairs = sorted({(r["engine"], r["seed"]) for r in runs if r["gap_d"] == wide},
+                       key=lambda t: (ENGINES.index(t[0]), t[1]))
+        for i, (e, s) in enumerate(pairs):
+            ref = value(e, wide, s)["drag_5_20_N"]
+            pts = [(g, value(e, g, s)) for g in gaps]
+            pts = [(g, r["drag_5_20_N"] / ref) for g, r in pts if r is not None]
+            off = 0.03 * (i - (len(pairs) - 1) / 2)
+            ax.plot([g + off for g, _ in pts], [v for _, v in pts], ls="-" if e == "dem" else "--",
+                    marker=markers.get(s, "D"), color=colours[e], alpha=1.0 if e == "dem" else 0.55,
+                    mfc="none" if s != 1 else colours[e], label=f"{e}, seed {s}")
+        ax.axhline(1.0, color="k", lw=1, ls=":", label=f"the pair at gap {wide:g}, same packing")
+        ax.set_xlabel("(Dy - d_int)/d_int")
+        ax.set_ylabel(f"drag per intruder / the pair's at gap {wide:g}, 5-20 s")
+        ax.set_title(f"duo_velocity_dy (type IV duo, V = 2.7 mm/s): each packing against its own "
+                     f"gap {wide:g},\n5-20 s; dem 20 s runs, box2d 30 s runs", fontsize=9)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(out / "drag_against_widest_gap.png", dpi=110)
+        plt.close(fig)
 
     if not columns:
         return
