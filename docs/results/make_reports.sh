@@ -72,6 +72,14 @@ if have sensitivity_box2d_30s; then
     --windows 5,10,20,30 -o "$OUT/sensitivity_box2d_30s"
 fi
 
+# The periodic-x sensitivity case, dem's, for the first 20 s, beside its walled reference (gap 1.5
+# of the dem 20 s duo, seed 1) in the drag windows.
+if have sensitivity_dem_20s; then
+  "$G" report "$R/sensitivity_dem_20s" --cases periodic_x_dem \
+    $([ -e "$R/duo_dy_dem_20s/gap_1.5" ] && echo --reference "$R/duo_dy_dem_20s/gap_1.5") \
+    --windows 5,10,15,20 -o "$OUT/sensitivity_dem_20s"
+fi
+
 # The two thrust patterns in doubt on three seeds, both engines: type I (3.75, 1.25), the one
 # dem clump of seed 1, and type I (3.75, 1.88) at phi = 0.72, where dem's seed-1 trailers
 # caught the leader. Seeds 2 and 3 ran with --set run.seed=N --cases NAME (docs/results/README.md).
