@@ -93,7 +93,11 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                       + (f"; log `{c.log}`" if c.log else ""))
         md.append("")
     for path, ref in refs:
-        md += [f"Single-intruder reference (`{path}`): {ref['drag_mean_N']:.4g} ± "
+        # The reference is the single intruder in the study, but any run can be one (the
+        # sensitivity series is set against the run it changes one thing in).
+        what = ("Single-intruder reference" if ref.get("arrangement") == "single" else
+                f"Reference run, case {ref.get('case', '')} ({ref.get('arrangement', '')})")
+        md += [f"{what} (`{path}`): {ref['drag_mean_N']:.4g} ± "
                f"{ref['drag_stderr_N']:.2g} N ({ref['engine']}, {ref['run_length_s']:.3g} s).", ""]
     md += ["## Cases", "", markdown_table(rows, value_keys)]
     if pairs:

@@ -379,7 +379,11 @@ name = "fast"
         out = self.tmp / "sens_report"
         self.assertGreater((out / "drag_by_case.png").stat().st_size, 1000)
         self.assertFalse((out / "drag_vs_separation.png").exists())
-        self.assertIn("drag_by_case.png", (out / "report.md").read_text())
+        text = (out / "report.md").read_text()
+        self.assertIn("drag_by_case.png", text)
+        # The reference here is a duo run, not a single intruder, and the report says so.
+        self.assertIn("Reference run, case narrow (type_IV) (`sw/narrow`)", text)
+        self.assertNotIn("Single-intruder reference", text)
 
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
