@@ -102,7 +102,13 @@ fi
 # the separations that ran (docs/results/README.md); box2d's seed 2 is in velocity_duo_box2d_30s.
 if have duo_dy_dem_20s_seed2 single_dem_20s_seed2; then
   "$G" report "$R/duo_dy_dem_20s_seed2" --reference "$R/single_dem_20s_seed2" \
-    --cases gap_0,gap_0.5,gap_1.5,gap_2,gap_5 --windows 5,10,15,20 -o "$OUT/velocity_duo_dem_20s_seed2"
+    --cases gap_0,gap_0.5,gap_1,gap_1.5,gap_2,gap_5 --windows 5,10,15,20 -o "$OUT/velocity_duo_dem_20s_seed2"
+fi
+
+# The same on the seed-3 packings: the separations that ran, beside dem's single intruder on seed 3.
+if have duo_dy_dem_20s_seed3 single_dem_20s_seed3; then
+  "$G" report "$R/duo_dy_dem_20s_seed3" --reference "$R/single_dem_20s_seed3" \
+    --cases gap_2,gap_5 --windows 5,10,15,20 -o "$OUT/velocity_duo_dem_20s_seed3"
 fi
 
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
@@ -110,4 +116,5 @@ fi
 # them: the dem separations are spread over the reports of several sessions.
 /usr/bin/python3 "$OUT/combine_velocity_duo.py" "$OUT/velocity_duo_engines_20s_all" \
   $(for d in velocity_duo_engines_20s velocity_duo_engines_20s_gap_0.5 velocity_duo_engines_20s_gaps_0.25-4 \
-    velocity_duo_box2d_30s single_engines_20s_seeds_2-3 velocity_duo_dem_20s_seed2; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
+    velocity_duo_box2d_30s single_engines_20s_seeds_2-3 velocity_duo_dem_20s_seed2 \
+    velocity_duo_dem_20s_seed3; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
