@@ -125,6 +125,13 @@ def pct(a: float, b: float) -> str:
     return "" if not (math.isfinite(a) and math.isfinite(b) and b) else f"{100 * (a - b) / b:+.1f} %"
 
 
+def mean_se_pct(ratios: list[float]) -> str:
+    """The mean of relative differences in per cent, ± its standard error where there are two."""
+    m, sd = mean_sd(ratios)
+    se = f" ± {100 * sd / math.sqrt(len(ratios)):.1f}" if len(ratios) > 1 else ""
+    return f"{100 * m:+.1f}{se} %"
+
+
 def write(runs: list[dict], out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "curve.csv", "w", newline="") as f:
@@ -262,9 +269,7 @@ def write(runs: list[dict], out: Path) -> None:
                     cells += ["", "", ""]
                     continue
                 rs = [r for _, r in ratios]
-                m, sd = mean_sd(rs)
-                se = f" ± {100 * sd / math.sqrt(len(rs)):.1f}" if len(rs) > 1 else ""
-                cells += [", ".join(str(s) for s, _ in ratios), f"{100 * m:+.1f}{se} %",
+                cells += [", ".join(str(s) for s, _ in ratios), mean_se_pct(rs),
                           f"{100 * min(rs):+.1f} to {100 * max(rs):+.1f} %" if len(rs) > 1 else ""]
             lines.append(f"| {g:g} | " + " | ".join(cells) + " |")
     # The curve's shape on each packing: every gap against the widest gap of the same seed and
@@ -297,10 +302,7 @@ def write(runs: list[dict], out: Path) -> None:
                     if not ratios:
                         cells += ["", ""]
                         continue
-                    rs = [r for _, r in ratios]
-                    m, sd = mean_sd(rs)
-                    se = f" ± {100 * sd / math.sqrt(len(rs)):.1f}" if len(rs) > 1 else ""
-                    cells += [f"{100 * m:+.1f}{se} %",
+                    cells += [mean_se_pct([r for _, r in ratios]),
                               ", ".join(f"{s}: {100 * r:+.1f} %" for s, r in ratios)]
                 lines.append(f"| {g:g} | " + " | ".join(cells) + " |")
     (out / "curve.md").write_text("\n".join(lines) + "\n")
