@@ -111,13 +111,13 @@ if have duo_dy_dem_20s_seed3 single_dem_20s_seed3; then
     --cases gap_2,gap_5 --windows 5,10,15,20 -o "$OUT/velocity_duo_dem_20s_seed3"
 fi
 
-# Seed 3's gaps 0.25-1.5, which ran a session later into the same sweep directory (that session's
+# Seed 3's gaps 0-1.5, which ran a session later into the same sweep directory (that session's
 # report has no reference line: dem's single intruder on seed 3 was not on its machine).
 if have duo_dy_dem_20s_seed3; then
   "$G" report "$R/duo_dy_dem_20s_seed3" \
     $([ -e "$R/single_dem_20s_seed3" ] && echo --reference "$R/single_dem_20s_seed3") \
-    --cases gap_0.25,gap_0.5,gap_1,gap_1.5 --windows 5,10,15,20 \
-    -o "$OUT/velocity_duo_dem_20s_seed3_gaps_0.25-1.5"
+    --cases gap_0,gap_0.25,gap_0.5,gap_1,gap_1.5 --windows 5,10,15,20 \
+    -o "$OUT/velocity_duo_dem_20s_seed3_gaps_0-1.5"
 fi
 
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
@@ -126,4 +126,4 @@ fi
 /usr/bin/python3 "$OUT/combine_velocity_duo.py" "$OUT/velocity_duo_engines_20s_all" \
   $(for d in velocity_duo_engines_20s velocity_duo_engines_20s_gap_0.5 velocity_duo_engines_20s_gaps_0.25-4 \
     velocity_duo_box2d_30s single_engines_20s_seeds_2-3 velocity_duo_dem_20s_seed2 \
-    velocity_duo_dem_20s_seed3 velocity_duo_dem_20s_seed3_gaps_0.25-1.5; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
+    velocity_duo_dem_20s_seed3 velocity_duo_dem_20s_seed3_gaps_0-1.5; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
