@@ -7,7 +7,8 @@ only (``tomllib`` needs Python >= 3.11, Debian 12's python3)::
     from granbox_report import load_run, load_sweep
 
     run = load_run("runs/small")            # one run directory
-    run.status                              # "completed", "failed", "interrupted", ...
+    run.status                              # "completed", "failed", "interrupted", "corrupt", ...
+    run.reason                              # why it has no values ("failed: runaway: ...")
     run.summary["drag_mean_over_intruders_N"]
     drag = run.intruders()                  # intruders.csv as a Table
     drag.column("drag_N", id=0)             # one intruder's drag time series

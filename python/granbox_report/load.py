@@ -57,10 +57,49 @@ def read_csv(path: str | Path) -> Table:
 
 
 def _read_json(path: Path) -> dict | None:
+    """A JSON object file, or None where it is absent, unreadable or not an object."""
+    value, problem = read_json_file(path)
+    return value if not problem and isinstance(value, dict) else None
+
+
+def _error_text(e: Exception) -> str:
+    """"Permission denied" for an OSError, else the exception's message."""
+    return e.strerror if isinstance(e, OSError) and e.strerror else str(e)
+
+
+def read_json_file(path: Path) -> tuple[object, str]:
+    """(the JSON value of a file, "") or (None, what is wrong with it): "missing", "empty",
+    "truncated (...)", "not JSON (...)" or "unreadable (...)"."""
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None
+        text = path.read_text()
+    except FileNotFoundError:
+        return None, "missing"
+    except (OSError, UnicodeDecodeError) as e:
+        return None, f"unreadable ({_error_text(e)})"
+    if not text.strip():
+        return None, "empty"
+    try:
+        return json.loads(text), ""
+    except json.JSONDecodeError as e:
+        if e.pos >= len(text.rstrip()) or e.msg.startswith("Unterminated string"):
+            return None, f"truncated (the JSON ends unfinished after {len(text)} bytes)"
+        return None, f"not JSON ({e.msg} at line {e.lineno}, column {e.colno})"
+
+
+def finite_number(value) -> float:
+    """A finite number as a float; NaN for anything else (null, NaN, text, true, absent)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return math.nan
+    return float(value) if math.isfinite(value) else math.nan
+
+
+def is_count(value) -> bool:
+    """Whether a JSON value is a whole number (not true or false)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+# The statuses a run writes in its summary.json (src/app/run_loop.cpp).
+SUMMARY_STATUSES = ("completed", "failed", "interrupted")
 
 
 @dataclass
@@ -68,22 +107,50 @@ class Run:
     """One run directory (``granbox run ... -o DIR``)."""
 
     path: Path
-    scene: dict          # the resolved scene.toml ({} when absent)
-    summary: dict | None  # summary.json, None before the run has written one
-    complete: bool       # DONE exists: the run completed
+    scene: dict          # the resolved scene.toml ({} when absent or unreadable)
+    summary: dict | None  # summary.json, None before the run has written one (or unreadable)
+    complete: bool       # DONE exists: the run says it completed
+    problems: list[str] = field(default_factory=list)  # why its files cannot be trusted:
+                         # "summary.json truncated (...)", "scene.toml missing", ...
 
     @property
     def status(self) -> str:
-        """"completed", "failed", "interrupted" (resumable), "incomplete" (started, no summary:
-        running or killed) or "not started" (only the scene)."""
+        """"completed", "failed", "interrupted" (resumable), "incomplete" (started, no summary
+        or no DONE: running or killed), "not started" (only the scene) or "corrupt" (a file
+        that is unreadable or contradicts the others: ``problems`` says which)."""
+        if self.problems:
+            return "corrupt"
         if self.complete:
             return "completed"
         if self.summary:
-            return {"failed": "failed", "interrupted": "interrupted"}.get(
-                self.summary.get("status", ""), self.summary.get("status", "unknown"))
+            status = self.summary.get("status", "unknown")
+            return "incomplete" if status == "completed" else status  # no DONE: not done
         if (self.path / "intruders.csv").exists() or (self.path / "packing.txt").exists():
             return "incomplete"
         return "not started"
+
+    @property
+    def reason(self) -> str:
+        """Why the run has no values in the report ("failed: runaway: ...", "corrupt:
+        summary.json truncated (...)", "missing: no summary.json ...", "interrupted: signal"),
+        or what a completed one lacks ("no drag samples ..."); "" for a complete run."""
+        status = self.status
+        end_reason = str((self.summary or {}).get("end_reason", ""))
+        if status == "corrupt":
+            return "corrupt: " + "; ".join(self.problems)
+        if status == "completed":
+            return "" if drag_samples(self.summary) != 0 else \
+                "no drag samples after run.drag_skip (drag left empty)"
+        if status in ("failed", "interrupted"):
+            return f"{status}: {end_reason}" if end_reason else status
+        if status == "incomplete":
+            if self.summary:
+                return ("missing: no DONE (summary.json says completed: running on, or stopped "
+                        "before DONE)")
+            return "missing: no summary.json (running, or killed before it wrote one)"
+        if not self.path.is_dir():
+            return "missing: no run directory"
+        return "missing: no summary.json (not started)"
 
     def intruders(self) -> Table:
         """intruders.csv: t_s, id, position, velocity, forces, drag_N, drag_mean_N per sample."""
@@ -106,16 +173,136 @@ class Run:
         return sorted((self.path / "frames").glob("*.png"))
 
 
-def load_run(path: str | Path) -> Run:
-    """Reads a run directory: its resolved scene, summary and completion marker."""
-    path = Path(path)
-    scene: dict = {}
+def drag_samples(summary: dict | None) -> int | None:
+    """The drag sample intervals of a summary's time average (the fewest over its intruders):
+    0 when the run ended before any interval after run.drag_skip (its drag 0.0 is no value);
+    None where the summary does not say."""
+    entries = (summary or {}).get("intruder")
+    counts = [e.get("samples") for e in entries if isinstance(e, dict)] \
+        if isinstance(entries, list) else []
+    counts = [c for c in counts if is_count(c)]
+    return min(counts) if counts and len(counts) == len(entries) else None
+
+
+# The scene keys the report places a case by; a resolved scene.toml has every key.
+SCENE_KEYS = (("run", "engine"), ("run", "seed"), ("intruders", "arrangement"),
+              ("intruders", "diameter"), ("driving", "mode"))
+
+
+def read_scene(path: Path) -> tuple[dict, str]:
+    """(the resolved scene.toml, "") or ({}, what is wrong: "missing", "not TOML (...)", "lacks
+    intruders.diameter ...")."""
     try:
-        scene = tomllib.loads((path / "scene.toml").read_text())
-    except (OSError, tomllib.TOMLDecodeError):
-        pass
-    return Run(path=path, scene=scene, summary=_read_json(path / "summary.json"),
-               complete=(path / "DONE").exists())
+        scene = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        return {}, "missing"
+    except (OSError, UnicodeDecodeError) as e:
+        return {}, f"unreadable ({_error_text(e)})"
+    except tomllib.TOMLDecodeError as e:
+        return {}, f"not TOML ({e})"
+    lacking = [".".join(k) for k in SCENE_KEYS
+               if not isinstance(scene.get(k[0]), dict) or k[1] not in scene[k[0]]]
+    if lacking:
+        return {}, f"lacks {', '.join(lacking)} (a resolved scene.toml has every key)"
+    return scene, ""
+
+
+def _finite_entry(entry, key: str, samples_needed: int) -> bool:
+    """Whether entry[key] is a finite number, or may be absent of data (fewer samples than
+    samples_needed: granbox writes 0 there)."""
+    samples = entry.get("samples") if isinstance(entry, dict) else None
+    if is_count(samples) and samples < samples_needed:
+        return True
+    return isinstance(entry, dict) and math.isfinite(finite_number(entry.get(key)))
+
+
+def summary_problems(summary: dict, complete: bool) -> list[str]:
+    """What is wrong with a summary.json that parsed: the status and end_reason every summary
+    has; with DONE, the status "completed" and the fields of a completed run (engine, run
+    length, a finite drag for every intruder)."""
+    status = summary.get("status")
+    if "status" not in summary:
+        return ["summary.json lacks status (every run writes completed, failed or interrupted)"]
+    if status not in SUMMARY_STATUSES:
+        return [f"summary.json: status {json.dumps(status)} is none of "
+                f"{', '.join(SUMMARY_STATUSES)}"]
+    if not isinstance(summary.get("end_reason"), str):
+        return ["summary.json lacks end_reason (text: why the run ended)"]
+    if not complete:
+        return []
+    if status != "completed":
+        return [f"summary.json says status {json.dumps(status)} but DONE exists (a run writes DONE "
+                "only when it completed)"]
+    problems = []
+    if not summary["end_reason"]:
+        problems.append("summary.json: end_reason is empty (a completed run says why it ended)")
+    if not isinstance(summary.get("engine"), str) or not summary["engine"]:
+        problems.append("summary.json lacks engine")
+    if not math.isfinite(finite_number(summary.get("simulated_time_s"))):
+        problems.append("summary.json: simulated_time_s is not a finite number")
+    problems += _drag_problems(summary)
+    return problems
+
+
+def _drag_problems(summary: dict) -> list[str]:
+    """What is wrong with a completed summary's drag: one entry per intruder with a finite
+    drag_mean_N and drag_stderr_N, and a finite drag_mean_over_intruders_N (each may be 0 with
+    no samples, as granbox writes it then)."""
+    entries = summary.get("intruder")
+    if not isinstance(entries, list) or not entries:
+        return ["summary.json lacks the intruder drag entries (\"intruder\": one per intruder)"]
+    problems = []
+    count = summary.get("intruders")
+    if is_count(count) and count != len(entries):
+        problems.append(f"summary.json: {len(entries)} intruder drag entries for {count} "
+                        "intruders")
+    for k, entry in enumerate(entries):
+        for key, needed in (("drag_mean_N", 1), ("drag_stderr_N", 2)):
+            if not _finite_entry(entry, key, needed):
+                value = entry.get(key) if isinstance(entry, dict) else entry
+                problems.append(f"summary.json: intruder {k} {key} is {json.dumps(value)} "
+                                "(a finite number)")
+    samples = drag_samples(summary)
+    for key, needed in (("drag_mean_over_intruders_N", 1),
+                        ("drag_mean_over_intruders_stderr_N", 2)):
+        if not (samples is not None and samples < needed) and \
+                not math.isfinite(finite_number(summary.get(key))):
+            problems.append(f"summary.json: {key} is {json.dumps(summary.get(key))} (a finite "
+                            "number)")
+    return problems
+
+
+def run_problems(path: Path, complete: bool, scene_problem: str, summary,
+                 summary_problem: str) -> list[str]:
+    """Why a run directory's files cannot be trusted ([] when they can): a scene.toml, a
+    summary.json unreadable or contradicting DONE. A run that has not written its summary yet
+    is not corrupt for lacking it (it is running, killed or not started)."""
+    problems = []
+    ran = complete or summary_problem != "missing"
+    if scene_problem and (scene_problem != "missing" or ran):
+        problems.append(f"scene.toml {scene_problem}")
+    if summary_problem == "missing":
+        if complete:
+            problems.append("no summary.json (DONE exists)")
+    elif summary_problem:
+        problems.append(f"summary.json {summary_problem}")
+    elif not isinstance(summary, dict):
+        problems.append(f"summary.json is a JSON {type(summary).__name__}, not an object")
+    else:
+        problems += summary_problems(summary, complete)
+    return problems
+
+
+def load_run(path: str | Path) -> Run:
+    """Reads a run directory: its resolved scene, summary and completion marker, and what is
+    wrong with them (``Run.problems``: a corrupt run has no values in the report)."""
+    path = Path(path)
+    scene, scene_problem = read_scene(path / "scene.toml")
+    summary, summary_problem = read_json_file(path / "summary.json")
+    complete = (path / "DONE").exists()
+    return Run(path=path, scene=scene, summary=summary if isinstance(summary, dict) else None,
+               complete=complete,
+               problems=run_problems(path, complete, scene_problem, summary, summary_problem))
 
 
 class UnknownCaseError(ValueError):

@@ -239,7 +239,8 @@ def thrust_drag_per_intruder(sweep, rows, out, written):
 
 
 def drag_time_series(sweep, rows, out, written, max_cases=12):
-    cases = [c for c in sweep.cases if c.status == "completed" and len(c.run.intruders())]
+    cases = [c for c in sweep.cases if c.status == "completed"
+             and {"t_s", "drag_mean_N"} <= set(c.run.intruders().columns)]
     cases = cases[:max_cases]
     if not cases:
         return

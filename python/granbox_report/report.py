@@ -89,8 +89,12 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
         md += ["## Cases not complete", ""]
         for c in missing:
             attempts = len(c.attempts)
+            reason = c.run.reason.removeprefix(f"{c.status}: ").removeprefix(c.status)
             md.append(f"- `{c.name}`: {c.status}" + (f" after {attempts} attempt(s)" if attempts else "")
+                      + (f": {reason}" if reason else "")
                       + (f"; log `{c.log}`" if c.log else ""))
+        md += ["", "Their rows in the table have no values (the reason column says why); "
+               "no mean, plot or comparison takes them in."]
         md.append("")
     for path, ref in refs:
         # The reference is the single intruder in the study, but any run can be one (the

@@ -6,7 +6,8 @@ import csv
 import math
 from pathlib import Path
 
-from .load import Case
+from .load import Case, drag_samples, is_count
+from .load import finite_number as _number
 
 # The pair of intruders whose transverse separation the study follows, per arrangement.
 TRANSVERSE_PAIR = {"type_I": "trailer_lower-trailer_upper", "type_II": "leader_lower-leader_upper",
@@ -21,60 +22,116 @@ def _get(d: dict | None, *keys, default=math.nan):
     return d
 
 
+def _stat(d: dict | None, *keys) -> float:
+    """The mean of a summary's time average ({"mean", "stderr", "samples", ...}); NaN where it
+    has no samples (granbox writes a mean of 0 then) or no finite mean."""
+    stat = _get(d, *keys, default=None)
+    if not isinstance(stat, dict) or stat.get("samples") == 0:
+        return math.nan
+    return _number(stat.get("mean"))
+
+
+def _section(scene: dict, name: str) -> dict:
+    section = scene.get(name, {})
+    return section if isinstance(section, dict) else {}
+
+
 def transverse_pair(case: Case) -> dict | None:
     """The summary's pair record (initial/final dx, dy) that the arrangement is about."""
-    arrangement = case.run.scene.get("intruders", {}).get("arrangement", "")
+    arrangement = _section(case.run.scene, "intruders").get("arrangement", "")
     pairs = _get(case.run.summary, "measures", "trajectories", "pairs", default=[])
     wanted = TRANSVERSE_PAIR.get(arrangement)
-    for p in pairs or []:
-        if p.get("name") == wanted:
+    for p in pairs if isinstance(pairs, list) else []:
+        if isinstance(p, dict) and p.get("name") == wanted:
             return p
     return None
 
 
+# The columns a run's summary gives: empty (NaN, "") in the row of a case that is not
+# completed, so that a failed, interrupted, missing or corrupt case has no value to average.
+MEASURED_COLUMNS = ["phi", "run_length_s", "drag_mean_N", "drag_stderr_N", "Z_cell", "N_cell",
+                    "rho_cell", "Z_moving_roi", "N_moving_roi", "rho_moving_roi", "final_dx_d",
+                    "final_dy_d", "final_gap_d", "pattern", "time_to_final_s", "wall_time_s"]
+
+
 def case_row(case: Case) -> dict:
-    """Every column of the report for one case (NaN where the run has no value yet)."""
-    run, s = case.run, case.run.summary
+    """Every column of the report for one case: what it is (from its manifest entry and
+    scene), then its values from summary.json. A case that is not completed ("failed",
+    "interrupted", "incomplete", "not started", "corrupt") has empty values (NaN) and its
+    "reason" says why; a completed one has NaN where its summary holds no value."""
+    run = case.run
     scene = run.scene
-    intr = scene.get("intruders", {})
-    d = float(intr.get("diameter", math.nan))
-    row: dict = {"case": case.name, "status": case.status, "series": case.series,
-                 "series_case": case.local_name or case.name,
+    intr = _section(scene, "intruders")
+    d = _number(intr.get("diameter"))
+    row: dict = {"case": case.name, "status": case.status, "reason": run.reason,
+                 "series": case.series, "series_case": case.local_name or case.name,
                  # The case apart from its seed: the same group on several seeds or engines.
                  "group": " ".join([case.series] + [f"{k}={v}" for k, v in sorted(case.values.items())
                                                     if k != "run.seed"])}
     for key, value in case.values.items():
         row[key] = value
     row.update({
-        "engine": _get(s, "engine", default=scene.get("run", {}).get("engine", "")),
+        "engine": case.engine,
         "arrangement": intr.get("arrangement", ""),
-        "mode": scene.get("driving", {}).get("mode", ""),
-        "dx_d": float(intr.get("dx", math.nan)) / d,
-        "dy_d": float(intr.get("dy", math.nan)) / d,
-        "gap_d": (float(intr.get("dy", math.nan)) - d) / d,  # (Dy - d_int) / d_int
-        "phi": _get(s, "packing_fraction"),
-        "seed": scene.get("run", {}).get("seed", ""),
-        "run_length_s": _get(s, "simulated_time_s"),
-        "end_reason": _get(s, "end_reason", default=""),
-        "drag_mean_N": _get(s, "drag_mean_over_intruders_N"),
-        "drag_stderr_N": _get(s, "drag_mean_over_intruders_stderr_N"),
+        "mode": _section(scene, "driving").get("mode", ""),
+        "dx_d": _number(intr.get("dx")) / d,
+        "dy_d": _number(intr.get("dy")) / d,
+        "gap_d": (_number(intr.get("dy")) - d) / d,  # (Dy - d_int) / d_int
     })
-    roles = _get(s, "measures", "trajectories", "roles", default=[]) or []
-    for k, intruder in enumerate(_get(s, "intruder", default=[]) or []):
-        role = roles[k] if k < len(roles) else f"intruder_{k}"
-        row[f"drag_{role}_N"] = intruder.get("drag_mean_N", math.nan)
-        row[f"drag_{role}_stderr_N"] = intruder.get("drag_stderr_N", math.nan)
+    measured = {k: "" if k == "pattern" else math.nan for k in MEASURED_COLUMNS}
+    if case.status == "completed":
+        measured.update(_measured(case, d))
+    end_reason = ""
+    if case.status in ("completed", "failed", "interrupted"):
+        end_reason = str(_get(run.summary, "end_reason", default=""))
+    # The columns in the report's order: the per-intruder drags after the mean drag.
+    per_intruder = [k for k in measured if k not in MEASURED_COLUMNS]
+    row["phi"] = measured["phi"]
+    row["seed"] = _section(scene, "run").get("seed", "")
+    row["run_length_s"] = measured["run_length_s"]
+    row["end_reason"] = end_reason
+    for k in MEASURED_COLUMNS[2:4] + per_intruder + MEASURED_COLUMNS[4:]:
+        row[k] = measured[k]
+    return row
+
+
+def _measured(case: Case, d: float) -> dict:
+    """The values of a completed case's summary (NaN where it holds none: no samples, null)."""
+    s = case.run.summary
+    samples = drag_samples(s)  # None: the summary does not say
+    values = {
+        "phi": _number(_get(s, "packing_fraction")),
+        "run_length_s": _number(_get(s, "simulated_time_s")),
+        # No sample interval: granbox writes a mean of 0; one: a standard error of 0.
+        "drag_mean_N": math.nan if samples == 0 else
+        _number(_get(s, "drag_mean_over_intruders_N")),
+        "drag_stderr_N": math.nan if samples is not None and samples < 2 else
+        _number(_get(s, "drag_mean_over_intruders_stderr_N")),
+    }
+    roles = _get(s, "measures", "trajectories", "roles", default=[])
+    roles = roles if isinstance(roles, list) else []
+    for k, intruder in enumerate(_get(s, "intruder", default=[])):
+        role = str(roles[k]) if k < len(roles) else f"intruder_{k}"
+        samples = intruder.get("samples")
+        values[f"drag_{role}_N"] = (math.nan if samples == 0 else
+                                    _number(intruder.get("drag_mean_N")))
+        values[f"drag_{role}_stderr_N"] = (math.nan if is_count(samples) and samples < 2 else
+                                           _number(intruder.get("drag_stderr_N")))
     for region in ("cell", "moving_roi"):
         for q in ("Z", "N", "rho"):
-            row[f"{q}_{region}"] = _get(s, "measures", "network", region, q, "mean")
+            values[f"{q}_{region}"] = _stat(s, "measures", "network", region, q)
     pair = transverse_pair(case)
-    row["final_dx_d"] = pair["final_dx_m"] / d if pair else math.nan
-    row["final_dy_d"] = pair["final_dy_m"] / d if pair else math.nan
-    row["final_gap_d"] = (pair["final_dy_m"] - d) / d if pair else math.nan
-    row["pattern"] = _get(s, "measures", "pattern", default="")
-    row["time_to_final_s"] = _get(s, "measures", "trajectories", "time_to_final_s")
-    row["wall_time_s"] = _get(s, "wall_time_s")
-    return row
+    dx, dy = (_number(pair.get("final_dx_m")), _number(pair.get("final_dy_m"))) if pair else \
+        (math.nan, math.nan)
+    values.update({"final_dx_d": dx / d, "final_dy_d": dy / d, "final_gap_d": (dy - d) / d})
+    pattern = _get(s, "measures", "pattern", default="")
+    values["pattern"] = pattern if isinstance(pattern, str) else ""
+    # A single intruder has no pair to settle: its time_to_final_s (0) is no value.
+    pairs = _get(s, "measures", "trajectories", "pairs", default=[])
+    values["time_to_final_s"] = (_number(_get(s, "measures", "trajectories", "time_to_final_s"))
+                                 if isinstance(pairs, list) and pairs else math.nan)
+    values["wall_time_s"] = _number(_get(s, "wall_time_s"))
+    return values
 
 
 def _columns(rows: list[dict]) -> list[str]:
@@ -117,7 +174,10 @@ def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
     names = _columns(rows)
     per_intruder = [n for n in names if n.startswith("drag_") and n not in MARKDOWN_COLUMNS
                     and n != "drag_stderr_N" and not n.endswith("_stderr_N")]
-    shown = ["case", "status"] + value_keys + [c for c in MARKDOWN_COLUMNS[2:] if c in names]
+    # Why a case has no values, where one has none (every reason in full: cases.csv).
+    reason = ["reason"] if any(r.get("reason") for r in rows) else []
+    shown = ["case", "status"] + reason + value_keys + [c for c in MARKDOWN_COLUMNS[2:]
+                                                        if c in names]
     at = shown.index("drag_mean_N") + 1 if "drag_mean_N" in shown else len(shown)
     shown[at:at] = per_intruder
     lines = ["| " + " | ".join(shown) + " |", "|" + "---|" * len(shown)]
@@ -130,11 +190,11 @@ def markdown_table(rows: list[dict], value_keys: list[str]) -> str:
                             math.nan)
                 cells.append(_text(v) + ("" if _text(err) == "" or _text(v) == "" else
                                          " ± " + _text(err, 2)))
-            elif n == "end_reason" and len(str(v)) > 48:
+            elif n in ("end_reason", "reason") and len(str(v)) > 48:
                 cells.append(str(v)[:47] + "…")  # the whole reason is in cases.csv
             else:
                 cells.append(_text(v))
-        lines.append("| " + " | ".join(cells) + " |")
+        lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -511,14 +571,18 @@ def window_key(a: float, b: float) -> str:
 
 def _drag_samples(case: Case) -> dict[float, float] | None:
     """Sample time -> the drag per intruder over the sample interval ending then (intruders.csv
-    drag_mean_N averaged over the intruders); None without intruders.csv."""
+    drag_mean_N averaged over the intruders); None without intruders.csv or its columns. A
+    sample whose time or drag is not a number is left out."""
     try:
         t = case.run.intruders()
-    except OSError:
+    except (OSError, UnicodeDecodeError):
+        return None
+    if "t_s" not in t.columns or "drag_mean_N" not in t.columns:
         return None
     by_time: dict[float, list[float]] = {}
     for tt, v in zip(t.column("t_s"), t.column("drag_mean_N")):
-        by_time.setdefault(tt, []).append(v)
+        if math.isfinite(tt) and math.isfinite(v):
+            by_time.setdefault(tt, []).append(v)
     return {tt: sum(v) / len(v) for tt, v in by_time.items()}
 
 
