@@ -23,6 +23,8 @@ A ``Table`` holds the columns of a CSV file (``table.columns``: name -> list of 
 Reference: docs/sweep.md, "Reading runs from Python".
 """
 
-from .load import Case, Run, Sweep, Table, load_run, load_sweep, load_sweeps, read_csv
+from .load import (Case, Run, Sweep, SweepFormatError, Table, load_run, load_sweep, load_sweeps,
+                   read_csv)
 
-__all__ = ["Case", "Run", "Sweep", "Table", "load_run", "load_sweep", "load_sweeps", "read_csv"]
+__all__ = ["Case", "Run", "Sweep", "SweepFormatError", "Table", "load_run", "load_sweep",
+           "load_sweeps", "read_csv"]

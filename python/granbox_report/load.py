@@ -5,9 +5,10 @@ from __future__ import annotations
 import csv
 import json
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field, replace
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 
 class Table:
@@ -381,46 +382,153 @@ class Sweep:
         return [case_row(c) for c in self.cases]
 
 
+class SweepFormatError(ValueError):
+    """A sweep.json that cannot be read or describes no sweep: ``granbox report`` refuses it
+    (exit 2, nothing written). The message is "PATH: what is wrong (what is expected)"."""
+
+    def __init__(self, path: Path, what: str, expected: str):
+        super().__init__(f"{path}: {what} (expected {expected})")
+
+
+MANIFEST_FORMAT = "granbox-sweep 1"
+MANIFEST_EXPECTED = (f'a sweep manifest as granbox sweep writes it: {{"format": '
+                     f'"{MANIFEST_FORMAT}", "series": NAME, "cases": [{{"index", "name", '
+                     '"values", "engine", "threads", "run_dir"}, ...]}')
+# A case name (docs/sweep.md, "Series files"): it names the case's run directory.
+CASE_NAME = re.compile(r"[A-Za-z0-9_=+][A-Za-z0-9._=+-]{0,99}")
+CASE_NAME_RULE = "1-100 characters of A-Z a-z 0-9 . _ = + -, not starting with . or -"
+
+
+def read_manifest(path: Path) -> dict:
+    """A sweep directory's sweep.json, checked against what granbox sweep writes
+    (``check_manifest``); SweepFormatError where it is unreadable or describes no sweep."""
+    manifest, problem = read_json_file(path)
+    if problem:
+        raise SweepFormatError(path, problem, MANIFEST_EXPECTED)
+    check_manifest(path, manifest)
+    return manifest
+
+
+def check_manifest(path: Path, manifest) -> None:
+    """SweepFormatError unless the manifest is a sweep: the format "granbox-sweep 1", a series
+    name, optional source (text) and overrides (a list of text), and one or more cases
+    (``_check_case``) with distinct names and run directories."""
+    if not isinstance(manifest, dict):
+        raise SweepFormatError(path, f"a JSON {_json_kind(manifest)}, not an object",
+                               MANIFEST_EXPECTED)
+    if manifest.get("format") != MANIFEST_FORMAT:
+        what = ("no \"format\"" if "format" not in manifest else
+                f"format {json.dumps(manifest['format'])} is not a granbox sweep")
+        raise SweepFormatError(path, what, f'"format": "{MANIFEST_FORMAT}"')
+    if not isinstance(manifest.get("series"), str) or not manifest["series"]:
+        raise SweepFormatError(path, "no series name", '"series": the name of the series, text')
+    if "source" in manifest and not isinstance(manifest["source"], str):
+        raise SweepFormatError(path, "source is not text", '"source": the series file')
+    overrides = manifest.get("overrides", [])
+    if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
+        raise SweepFormatError(path, "overrides is not a list of text",
+                               '"overrides": the --set arguments, e.g. ["run.duration=20"]')
+    cases = manifest.get("cases")
+    if not isinstance(cases, list) or not cases:
+        raise SweepFormatError(path, "no cases" if not isinstance(cases, list) else "no case",
+                               '"cases": a list of one entry or more per case of the series')
+    names: set[str] = set()
+    run_dirs: set[str] = set()
+    for k, entry in enumerate(cases):
+        _check_case(path, k, entry)
+        for key, seen in (("name", names), ("run_dir", run_dirs)):
+            if entry[key] in seen:
+                raise SweepFormatError(path, f"case {k + 1}: {key} {json.dumps(entry[key])} again",
+                                       f"each case its own {key}")
+            seen.add(entry[key])
+
+
+def _json_kind(value) -> str:
+    return {list: "list", str: "string", bool: "boolean", type(None): "null",
+            dict: "object"}.get(type(value), "number")
+
+
+def _check_case(path: Path, k: int, entry) -> None:
+    """SweepFormatError unless the k-th (0-based) case entry is as granbox sweep writes it:
+    index k + 1, a case name, its values (an object), engine, threads and a run directory
+    inside the sweep directory."""
+    where = f"case {k + 1}"
+    if not isinstance(entry, dict):
+        raise SweepFormatError(path, f"{where} is a JSON {_json_kind(entry)}",
+                               'an object {"index", "name", "values", "engine", "threads", '
+                               '"run_dir"}')
+    name = entry.get("name")
+    if not isinstance(name, str) or not CASE_NAME.fullmatch(name) or name in ("logs", "report"):
+        raise SweepFormatError(path, f"{where}: " + ("no name" if name is None else
+                                                     f"name {json.dumps(name)} is not a case name"),
+                               f'"name": {CASE_NAME_RULE}, not logs or report')
+    where = f"case {k + 1} ({name})"
+    if entry.get("index") != k + 1 or not is_count(entry.get("index")):
+        raise SweepFormatError(path, f"{where}: index {json.dumps(entry.get('index'))}",
+                               f'"index": {k + 1}, the cases numbered 1, 2, ... in order')
+    if not isinstance(entry.get("values"), dict):
+        raise SweepFormatError(path, f"{where}: values {json.dumps(entry.get('values'))}",
+                               '"values": an object, scene key -> value')
+    if not isinstance(entry.get("engine"), str) or not entry["engine"]:
+        raise SweepFormatError(path, f"{where}: engine {json.dumps(entry.get('engine'))}",
+                               '"engine": the engine\'s name, e.g. "box2d"')
+    if not is_count(entry.get("threads")) or entry["threads"] < 1:
+        raise SweepFormatError(path, f"{where}: threads {json.dumps(entry.get('threads'))}",
+                               '"threads": a whole number >= 1')
+    run_dir = entry.get("run_dir")
+    parts = PurePosixPath(run_dir).parts if isinstance(run_dir, str) else ()
+    if not parts or run_dir.startswith("/") or ".." in parts or "\\" in run_dir:
+        raise SweepFormatError(path, f"{where}: run_dir {json.dumps(run_dir)} "
+                               + ("is missing" if run_dir in (None, "") else
+                                  "is not a directory inside the sweep directory"),
+                               f'"run_dir": a relative path inside the sweep directory, as '
+                               f'"{name}"')
+
+
 def _case(sweep_dir: Path, manifest: dict, entry: dict, index: int) -> Case:
-    """The case of a sweep's manifest entry: its run directory, attempts and log."""
+    """The case of a sweep's (checked) manifest entry: its run directory, attempts and log."""
     name = entry["name"]
     record = _read_json(sweep_dir / "logs" / f"{name}.json") or {}
+    attempts = record.get("attempts", [])
     log = sweep_dir / "logs" / f"{name}.log"
-    return Case(index=index, name=name, values=dict(entry.get("values", {})),
-                run=load_run(sweep_dir / entry.get("run_dir", name)),
-                attempts=list(record.get("attempts", [])), log=log if log.exists() else None,
-                series=manifest.get("series", sweep_dir.name), local_name=name)
+    return Case(index=index, name=name, values=dict(entry["values"]),
+                run=load_run(sweep_dir / entry["run_dir"]),
+                attempts=list(attempts) if isinstance(attempts, list) else [],
+                log=log if log.exists() else None, series=manifest["series"], local_name=name)
 
 
 def load_sweep(path: str | Path) -> Sweep:
     """Reads a sweep directory. A run directory (no sweep.json) is read as a sweep of one
     case, so the report works on single runs too. A case directory of a sweep keeps its
     case's name, values and series (the sweep's manifest one level up), so that the same case
-    from several sweeps (seeds) groups as in the sweep, and two cases of one series do not."""
+    from several sweeps (seeds) groups as in the sweep, and two cases of one series do not.
+    A sweep.json (the directory's, or for a case directory its sweep's) that is unreadable or
+    describes no sweep is a SweepFormatError (a ValueError)."""
     path = Path(path)
-    manifest = _read_json(path / "sweep.json")
-    if manifest is None:
-        if not (path / "scene.toml").exists():
-            raise FileNotFoundError(f"{path}: neither a sweep (sweep.json) nor a run (scene.toml)")
-        parent = _read_json(path.parent / "sweep.json") or {}
-        entry = next((e for e in parent.get("cases", [])
-                      if e.get("run_dir", e.get("name")) == path.name), None)
+    if (path / "sweep.json").exists():
+        manifest = read_manifest(path / "sweep.json")
+        cases = [_case(path, manifest, entry, entry["index"]) for entry in manifest["cases"]]
+        return Sweep(path=path, manifest=manifest, cases=cases)
+    if not (path / "scene.toml").exists():
+        raise FileNotFoundError(f"{path}: neither a sweep (sweep.json) nor a run (scene.toml)")
+    full = path.absolute()
+    if (full.parent / "sweep.json").exists():
+        parent = read_manifest(full.parent / "sweep.json")
+        entry = next((e for e in parent["cases"] if e["run_dir"] == full.name), None)
         if entry is not None:
-            case = _case(path.parent, parent, entry, 1)
+            case = _case(full.parent, parent, entry, 1)
+            case.run.path = path
             manifest = {"series": case.series, "form": "case",
                         "source": parent.get("source", str(path)),
                         "overrides": list(parent.get("overrides", [])),
                         "cases": [{"index": 1, "name": case.name, "values": case.values}]}
             return Sweep(path=path, manifest=manifest, cases=[case])
-        run = load_run(path)
-        manifest = {"series": run.scene.get("name", path.name), "form": "run",
-                    "cases": [{"index": 1, "name": path.name, "values": {}}]}
-        return Sweep(path=path, manifest=manifest,
-                     cases=[Case(index=1, name=path.name, values={}, run=run,
-                                 series=manifest["series"], local_name=path.name)])
-    cases = [_case(path, manifest, entry, int(entry.get("index", k + 1)))
-             for k, entry in enumerate(manifest.get("cases", []))]
-    return Sweep(path=path, manifest=manifest, cases=cases)
+    run = load_run(path)
+    manifest = {"series": str(run.scene.get("name", path.name)), "form": "run",
+                "cases": [{"index": 1, "name": path.name, "values": {}}]}
+    return Sweep(path=path, manifest=manifest,
+                 cases=[Case(index=1, name=path.name, values={}, run=run,
+                             series=manifest["series"], local_name=path.name)])
 
 
 def _engines(sweep: Sweep) -> str:

@@ -6,15 +6,16 @@ import argparse
 import sys
 from pathlib import Path
 
-from .load import UnknownCaseError, load_sweep, load_sweeps
+from .load import Sweep, SweepFormatError, UnknownCaseError, load_sweep, load_sweeps
 from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
                     parse_windows, seed_spread, series_variation, spread_markdown,
                     variation_markdown, windows_markdown, write_csv)
 
 
-def reference_row(path: str) -> dict | None:
-    """The single-intruder level: a run directory, or the first completed case of a sweep."""
-    sweep = load_sweep(path)
+def reference_row(path: str | Sweep) -> dict | None:
+    """The single-intruder level: a run directory, or the first completed case of a sweep
+    (a path, or the sweep read from it)."""
+    sweep = load_sweep(path) if not isinstance(path, Sweep) else path
     for case in sweep.cases:
         if case.status == "completed":
             return case_row(case)
@@ -27,6 +28,9 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     sweep = load_sweeps(sweep_dirs)
     if cases:
         sweep = sweep.select(cases)
+    references = [reference] if isinstance(reference, str) else list(reference or [])
+    # Every directory is read (and a bad one refused) before anything is written.
+    reference_sweeps = {r: load_sweep(r) for r in references}
     out = Path(out_dir) if out_dir else sweep.path / "report"
     out.mkdir(parents=True, exist_ok=True)
     rows = sweep.table()
@@ -44,8 +48,7 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     if variation:
         write_csv(variation, out / "variation.csv")
 
-    references = [reference] if isinstance(reference, str) else list(reference or [])
-    refs = [(r, reference_row(r)) for r in references]
+    refs = [(r, reference_row(reference_sweeps[r])) for r in references]
     for path, row in refs:
         if row is None:
             print(f"warning: reference {path} has no completed run", file=sys.stderr)
@@ -54,7 +57,7 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
     if windows:
         window_rows = drag_windows(sweep.cases, windows)
         for path, _ in refs:
-            for r in drag_windows(load_sweep(path).cases[:1], windows):
+            for r in drag_windows(reference_sweeps[path].cases[:1], windows):
                 r["case"] = f"reference {Path(path).name}"
                 window_rows.append(r)
         if window_rows:
@@ -179,6 +182,6 @@ def main(argv: list[str] | None = None) -> int:
     try:  # write_report selects the cases before it writes anything
         return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows,
                             cases)
-    except (FileNotFoundError, UnknownCaseError) as e:
+    except (FileNotFoundError, UnknownCaseError, SweepFormatError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
