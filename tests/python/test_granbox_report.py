@@ -3,7 +3,9 @@
 Run by ctest (python_report_test) with GRANBOX = the granbox binary and PYTHONPATH = python/.
 """
 
+import contextlib
 import csv
+import io
 import json
 import math
 import os
@@ -13,7 +15,9 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from granbox_report import load_run, load_sweep, load_sweeps
+from granbox_report import SweepFormatError, load_run, load_sweep, load_sweeps
+from granbox_report.load import check_manifest
+from granbox_report.report import main as report_main
 from granbox_report.table import (drag_windows, engine_pairs, f_survival, over_seeds, seed_spread,
                                   series_variation)
 
@@ -46,8 +50,91 @@ intruders.dy_d = 2.5
 """
 
 
+# A single intruder whose run ends (0.15 s) before a drag sample interval starts after
+# run.drag_skip (0.14 s; samples every 0.1 s): a completed run with no drag to average.
+NO_DRAG_SAMPLES = """name = "pynodrag"
+[cell]
+Lx = 0.1
+Ly = 0.1
+[intruders]
+arrangement = "single"
+[driving]
+velocity = 7.5e-3
+[run]
+duration = 0.15
+sample_interval = 0.1
+drag_skip = 0.14
+"""
+
+# The columns a run's summary gives: empty for a case that has no values.
+VALUE_COLUMNS = ["phi", "run_length_s", "drag_mean_N", "drag_stderr_N", "Z_cell", "N_cell",
+                 "rho_cell", "Z_moving_roi", "N_moving_roi", "rho_moving_roi", "final_dx_d",
+                 "final_dy_d", "final_gap_d", "pattern", "time_to_final_s", "wall_time_s"]
+
+
 def granbox(*args, cwd):
     return subprocess.run([GRANBOX, *args], cwd=cwd, capture_output=True, text=True)
+
+
+def read_rows(path):
+    with Path(path).open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def value_columns(row):
+    """The columns of a cases.csv row that hold a run's values (per-intruder drags included)."""
+    return VALUE_COLUMNS + [k for k in row if k.startswith("drag_") and k not in VALUE_COLUMNS]
+
+
+def markdown_rows(text):
+    """The rows of report.md's case table as dicts, by column name."""
+    lines = text[text.index("## Cases\n"):].splitlines()
+    table = [line for line in lines if line.startswith("| ")]
+    head = [c.strip() for c in table[0].strip("|").split(" | ")]
+    return {cells[0]: dict(zip(head, cells)) for cells in
+            ([c.strip() for c in line[1:-1].split(" | ")] for line in table[1:])}
+
+
+def manifest_variants(good: dict) -> dict[str, tuple[object, str]]:
+    """sweep.json contents that describe no sweep (the text, or a value written as JSON), with
+    what the refusal says, made from a real manifest."""
+    def case_edit(k, **change):
+        m = json.loads(json.dumps(good))
+        m["cases"][k].update(change)
+        for key, value in change.items():
+            if value is None:
+                del m["cases"][k][key]
+        return m
+
+    def without(key):
+        return {k: v for k, v in good.items() if k != key}
+
+    return {
+        "empty_object": ({}, 'no "format"'),
+        "other_format": ({"format": "x"}, 'format "x" is not a granbox sweep'),
+        "a_list": ([good], "a JSON list, not an object"),
+        "no_series": (without("series"), "no series name"),
+        "no_cases": (without("cases"), "no cases"),
+        "zero_cases": (dict(good, cases=[]), "no case"),
+        "case_not_object": (dict(good, cases=["narrow"]), "case 1 is a JSON string"),
+        "no_name": (case_edit(1, name=None), "case 2: no name"),
+        "bad_name": (case_edit(0, name="../up"), 'name "../up" is not a case name'),
+        "no_run_dir": (case_edit(1, run_dir=None), "run_dir null is missing"),
+        "escaping_run_dir": (case_edit(0, run_dir="../x"),
+                             'run_dir "../x" is not a directory inside the sweep directory'),
+        "absolute_run_dir": (case_edit(0, run_dir="/tmp"), "is not a directory inside"),
+        "sweep_dir_itself": (case_edit(0, run_dir="."), "is not a directory inside"),
+        "wrong_index": (case_edit(1, index=7), "case 2 (wide): index 7"),
+        "values_not_object": (case_edit(0, values=[1.5]), "values [1.5]"),
+        "no_engine": (case_edit(0, engine=None), "engine null"),
+        "bad_threads": (case_edit(0, threads=0), "threads 0"),
+        "same_name_twice": (case_edit(1, name="narrow"), 'case 2: name "narrow" again'),
+        "overrides_not_list": (dict(good, overrides="run.duration=1"),
+                               "overrides is not a list of text"),
+        "truncated": (json.dumps(good)[:40], "truncated"),
+        "empty_file": ("", "empty"),
+        "not_json": ("cases: narrow, wide\n", "not JSON"),
+    }
 
 
 class LoadSweepTest(unittest.TestCase):
@@ -385,6 +472,203 @@ name = "fast"
         self.assertIn("Reference run, case narrow (type_IV) (`sw/narrow`)", text)
         self.assertNotIn("Single-intruder reference", text)
 
+    def test_a_case_that_did_not_complete_has_no_values(self):
+        # Failed (a runaway at step 0: its summary holds 0 drag, Z and N), interrupted, stopped
+        # between its summary and DONE, never run: empty values, and status and reason say why.
+        sw = self.tmp / "sw_states"
+        shutil.copytree(self.tmp / "sw", sw)
+        summary = json.loads((sw / "wide" / "summary.json").read_text())
+        summary.update(status="interrupted", end_reason="signal")  # as SIGTERM leaves it
+        (sw / "wide" / "summary.json").write_text(json.dumps(summary, indent=2))
+        (sw / "wide" / "DONE").unlink()
+        (sw / "narrow" / "DONE").unlink()
+        done = granbox("report", "sw_states", "-o", "states_report", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        rows = {r["case"]: r for r in read_rows(self.tmp / "states_report" / "cases.csv")}
+        expected = {"narrow": ("incomplete", "missing: no DONE"),
+                    "wide": ("interrupted", "interrupted: signal"),
+                    "broken": ("failed", "failed: runaway: "),
+                    "never": ("not started", "missing: no run directory")}
+        for name, (status, reason) in expected.items():
+            row = rows[name]
+            self.assertEqual(row["status"], status, name)
+            self.assertTrue(row["reason"].startswith(reason), (name, row["reason"]))
+            for column in value_columns(row):
+                self.assertEqual(row[column], "", (name, column))
+        # report.md: the same empty cells, the reason, no run length reached.
+        md = (self.tmp / "states_report" / "report.md").read_text()
+        table = markdown_rows(md)
+        for name in expected:
+            for column in ("drag_mean_N", "Z_cell", "N_cell", "run_length_s"):
+                self.assertEqual(table[name][column], "", (name, column))
+        self.assertIn("run lengths reached (simulated time): none.", md)
+        self.assertIn("- `broken`: failed after 2 attempt(s): runaway: ", md)
+        self.assertRegex(md, r"- `wide`: interrupted( after 1 attempt\(s\))?: signal")
+        self.assertRegex(md, r"- `never`: not started( after 1 attempt\(s\))?: missing: no run "
+                             "directory")
+        # Nothing of theirs is averaged: no window drag, no point of a curve.
+        sweep = load_sweep(sw)
+        self.assertEqual(drag_windows(sweep.cases, [0.0, 0.15]), [])
+        self.assertEqual(over_seeds(sweep.table(), "gap_d", "drag_mean_N"), [])
+        # Beside completed cases (the sweep itself): they keep their values, the failed case's
+        # per-intruder drag columns are empty too.
+        done = granbox("report", "sw", "-o", "states_whole_report", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        whole = {r["case"]: r for r in read_rows(self.tmp / "states_whole_report" / "cases.csv")}
+        self.assertEqual(whole["wide"]["reason"], "")
+        self.assertEqual(float(whole["wide"]["drag_mean_N"]), summary["drag_mean_over_intruders_N"])
+        self.assertIn("drag_lower_N", whole["broken"])
+        for name in ("broken", "never"):
+            for column in value_columns(whole[name]):
+                self.assertEqual(whole[name][column], "", (name, column))
+        table = markdown_rows((self.tmp / "states_whole_report" / "report.md").read_text())
+        self.assertEqual(table["broken"]["drag_lower_N"], "")
+        self.assertNotEqual(table["wide"]["drag_lower_N"], "")
+
+    def _variants_sweep(self, name, variants):
+        """A sweep directory whose cases are copies of the completed case "wide", each changed
+        by one function of its run directory, with a sweep.json as granbox sweep writes it."""
+        sw = self.tmp / name
+        sw.mkdir()
+        manifest = json.loads((self.tmp / "sw" / "sweep.json").read_text())
+        wide = next(c for c in manifest["cases"] if c["name"] == "wide")
+        manifest["cases"] = []
+        for k, (case, change) in enumerate(variants.items()):
+            shutil.copytree(self.tmp / "sw" / "wide", sw / case)
+            change(sw / case)
+            manifest["cases"].append(dict(wide, index=k + 1, name=case, run_dir=case))
+        (sw / "sweep.json").write_text(json.dumps(manifest, indent=2))
+        return sw
+
+    def test_a_corrupt_run_directory_is_reported_corrupt_not_completed(self):
+        def summary_edit(edit):
+            def change(run_dir):
+                s = json.loads((run_dir / "summary.json").read_text())
+                edit(s)
+                (run_dir / "summary.json").write_text(json.dumps(s, indent=2))  # NaN as NaN
+            return change
+
+        def text(file, content):
+            return lambda run_dir: (run_dir / file).write_text(content(run_dir / file))
+
+        def remove(file):
+            return lambda run_dir: (run_dir / file).unlink()
+
+        variants = {  # case -> (change of the completed run directory, what the reason says)
+            "truncated": (text("summary.json", lambda p: p.read_text()[:len(p.read_text()) // 2]),
+                          "summary.json truncated"),
+            "not_json": (text("summary.json", lambda p: "drag = 0.1\n"), "summary.json not JSON"),
+            "empty": (text("summary.json", lambda p: ""), "summary.json empty"),
+            "a_list": (text("summary.json", lambda p: "[1, 2]\n"), "summary.json is a JSON list"),
+            "no_status": (summary_edit(lambda s: s.pop("status")), "summary.json lacks status"),
+            "no_end_reason": (summary_edit(lambda s: s.pop("end_reason")),
+                              "summary.json lacks end_reason"),
+            "no_drag": (summary_edit(lambda s: s.pop("intruder")),
+                        "summary.json lacks the intruder drag entries"),
+            "null_drag": (summary_edit(lambda s: s.update(drag_mean_over_intruders_N=None)),
+                          "drag_mean_over_intruders_N is null"),
+            "nan_drag": (summary_edit(lambda s: s["intruder"][1].update(drag_mean_N=math.nan)),
+                         "intruder 1 drag_mean_N is NaN"),
+            "done_but_failed": (summary_edit(lambda s: s.update(status="failed")),
+                                'says status "failed" but DONE exists'),
+            "done_no_summary": (remove("summary.json"), "no summary.json (DONE exists)"),
+            "no_scene": (remove("scene.toml"), "scene.toml missing"),
+            "bad_scene": (text("scene.toml", lambda p: p.read_text()[:40] + "\n[run\n"),
+                          "scene.toml not TOML"),
+            "good": (lambda run_dir: None, None),
+        }
+        sw = self._variants_sweep("sw_corrupt", {k: v[0] for k, v in variants.items()})
+        sweep = load_sweep(sw)
+        for case in sweep.cases:
+            expected = variants[case.name][1]
+            if expected is None:
+                self.assertEqual((case.status, case.run.reason), ("completed", ""))
+                continue
+            self.assertEqual(case.status, "corrupt", case.name)
+            self.assertTrue(case.run.reason.startswith("corrupt: "), case.run.reason)
+            self.assertIn(expected, case.run.reason, case.name)
+        self.assertEqual(len(sweep.incomplete()), len(variants) - 1)
+        # Only the good copy is averaged: windows, curves.
+        self.assertEqual([r["case"] for r in drag_windows(sweep.cases, [0.0, 0.15])], ["good"])
+        self.assertEqual([p["n"] for p in over_seeds(sweep.table(), "gap_d", "drag_mean_N")], [1])
+        done = granbox("report", "sw_corrupt", "-o", "corrupt_report", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        rows = {r["case"]: r for r in read_rows(self.tmp / "corrupt_report" / "cases.csv")}
+        wide = json.loads((self.tmp / "sw" / "wide" / "summary.json").read_text())
+        self.assertEqual(float(rows["good"]["drag_mean_N"]), wide["drag_mean_over_intruders_N"])
+        for name, (_, expected) in variants.items():
+            if expected is None:
+                continue
+            self.assertEqual(rows[name]["status"], "corrupt", name)
+            self.assertIn(expected, rows[name]["reason"], name)
+            for column in value_columns(rows[name]):
+                self.assertEqual(rows[name][column], "", (name, column))
+        md = (self.tmp / "corrupt_report" / "report.md").read_text()
+        self.assertIn("- `truncated`: corrupt: summary.json truncated", md)
+        self.assertIn(f"{len(variants) - 1} case(s) not completed are left out of the plots", md)
+
+    def test_a_completed_run_without_drag_samples_has_no_drag(self):
+        # granbox writes a drag of 0 (with "samples": 0) when no sample interval began after
+        # run.drag_skip, and a single intruder's time_to_final_s of 0 (no pair): no values.
+        (self.tmp / "nodrag.toml").write_text(NO_DRAG_SAMPLES)
+        done = granbox("run", "nodrag.toml", "-o", "nodrag", "-q", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        summary = json.loads((self.tmp / "nodrag" / "summary.json").read_text())
+        self.assertEqual(summary["intruder"][0]["samples"], 0)
+        self.assertEqual(summary["measures"]["network"]["cell"]["Z"]["samples"], 0)
+        done = granbox("report", "nodrag", "-o", "nodrag_report", cwd=self.tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        [row] = read_rows(self.tmp / "nodrag_report" / "cases.csv")
+        self.assertEqual(row["status"], "completed")
+        self.assertEqual(row["reason"], "no drag samples after run.drag_skip (drag left empty)")
+        for column in ("drag_mean_N", "drag_stderr_N", "drag_intruder_N",
+                       "drag_intruder_stderr_N", "time_to_final_s", "Z_cell", "N_cell",
+                       "rho_moving_roi"):
+            self.assertEqual(row[column], "", column)
+        self.assertAlmostEqual(float(row["run_length_s"]), 0.15, places=6)
+        self.assertEqual(float(row["wall_time_s"]), summary["wall_time_s"])
+
+    def test_a_sweep_json_that_describes_no_sweep_is_refused(self):
+        good = json.loads((self.tmp / "sw" / "sweep.json").read_text())
+        check_manifest(self.tmp / "sw" / "sweep.json", good)  # the real one passes
+        for name, (content, says) in manifest_variants(good).items():
+            sw = self.tmp / f"manifest_{name}"
+            shutil.copytree(self.tmp / "sw", sw)
+            (sw / "sweep.json").write_text(content if isinstance(content, str) else
+                                           json.dumps(content, indent=2))
+            with self.assertRaises(SweepFormatError, msg=name):
+                load_sweep(sw)
+            done = granbox("report", sw.name, "-o", f"{sw.name}_report", cwd=self.tmp)
+            self.assertEqual(done.returncode, 2, (name, done.stderr))
+            lines = done.stderr.splitlines()
+            self.assertEqual(len(lines), 1, (name, done.stderr))
+            self.assertTrue(lines[0].startswith(f"error: {sw.name}/sweep.json: "), lines[0])
+            self.assertIn(says, lines[0], name)
+            self.assertRegex(lines[0], r" \(expected .+\)$", name)
+            self.assertFalse((self.tmp / f"{sw.name}_report").exists(), name)
+            self.assertFalse((sw / "report").exists(), name)
+        # A case directory is read with its sweep's sweep.json: a bad one is refused too.
+        done = granbox("report", "manifest_other_format/narrow", "-o", "case_report",
+                       cwd=self.tmp)
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("manifest_other_format/sweep.json: format", done.stderr)
+        self.assertFalse((self.tmp / "case_report").exists())
+        # So is a reference, before anything is written.
+        for reference in ("manifest_empty_object", "no_such_dir"):
+            out = self.tmp / f"ref_report_{reference}"
+            done = granbox("report", "sw", "-o", out.name, "--reference", reference,
+                           cwd=self.tmp)
+            self.assertEqual(done.returncode, 2, done.stderr)
+            self.assertEqual(len(done.stderr.splitlines()), 1, done.stderr)
+            self.assertTrue(done.stderr.startswith(f"error: {reference}"), done.stderr)
+            self.assertFalse(out.exists(), reference)
+            stderr = io.StringIO()
+            with contextlib.redirect_stderr(stderr):
+                code = report_main([str(self.tmp / "sw"), "-o", str(out), "--reference",
+                                    str(self.tmp / reference)])
+            self.assertEqual((code, len(stderr.getvalue().splitlines())), (2, 1), stderr.getvalue())
+            self.assertFalse(out.exists(), reference)
+
     def test_not_a_sweep(self):
         with self.assertRaises(FileNotFoundError):
             load_sweep(self.tmp)
@@ -445,6 +729,29 @@ class SeriesVariationTest(unittest.TestCase):
         self.assertAlmostEqual(v["F_seeds"], 49.0, places=10)
         self.assertAlmostEqual(v["p_blocked"], 1 / 28, places=12)  # F(2, 2): 1/(1 + f)
         self.assertAlmostEqual(v["p_seeds"], 1 - 7 / math.sqrt(51), places=10)  # t(2), t = 7
+
+
+class ManifestCheckTest(unittest.TestCase):
+    """check_manifest against what granbox sweep writes (no runs needed)."""
+
+    GOOD = {"format": "granbox-sweep 1", "series": "pytiny", "source": "/x/series.toml",
+            "form": "cases", "overrides": [], "engine": "", "granbox": "/x/granbox",
+            "cases": [{"index": 1, "name": "narrow", "values": {"intruders.dy_d": 1.5},
+                       "engine": "box2d", "threads": 1, "run_dir": "narrow"},
+                      {"index": 2, "name": "wide", "values": {"intruders.dy_d": 2.5},
+                       "engine": "box2d", "threads": 1, "run_dir": "wide"}]}
+
+    def test_every_variant_is_refused_with_what_is_wrong_and_expected(self):
+        check_manifest(Path("sw/sweep.json"), self.GOOD)
+        for name, (content, says) in manifest_variants(self.GOOD).items():
+            if isinstance(content, str):
+                continue  # file contents: read_manifest's (the test above, on files)
+            with self.assertRaises(SweepFormatError, msg=name) as caught:
+                check_manifest(Path("sw/sweep.json"), content)
+            message = str(caught.exception)
+            self.assertTrue(message.startswith("sw/sweep.json: "), message)
+            self.assertIn(says, message, name)
+            self.assertRegex(message, r" \(expected .+\)$", name)
 
 
 if __name__ == "__main__":
