@@ -1,4 +1,5 @@
-// granbox analyze RUN_DIR: every measure recomputed from the run's saved snapshots.
+// granbox analyze RUN_DIR: every measure recomputed from the run's saved snapshots, written to
+// RUN_DIR/analysis (or -o DIR), never into a run's own outputs.
 #include <filesystem>
 #include <iostream>
 
@@ -6,13 +7,76 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "measure/measures.h"
+#include "output/run_output.h"
 #include "output/snapshot_io.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The absolute path, symbolic links of its existing part resolved, without "." / ".." or a
+// trailing separator: two spellings of one directory compare equal.
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+  if (ec) r = fs::absolute(p);
+  r = r.lexically_normal();
+  while (!r.has_filename() && r != r.root_path()) r = r.parent_path();
+  return r;
+}
+
+bool is_run_directory(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && fs::exists(dir / "scene.toml", ec);
+}
+
+// Refuses (InputError, exit 2) an analysis directory that would write into a run's own
+// outputs: the run directory itself, another run directory (one holding scene.toml), or a
+// directory inside a run that is one of the run's own entries (fields/, snapshots/, ...)
+// rather than under its analysis/ or beside its entries under a name of its own.
+void check_analysis_target(const std::string& run_dir, const std::string& out_dir) {
+  const fs::path run = resolved(run_dir), out = resolved(out_dir);
+  const std::string advice =
+      "; analyze writes into RUN_DIR/analysis (the default) or a directory outside any run";
+  if (out == run)
+    throw InputError(out_dir, 0, "",
+                     "is the run directory itself: analyze never writes over a run's own "
+                     "outputs (summary.json, network.csv, ...)" +
+                         advice);
+  // The nearest run directory that holds out, out included.
+  for (fs::path p = out;; p = p.parent_path()) {
+    if (is_run_directory(p)) {
+      if (p == out)
+        throw InputError(out_dir, 0, "",
+                         "is a granbox run directory (it holds scene.toml): analyze never "
+                         "writes over a run's own outputs" +
+                             advice);
+      const fs::path rel = out.lexically_relative(p);
+      auto part = rel.begin();
+      const std::string first = part->string();
+      if (first == "analysis") {
+        ++part;
+        if (part == rel.end() || !granbox_writes_entry(OutputLayout::analysis, part->string()))
+          return;
+        throw InputError(out_dir, 0, "",
+                         "is inside the analysis of " + p.string() + " (its " + part->string() +
+                             "): an analysis goes into a directory of its own" + advice);
+      }
+      if (granbox_writes_entry(OutputLayout::run, first))
+        throw InputError(out_dir, 0, "",
+                         "is inside the run " + p.string() + ", in its own " + first +
+                             ": analyze never writes into a run's own outputs" + advice);
+      return;
+    }
+    if (p == p.root_path() || p.parent_path() == p) return;
+  }
+}
+
+}  // namespace
 
 int analyze_command(const std::string& run_dir, const std::string& out_arg, bool force) {
-  namespace fs = std::filesystem;
   const std::string out_dir = out_arg.empty() ? run_dir + "/analysis" : out_arg;
   Scene scene;
   std::vector<std::string> files;
@@ -23,14 +87,23 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
     if (files.empty())
       throw InputError(run_dir, 0, "",
                        "no snapshot files under snapshots/ (was output.contacts off?)");
-    if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !force)
-      throw InputError(out_dir, 0, "",
-                       "analysis directory is not empty; pass --force to replace it");
+    check_analysis_target(run_dir, out_dir);
+    std::error_code ec;
+    if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+      throw InputError(out_dir, 0, "", "exists and is not a directory");
+    if (fs::exists(out_dir, ec) && !fs::is_empty(out_dir, ec)) {
+      if (!force)
+        throw InputError(out_dir, 0, "",
+                         "analysis directory is not empty; pass --force to replace it");
+      refuse_foreign_entries(out_dir, OutputLayout::analysis,
+                             "--force replaces only what an earlier granbox analyze wrote");
+    }
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
   try {
+    if (force) remove_granbox_outputs(out_dir, OutputLayout::analysis);
     fs::create_directories(out_dir);
     std::size_t next = 0;
     nlohmann::json summary = analyze_snapshots(

@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
                   "with --resume: run on to T s of simulated time, longer than the run's "
                   "run.duration (also continues a run that completed by its duration)");
   run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
-  run->add_flag("--force", run_args.force, "replace an earlier granbox run in the directory");
+  run->add_flag("--force", run_args.force,
+                "replace what an earlier granbox run wrote in the directory (refused, "
+                "nothing removed, if it holds anything else)");
   run->add_flag("-q,--quiet", run_args.quiet, "no progress line");
 
   granbox::CompareArgs compare_args;
@@ -70,8 +72,12 @@ int main(int argc, char** argv) {
   CLI::App* analyze =
       app.add_subcommand("analyze", "recompute every measure from a run's saved snapshots");
   analyze->add_option("run_dir", analyze_dir, "run directory")->required();
-  analyze->add_option("-o,--output", analyze_out, "output directory (default RUN_DIR/analysis)");
-  analyze->add_flag("--force", analyze_force, "replace an earlier analysis");
+  analyze->add_option("-o,--output", analyze_out,
+                      "output directory (default RUN_DIR/analysis; never the run directory, "
+                      "another run or a run's own folders)");
+  analyze->add_flag("--force", analyze_force,
+                    "replace what an earlier analysis wrote there (refused if the directory "
+                    "holds anything else)");
 
   granbox::RenderArgs render_args;
   CLI::App* render = app.add_subcommand("render", "draw movie frames from a run's snapshots");
