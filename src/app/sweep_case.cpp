@@ -16,9 +16,11 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "app/command_support.h"
 #include "app/sweep_dir.h"
+#include "app/sweep_lock.h"
 #include "core/error.h"
 #include "output/atomic_file.h"
 
@@ -71,6 +73,13 @@ int run_child(const std::vector<std::string>& argv, int log_fd) {
   return WEXITSTATUS(status);
 }
 
+// Empties the lock file (it no longer names a running process) and releases the lock.
+void release_lock(int lock_fd) {
+  if (::ftruncate(lock_fd, 0) != 0) {  // best effort
+  }
+  ::close(lock_fd);
+}
+
 std::string outcome_name(int code) {
   if (code == 0) return "completed";
   if (code == 2) return "bad_input";
@@ -103,11 +112,6 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     std::cerr << name << ": complete (DONE), skipped\n";
     return 0;
   }
-  if (!fs::exists(run_dir / "scene.toml") && !fs::exists(run_dir / "checkpoint.bin")) {
-    std::cerr << "error: " << run_dir.string()
-              << ": no scene.toml; expand the sweep again with granbox sweep\n";
-    return 2;
-  }
 
   struct sigaction sa = {};
   sa.sa_handler = on_case_signal;
@@ -116,24 +120,52 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
   sigaction(SIGTERM, &sa, nullptr);
 
   const fs::path logs = fs::path(sweep_dir) / "logs";
-  fs::create_directories(logs);
-  // One process per case at a time (a local sweep and a Slurm array on the same directory,
-  // say). The lock is inherited by the run, so it holds while the run does.
+  std::error_code logs_ec;
+  fs::create_directories(logs, logs_ec);
+  // One process per case at a time (two cooperating sweeps, a local sweep and a Slurm array on
+  // the same directory, say). The lock is inherited by the run, so it holds while the run
+  // does; it names this process (app/sweep_lock.h), so that a cooperating sweep waits for it.
   const std::string lock_path = (logs / (name + ".lock")).string();
   const int lock_fd = ::open(lock_path.c_str(), O_WRONLY | O_CREAT, 0644);
-  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+  bool locked = false;
+  // A cooperating sweep may test the lock for a moment (lock_is_held): try again briefly.
+  for (int attempt = 0; lock_fd >= 0 && attempt < 3 && !locked; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    locked = ::flock(lock_fd, LOCK_EX | LOCK_NB) == 0;
+  }
+  if (!locked) {
     std::cerr << name << ": " << (lock_fd < 0 ? "cannot open " + lock_path : "running elsewhere")
               << " (" << lock_path << "), not started here\n";
     return kCaseBusy;
+  }
+  const std::string holder = lock_holder_line();
+  if (::ftruncate(lock_fd, 0) != 0 || ::pwrite(lock_fd, holder.data(), holder.size(), 0) < 0) {
+    // Best effort: without it a cooperating sweep reports the case as running elsewhere.
+  }
+  // Another process may have completed the case between the check above and the lock.
+  if (fs::exists(run_dir / "DONE")) {
+    release_lock(lock_fd);
+    std::cerr << name << ": complete (DONE), skipped\n";
+    return 0;
+  }
+  if (!fs::exists(run_dir / "scene.toml") && !fs::exists(run_dir / "checkpoint.bin")) {
+    release_lock(lock_fd);
+    std::cerr << "error: " << run_dir.string()
+              << ": no scene.toml; expand the sweep again with granbox sweep\n";
+    return 2;
   }
   const std::string log_path = (logs / (name + ".log")).string();
   const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log_fd < 0) {
     std::cerr << "error: cannot open " << log_path << ": " << std::strerror(errno) << "\n";
+    release_lock(lock_fd);
     return 1;
   }
   const std::string self = self_executable();
-  json record = {{"case", name}, {"attempts", json::array()}};
+  // Who ran the case: a local sweep tells the cases it ran from those another process ran.
+  json record = {{"case", name},
+                 {"runner", {{"pid", static_cast<long long>(getpid())}, {"host", this_host()}}},
+                 {"attempts", json::array()}};
   int code = 1;
   bool resume_failed = false;
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
@@ -193,6 +225,7 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
   }
+  release_lock(lock_fd);
   const std::size_t attempts = record["attempts"].size();
   std::cerr << name << ": " << outcome_name(code) << " (exit " << code << ", " << attempts
             << (attempts == 1 ? " attempt" : " attempts") << "; log " << log_path << ")\n";

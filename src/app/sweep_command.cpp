@@ -1,7 +1,12 @@
 // granbox sweep SERIES: expand a series into a sweep directory (docs/sweep.md), then run its
 // cases locally (sweep_local.cpp) or emit them for GNU parallel or a Slurm job array. Also the
 // series side of `granbox check`.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +71,29 @@ int max_threads(const Series& series) {
   return threads;
 }
 
+// An exclusive flock on the sweep directory itself (made when absent: nothing else is written
+// before the checks), held while the sweep is expanded. Best effort: where the file system
+// cannot lock a directory, the expansion goes on unlocked.
+class ExpansionLock {
+ public:
+  explicit ExpansionLock(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) fs::create_directories(dir, ec);
+    fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0) return;
+    while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  ~ExpansionLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ExpansionLock(const ExpansionLock&) = delete;
+  ExpansionLock& operator=(const ExpansionLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // True if the case's earlier scene is `now` but for a shorter run.duration.
 bool only_shorter(const fs::path& scene_file, const Scene& now) {
   Scene before;
@@ -86,6 +114,9 @@ bool only_shorter(const fs::path& scene_file, const Scene& now) {
 void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& dir) {
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError(dir.string(), 0, "", "exists and is not a directory");
+  // Two sweeps started into one directory at once expand it one after the other (the second
+  // finds the first's expansion, the same, and they share the cases: sweep_local.cpp).
+  const ExpansionLock lock(dir);
   if (fs::exists(dir) && !fs::is_empty(dir) && !fs::exists(dir / "sweep.json"))
     throw InputError(dir.string(), 0, "",
                      "directory is not empty and holds no sweep (no sweep.json); choose another "
@@ -159,7 +190,13 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
     const fs::path scene_file = dir / c.name / "scene.toml";
     if (!fs::exists(scene_file) && !fs::exists(dir / c.name / "checkpoint.bin")) {
       fs::create_directories(dir / c.name);
-      write_file_atomic(scene_file.string(), texts[k]);
+      try {
+        write_file_atomic(scene_file.string(), texts[k]);
+      } catch (const std::exception&) {
+        // A cooperating sweep's fresh run of the case wrote its scene.toml at this moment (a
+        // fresh run replaces the one there): that one is the case's.
+        if (!fs::exists(scene_file)) throw;
+      }
     }
   }
   write_file_atomic((dir / "sweep.json").string(), manifest.dump(2) + "\n");

@@ -23,6 +23,7 @@
 
 #include "app/command_support.h"
 #include "app/sweep_dir.h"
+#include "app/sweep_lock.h"
 #include "scene/sweep.h"
 
 extern char** environ;
@@ -122,15 +123,14 @@ class LocalSweep {
       : series_(series), dir_(std::move(dir)), jobs_(jobs), quiet_(quiet) {}
 
   int run() {
-    std::vector<std::size_t> pending;
     for (std::size_t k = 0; k < series_.cases.size(); ++k) {
       if (fs::exists(dir_ / series_.cases[k].name / "DONE"))
         ++skipped_;
       else
-        pending.push_back(k);
+        pending_.push_back(k);
     }
     std::cerr << "sweep " << series_.name << ": " << series_.cases.size() << " cases, " << skipped_
-              << " already complete, " << pending.size() << " to run on " << jobs_
+              << " already complete, " << pending_.size() << " to run on " << jobs_
               << (jobs_ == 1 ? " worker" : " workers") << " -> " << dir_.string() << "\n";
     struct sigaction sa = {};
     sa.sa_handler = on_sweep_signal;
@@ -138,16 +138,16 @@ class LocalSweep {
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
     start_ = std::chrono::steady_clock::now();
-    std::size_t next = 0;
     bool forwarded = false;
     auto last_line = start_;
+    auto last_look = start_;
     bool finished_one = false;
-    while (next < pending.size() || !running_.empty()) {
-      while (!g_sweep_signal.load() && next < pending.size() &&
+    while (next_ < pending_.size() || !running_.empty() || !waiting_.empty()) {
+      while (!g_sweep_signal.load() && next_ < pending_.size() &&
              static_cast<int>(running_.size()) < jobs_)
-        start_case(pending[next++]);
+        start_case(pending_[next_++]);
       if (finished_one) {  // after the freed workers took their next cases
-        progress(pending.size() - next);
+        progress();
         last_line = std::chrono::steady_clock::now();
         finished_one = false;
       }
@@ -155,26 +155,48 @@ class LocalSweep {
         for (const auto& [pid, k] : running_) kill(pid, SIGTERM);
         forwarded = true;
       }
-      if (running_.empty()) break;
+      if (g_sweep_signal.load()) {
+        // Interrupted: the cases another process runs are its own; stop waiting for them.
+        for (const auto& [k, since] : waiting_) busy_.push_back(series_.cases[k].name);
+        waiting_.clear();
+      }
+      if (running_.empty() && waiting_.empty() && (next_ == pending_.size() || forwarded)) break;
       int status = 0;
-      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      const pid_t pid = running_.empty() ? 0 : waitpid(-1, &status, WNOHANG);
       if (pid > 0) {
         finish_case(pid, status);
         finished_one = true;
         continue;
       }
+      if (!waiting_.empty() &&
+          std::chrono::steady_clock::now() - last_look > std::chrono::milliseconds(500)) {
+        last_look = std::chrono::steady_clock::now();
+        if (look_at_waiting()) {
+          finished_one = true;
+          continue;
+        }
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       // A terminal gets the line redrawn every second; a log file one line a minute.
       const auto every = std::chrono::seconds(isatty(STDERR_FILENO) ? 1 : 60);
       if (!quiet_ && std::chrono::steady_clock::now() - last_line > every) {
-        progress(pending.size() - next);
+        progress();
         last_line = std::chrono::steady_clock::now();
       }
     }
-    return summarize(pending.size() - next);
+    return summarize();
   }
 
  private:
+  std::string lock_path(std::size_t k) const {
+    return (dir_ / "logs" / (series_.cases[k].name + ".lock")).string();
+  }
+
+  static void print_line(const std::string& name, const std::string& line) {
+    if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K";
+    std::cerr << "  " << name << ": " << line << "\n";
+  }
+
   void start_case(std::size_t k) {
     const std::string self = self_executable();
     const std::vector<std::string> argv = {self, "sweep-case", dir_.string(),
@@ -194,7 +216,22 @@ class LocalSweep {
     if (rc != 0) throw std::runtime_error("cannot start " + self + ": " + std::strerror(rc));
     running_[pid] = k;
     started_at_[k] = std::chrono::steady_clock::now();
+    started_file_time_[k] = fs::file_time_type::clock::now();
     start_fraction_[k] = simulated_fraction(k);  // a resumed run starts part way
+  }
+
+  // The case's logs/<case>.json when it was written since `since` (file times are coarse: a
+  // margin of 2 s), else null.
+  json fresh_record(const std::string& name, fs::file_time_type since) const {
+    const fs::path path = dir_ / "logs" / (name + ".json");
+    std::error_code ec;
+    const auto written = fs::last_write_time(path, ec);
+    if (ec || written + std::chrono::seconds(2) < since) return nullptr;
+    try {
+      return json::parse(read_text_file(path.string()));
+    } catch (const std::exception&) {
+      return nullptr;
+    }
   }
 
   void finish_case(pid_t pid, int status) {
@@ -204,21 +241,36 @@ class LocalSweep {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_[k]).count();
     const std::string& name = series_.cases[k].name;
-    json record;
-    try {
-      record = json::parse(read_text_file(dir_ / "logs" / (name + ".json")));
-    } catch (const std::exception&) {
-    }
-    const std::size_t attempts = record.contains("attempts") ? record["attempts"].size() : 1;
+    const json record = fresh_record(name, started_file_time_[k]);
+    // sweep-case writes its record only when it ran the case, naming itself; one that found
+    // the case complete (another process ran it meanwhile) writes none.
+    const bool ran_here = record.is_object() && record.contains("runner") &&
+                          record["runner"].value("pid", 0LL) == static_cast<long long>(pid) &&
+                          record["runner"].value("host", std::string()) == this_host();
+    const std::size_t attempts =
+        record.is_object() && record.contains("attempts") ? record["attempts"].size() : 1;
     const std::string log = (dir_ / "logs" / (name + ".log")).string();
     std::string line;
-    if (code == 0) {
-      ++completed_;
+    if (code == 0 && !ran_here) {
+      elsewhere_.push_back(name);
+      line = "complete, run by another process";
+    } else if (code == 0) {
+      ran_here_.push_back(name);
       wall_total_ += wall;
       line = "complete in " + format_duration(wall) + (attempts > 1 ? " (after a retry)" : "");
     } else if (code == 3) {
-      busy_.push_back(name);
-      line = "running elsewhere (another process holds " + name + ".lock), not started here";
+      const LockHolder holder = read_lock_holder(lock_path(k));
+      if (holder.alive() || !lock_is_held(lock_path(k))) {
+        // A cooperating sweep (another shell, another machine on the shared directory) runs
+        // it: wait for it, then read how it ended.
+        waiting_[k] = started_file_time_[k];
+        line = "running in another process" +
+               (holder.known ? " (granbox sweep-case, " + holder.text() + ")" : std::string()) +
+               "; waiting for it";
+      } else {
+        busy_.push_back(name);
+        line = "running elsewhere (another process holds " + name + ".lock), not started here";
+      }
     } else if (code > 128) {
       interrupted_.push_back(name);
       line = "interrupted (exit " + std::to_string(code) + "); the next sweep resumes it";
@@ -228,19 +280,52 @@ class LocalSweep {
              std::to_string(code) + ", " + std::to_string(attempts) +
              (attempts == 1 ? " attempt" : " attempts") + "); log " + log;
     }
-    if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K";
-    std::cerr << "  " << name << ": " << line << "\n";
+    print_line(name, line);
   }
 
-  void progress(std::size_t unstarted) {
+  // The cases another process was running when this sweep came to them: one whose lock is
+  // free now is complete (DONE), failed there (its fresh logs/<case>.json says so), or else
+  // (interrupted there) taken up here. Returns whether one was settled.
+  bool look_at_waiting() {
+    bool settled = false;
+    for (auto it = waiting_.begin(); it != waiting_.end();) {
+      const std::size_t k = it->first;
+      if (lock_is_held(lock_path(k))) {
+        ++it;
+        continue;
+      }
+      const std::string& name = series_.cases[k].name;
+      const json record = fresh_record(name, it->second);
+      const std::string status = record.is_object() ? record.value("status", std::string()) : "";
+      if (fs::exists(dir_ / name / "DONE")) {
+        elsewhere_.push_back(name);
+        print_line(name, "complete, run by another process");
+      } else if (status == "failed" || status == "bad_input") {
+        failed_.push_back(name);
+        print_line(name, "failed in another process (" + status + ", exit " +
+                             std::to_string(record.value("exit_code", 1)) + "); log " +
+                             (dir_ / "logs" / (name + ".log")).string());
+      } else {
+        pending_.push_back(k);
+        print_line(name, "no longer running in another process and not complete: runs here");
+      }
+      it = waiting_.erase(it);
+      settled = true;
+    }
+    return settled;
+  }
+
+  void progress() {
     if (quiet_) return;
+    const std::size_t unstarted = pending_.size() - next_;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const std::size_t done = skipped_ + completed_ + failed_.size();
+    const std::size_t done = skipped_ + ran_here_.size() + elsewhere_.size() + failed_.size();
     // Remaining wall time: each running case from its simulated-time rate since it started,
     // each unstarted case at the mean wall time of a whole case; spread over the workers.
     // Runs that end early (far wall, stalled) make it an upper bound.
-    double per_case = completed_ > 0 ? wall_total_ / static_cast<double>(completed_) : 0.0;
+    const std::size_t completed = ran_here_.size();
+    double per_case = completed > 0 ? wall_total_ / static_cast<double>(completed) : 0.0;
     double remaining = 0.0, whole_sum = 0.0;
     int rated = 0;
     std::string percents;
@@ -259,7 +344,7 @@ class LocalSweep {
     }
     if (per_case == 0.0 && rated > 0) per_case = whole_sum / rated;
     std::string eta = "?";
-    if (per_case > 0.0 && (rated == static_cast<int>(running_.size()) || completed_ > 0)) {
+    if (per_case > 0.0 && (rated == static_cast<int>(running_.size()) || completed > 0)) {
       if (rated < static_cast<int>(running_.size()))
         remaining += per_case * static_cast<double>(running_.size() - rated);
       remaining += per_case * static_cast<double>(unstarted);
@@ -268,8 +353,9 @@ class LocalSweep {
     std::ostringstream s;
     s << "sweep " << series_.name << ": " << done << "/" << series_.cases.size() << " done ("
       << skipped_ << " skipped, " << failed_.size() << " failed), " << running_.size() << " running"
-      << (percents.empty() ? "" : " (" + percents + ")") << "; elapsed " << format_duration(elapsed)
-      << ", ETA " << eta;
+      << (percents.empty() ? "" : " (" + percents + ")");
+    if (!waiting_.empty()) s << ", " << waiting_.size() << " in another process";
+    s << "; elapsed " << format_duration(elapsed) << ", ETA " << eta;
     if (isatty(STDERR_FILENO))
       std::cerr << "\r\033[K" << s.str() << std::flush;
     else
@@ -280,34 +366,46 @@ class LocalSweep {
     return run_progress((dir_ / series_.cases[k].name).string(), series_.cases[k].scene);
   }
 
-  int summarize(std::size_t unstarted) {
+  static std::string names(const std::vector<std::string>& list) {
+    std::string text;
+    for (const std::string& n : list) text.append(text.empty() ? "" : " ").append(n);
+    return text;
+  }
+
+  // "sweep S: 4 of 4 cases complete (0 skipped, 2 run here: a b; 2 run by another process: c
+  // d)", then what failed, was interrupted or is running elsewhere.
+  int summarize() {
+    const std::size_t unstarted = pending_.size() - next_;
     if (isatty(STDERR_FILENO) && !quiet_) std::cerr << "\n";
-    std::cerr << "sweep " << series_.name << ": " << skipped_ + completed_ << " of "
-              << series_.cases.size() << " cases complete (" << skipped_ << " skipped, "
-              << completed_ << " run now)";
-    if (!failed_.empty()) {
-      std::cerr << "; failed:";
-      for (const std::string& n : failed_) std::cerr << " " << n;
-    }
+    std::cerr << "sweep " << series_.name << ": " << skipped_ + ran_here_.size() + elsewhere_.size()
+              << " of " << series_.cases.size() << " cases complete (" << skipped_ << " skipped, "
+              << ran_here_.size() << " run here" << (ran_here_.empty() ? "" : ": ")
+              << names(ran_here_) << "; " << elsewhere_.size() << " run by another process"
+              << (elsewhere_.empty() ? "" : ": ") << names(elsewhere_) << ")";
+    if (!failed_.empty()) std::cerr << "; failed: " << names(failed_);
     if (!busy_.empty()) std::cerr << "; running elsewhere: " << busy_.size();
     if (!interrupted_.empty() || unstarted > 0)
       std::cerr << "; interrupted: " << interrupted_.size() << ", not started: " << unstarted;
     std::cerr << "\n";
     if (const int sig = g_sweep_signal.load()) return 128 + sig;
-    return failed_.empty() && interrupted_.empty() && busy_.empty() ? 0 : 1;
+    return failed_.empty() && interrupted_.empty() && busy_.empty() && unstarted == 0 ? 0 : 1;
   }
 
   const Series& series_;
   fs::path dir_;
   int jobs_;
   bool quiet_;
+  std::vector<std::size_t> pending_;  // the cases to start here, in order; taken up ones last
+  std::size_t next_ = 0;              // the next of pending_ to start
   std::map<pid_t, std::size_t> running_;
+  std::map<std::size_t, fs::file_time_type> waiting_;  // run by another process: since when
   std::map<std::size_t, std::chrono::steady_clock::time_point> started_at_;
+  std::map<std::size_t, fs::file_time_type> started_file_time_;
   std::map<std::size_t, double> start_fraction_;
   std::chrono::steady_clock::time_point start_;
-  std::size_t skipped_ = 0, completed_ = 0;
+  std::size_t skipped_ = 0;
   double wall_total_ = 0;
-  std::vector<std::string> failed_, interrupted_, busy_;
+  std::vector<std::string> ran_here_, elsewhere_, failed_, interrupted_, busy_;
 };
 
 }  // namespace
