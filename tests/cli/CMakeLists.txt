@@ -20,3 +20,9 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(python_report_test PROPERTIES LABELS "unit" TIMEOUT 300
     ENVIRONMENT "GRANBOX=$<TARGET_FILE:granbox>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
 endif()
+
+# granbox never deletes or overwrites what it did not write: run/compare --force, analyze -o,
+# two cooperating sweeps into one directory.
+granbox_add_test(NAME data_safety_test SOURCES data_safety_test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(data_safety_test granbox)
