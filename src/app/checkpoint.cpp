@@ -1,5 +1,8 @@
 #include "app/checkpoint.h"
 
+#include <bit>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -8,10 +11,10 @@
 namespace granbox {
 namespace {
 
-// Layout 4 adds the runaway margins seen so far; layout 3 (without them) is still read, its
-// margins start at zero.
-constexpr char kMagic[8] = {'G', 'B', 'C', 'K', 'P', 'T', '4', '\n'};
-constexpr char kMagic3[8] = {'G', 'B', 'C', 'K', 'P', 'T', '3', '\n'};
+// Layout 5 adds the identity and the checksum. Layouts 3 and 4 had neither: they are refused,
+// since nothing tells whether their bytes are what was written, or which run they continue.
+constexpr char kMagic[8] = {'G', 'B', 'C', 'K', 'P', 'T', '5', '\n'};
+constexpr std::string_view kOlderMagic = "GBCKPT";
 
 void put_string(ByteWriter& out, const std::string& s) {
   out.value<std::uint64_t>(s.size());
@@ -20,11 +23,46 @@ void put_string(ByteWriter& out, const std::string& s) {
 
 std::string get_string(ByteReader& r) { return std::string(r.raw(r.value<std::uint64_t>())); }
 
+// A resolved scene's "table.key" -> its line ("key = value  # comment"), in file order.
+std::map<std::string, std::string> scene_keys(const std::string& text) {
+  std::map<std::string, std::string> keys;
+  std::istringstream in(text);
+  std::string line, table;
+  while (std::getline(in, line)) {
+    if (line.empty() || line.front() == '#') continue;
+    if (line.front() == '[') {
+      table = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const std::size_t eq = line.find(" = ");
+    const std::string key = line.substr(0, eq);
+    keys[table.empty() ? key : table + "." + key] = line;
+  }
+  return keys;
+}
+
+// Keys a resume may change (checkpoint.h).
+bool may_change(const std::string& key) {
+  return key == "run.duration" || key == "run.threads" || key == "output.checkpoint_interval" ||
+         key == "name";
+}
+
 }  // namespace
+
+std::string checkpoint_build_format() {
+  return "granbox checkpoint layout 5; " +
+         std::string(std::endian::native == std::endian::little ? "little" : "big") +
+         "-endian; double " + std::to_string(sizeof(double)) + " bytes, pointer " +
+         std::to_string(sizeof(void*)) + " bytes";
+}
 
 std::string encode_checkpoint(const RunLoopState& s, const std::string& engine_state) {
   ByteWriter out;
   out.raw(std::string_view(kMagic, sizeof(kMagic)));
+  put_string(out, s.identity.scene);
+  out.value(s.identity.packing);
+  put_string(out, s.identity.engine);
+  put_string(out, s.identity.format);
   out.value(s.step);
   out.value(s.time);
   out.value(s.wall_time);
@@ -39,32 +77,83 @@ std::string encode_checkpoint(const RunLoopState& s, const std::string& engine_s
     put_string(out, o.bytes);
   }
   put_string(out, engine_state);
-  return out.take();
+  std::string bytes;
+  seal(out, bytes);
+  return bytes;
 }
 
 void decode_checkpoint(const std::string& bytes, const std::string& source, RunLoopState& s,
                        std::string& engine_state) {
-  ByteReader r(bytes, "checkpoint '" + source + "' is truncated or corrupt");
-  const bool layout4 = r.skip_prefix(std::string_view(kMagic, sizeof(kMagic)));
-  if (!layout4 && !r.skip_prefix(std::string_view(kMagic3, sizeof(kMagic3))))
-    throw std::runtime_error("'" + source + "' is not a granbox checkpoint (of this version)");
+  const std::string_view all(bytes);
+  if (all.substr(0, sizeof(kMagic)) != std::string_view(kMagic, sizeof(kMagic))) {
+    if (all.size() >= sizeof(kMagic) && all.substr(0, kOlderMagic.size()) == kOlderMagic)
+      throw std::runtime_error("checkpoint '" + source + "' was written by an older granbox (" +
+                               std::string(all.substr(0, 7)) +
+                               ": no checksum, no identity of its run); it cannot be verified, "
+                               "so it is not resumed: start the run again");
+    throw std::runtime_error("'" + source + "' is not a granbox checkpoint");
+  }
+  ByteReader r(unseal(all, "checkpoint '" + source + "'"),
+               "checkpoint '" + source + "' is truncated or corrupt");
+  r.skip_prefix(std::string_view(kMagic, sizeof(kMagic)));
+  s.identity.scene = get_string(r);
+  s.identity.packing = r.value<std::uint64_t>();
+  s.identity.engine = get_string(r);
+  s.identity.format = get_string(r);
+  if (s.identity.format != checkpoint_build_format())
+    throw std::runtime_error("checkpoint '" + source + "' was written by a build of another byte " +
+                             "format (" + s.identity.format +
+                             "; this build: " + checkpoint_build_format() + ")");
   s.step = r.value<std::int64_t>();
   s.time = r.value<double>();
   s.wall_time = r.value<double>();
   s.stalled_since = r.value<double>();
   s.energy.initial = r.value<double>();
   s.energy.drive_work = r.value<double>();
-  s.max_overlap_ratio = layout4 ? r.value<double>() : 0.0;
-  s.max_energy_ratio = layout4 ? r.value<double>() : 0.0;
+  s.max_overlap_ratio = r.value<double>();
+  s.max_energy_ratio = r.value<double>();
   const auto n = r.value<std::uint64_t>();
-  if (n > 1000) throw std::runtime_error("checkpoint '" + source + "' is corrupt");
+  if (n > 1000)
+    throw std::runtime_error("checkpoint '" + source + "' is corrupt (" + std::to_string(n) +
+                             " outputs, at byte " + std::to_string(r.offset()) + ")");
   s.observers.resize(n);
   for (ObserverState& o : s.observers) {
     o.name = get_string(r);
     o.bytes = get_string(r);
   }
   engine_state = get_string(r);
-  if (!r.done()) throw std::runtime_error("checkpoint '" + source + "' has trailing bytes");
+  if (!r.done())
+    throw std::runtime_error("checkpoint '" + source + "' has trailing bytes (from byte " +
+                             std::to_string(r.offset()) + ")");
+}
+
+std::string checkpoint_identity_mismatch(const CheckpointIdentity& saved,
+                                         const CheckpointIdentity& now) {
+  std::vector<std::string> changed;
+  const auto before = scene_keys(saved.scene);
+  const auto after = scene_keys(now.scene);
+  for (const auto& [key, line] : before) {
+    const auto it = after.find(key);
+    if ((it == after.end() || it->second != line) && !may_change(key)) changed.push_back(key);
+  }
+  for (const auto& [key, line] : after)
+    if (!before.count(key) && !may_change(key)) changed.push_back(key);
+  std::string why;
+  if (saved.engine != now.engine)
+    why = "it was written by the " + saved.engine + " engine, the run's scene names " + now.engine;
+  if (!changed.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < changed.size() && k < 8; ++k) list += (k ? ", " : "") + changed[k];
+    if (changed.size() > 8) list += " and " + std::to_string(changed.size() - 8) + " more";
+    why += (why.empty() ? "" : "; ") +
+           std::string("the scene differs from the one it continues in ") + list +
+           " (a resume may change only run.duration, run.threads and "
+           "output.checkpoint_interval)";
+  }
+  if (saved.packing != now.packing)
+    why += (why.empty() ? "" : "; ") +
+           std::string("the packing differs from the one it was made from (packing.txt changed)");
+  return why;
 }
 
 }  // namespace granbox

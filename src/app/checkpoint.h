@@ -1,10 +1,15 @@
 #pragma once
-// Checkpoint files: RUN_DIR/checkpoint.bin, written atomically. They hold the run loop's own
-// state (end-condition clock, energy ledger, runaway margins), the state of every run observer
-// (core/run_observer.h: drag accumulators, how much of each output file is valid, ...) and
-// the engine's state (Engine::save_state). Format: magic "GBCKPT4\n" ("GBCKPT3\n", without the
-// margins, is still read), then the loop's fields in order, u64 observer count, per observer its
-// name and bytes (each u64 length + bytes), then u64 length + engine bytes (core/byte_codec.h).
+// Checkpoint files: RUN_DIR/checkpoint.bin, written atomically. They hold what the run
+// continues (its identity: the resolved scene, the packing's fingerprint, the engine and the
+// build's byte format), the run loop's own state (end-condition clock, energy ledger, runaway
+// margins), the state of every run observer (core/run_observer.h: drag accumulators, how much
+// of each output file is valid, ...) and the engine's state (Engine::save_state).
+// Format (layout 5, core/byte_codec.h): magic "GBCKPT5\n"; the identity (each string a u64
+// length + bytes: scene text, u64 packing fingerprint, engine name, build format); the loop's
+// fields in order; u64 observer count, per observer its name and bytes; u64 length + engine
+// bytes; and last the u64 FNV-1a checksum of every byte before it, checked before anything is
+// decoded. Earlier layouts (3, 4: no checksum, no identity) are refused: they cannot be
+// verified.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,7 +23,20 @@ struct ObserverState {
   std::string bytes;  // RunObserver::save_state()
 };
 
+// What a checkpoint continues; a resume refuses one whose identity differs from its run's.
+struct CheckpointIdentity {
+  std::string scene;          // the resolved scene (write_scene_toml), comment lines dropped
+  std::uint64_t packing = 0;  // packing_fingerprint() of the run's packing
+  std::string engine;         // Engine::name()
+  std::string format;         // checkpoint_build_format() of the build that wrote it
+  bool operator==(const CheckpointIdentity&) const = default;
+};
+
+// This build's byte format: layout, byte order and type sizes (the files are raw bytes).
+std::string checkpoint_build_format();
+
 struct RunLoopState {
+  CheckpointIdentity identity;     // what the checkpoint continues
   std::int64_t step = 0;           // engine steps at the checkpoint
   double time = 0.0;               // simulated time at the checkpoint, s
   double wall_time = 0.0;          // wall time spent before, s
@@ -30,8 +48,16 @@ struct RunLoopState {
 };
 
 std::string encode_checkpoint(const RunLoopState& loop, const std::string& engine_state);
-// Throws std::runtime_error naming source when the bytes are not a whole checkpoint.
+// Throws std::runtime_error naming source (and the byte where the reading broke) when the
+// bytes are not a whole, undamaged checkpoint of this layout.
 void decode_checkpoint(const std::string& bytes, const std::string& source, RunLoopState& loop,
                        std::string& engine_state);
+
+// Why a resume of `saved` with the run's present identity `now` would not continue the same
+// run: one sentence naming the scene keys that changed, the packing or the engine; "" when
+// they agree. Scene keys a resume may change: run.duration (with --duration; longer only),
+// run.threads (dem results do not depend on it), output.checkpoint_interval and the name.
+std::string checkpoint_identity_mismatch(const CheckpointIdentity& saved,
+                                         const CheckpointIdentity& now);
 
 }  // namespace granbox

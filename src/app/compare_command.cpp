@@ -259,7 +259,9 @@ int compare_command(const CompareArgs& args) {
       scene = load_scene(a);  // the reader applies the engine's scene checks (registry)
     }
     dir = args.out_dir.empty() ? "runs/" + scene.name + "-compare" : args.out_dir;
-    if (!scene.prep.packing_file.empty()) load_packing(scene.prep.packing_file);
+    if (!scene.prep.packing_file.empty())
+      check_packing_for_scene(scene, load_packing(scene.prep.packing_file),
+                              scene.prep.packing_file);
     prepare_run_directory(dir, args.force);
   });
   if (refused != 0) return refused;

@@ -7,8 +7,10 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/command_support.h"
 #include "app/commands.h"
@@ -18,6 +20,7 @@
 #include "engines/engine.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
+#include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 
@@ -38,9 +41,8 @@ void install_signal_handlers() {
 
 std::string default_out_dir(const Scene& scene) { return "runs/" + scene.name; }
 
-// Loads the scene's packing file, or prepares a packing; the result is saved in the run dir.
+// Prepares the scene's packing (a scene without prep.packing_file); saved in the run dir.
 Packing obtain_packing(const Scene& scene, bool quiet) {
-  if (!scene.prep.packing_file.empty()) return load_packing(scene.prep.packing_file);
   std::function<void(double)> progress;
   if (!quiet)
     progress = [](double f) { std::fprintf(stderr, "\rpreparing packing: %3.0f%%", 100.0 * f); };
@@ -54,18 +56,42 @@ Packing obtain_packing(const Scene& scene, bool quiet) {
   }
 }
 
-// A loaded packing must fit the scene it is used with.
-void check_packing_matches(const Scene& scene, const Packing& packing) {
-  const auto mismatch = [&](const std::string& what) {
-    throw InputError(scene.source_path, 0, "prep.packing_file",
-                     "packing '" + scene.prep.packing_file + "' does not match the scene: " + what);
-  };
-  if (std::abs(packing.length_x - scene.cell.length_x) > 1e-12 ||
-      std::abs(packing.length_y - scene.cell.length_y) > 1e-12)
-    mismatch("cell size differs");
-  if (packing.periodic_x != scene.cell.periodic_x) mismatch("periodicity differs");
-  if (static_cast<std::size_t>(packing.intruder_count) != intruder_positions(scene).size())
-    mismatch("number of intruders differs");
+// The run directory's checkpoint must be whole and undamaged, and continue this scene (the
+// run directory's scene.toml, with --duration applied) on this packing: refused otherwise,
+// naming what differs, before anything in the directory changes.
+void verify_checkpoint(const std::string& dir, const Scene& scene, const Packing& packing) {
+  const std::string path = dir + "/checkpoint.bin";
+  RunLoopState saved;
+  std::string engine_state;
+  try {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot open '" + path + "'");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    decode_checkpoint(bytes.str(), path, saved, engine_state);
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, "", std::string(e.what()) + "; the run cannot be resumed from it");
+  }
+  const std::string why =
+      checkpoint_identity_mismatch(saved.identity, run_identity(scene, packing));
+  if (!why.empty())
+    throw InputError(dir + "/scene.toml", 0, "",
+                     "checkpoint.bin does not continue this run: " + why +
+                         "; put back the scene.toml and packing.txt it was written with, or "
+                         "start a new run");
+  // The measures of a resumed run are rebuilt from the saved snapshots: each must be whole.
+  for (const std::string& file : list_snapshot_files(dir)) {
+    try {
+      read_snapshot_file(file);
+    } catch (const std::exception& e) {
+      throw InputError(file, 0, "", std::string(e.what()) + "; the run cannot be resumed");
+    }
+  }
+  if (scene.run.duration < saved.time)
+    throw InputError(dir + "/scene.toml", 0, "run.duration",
+                     "run.duration = " + format_plain(scene.run.duration) +
+                         " s is shorter than the time the checkpoint reached (" +
+                         format_plain(saved.time) + " s)");
 }
 
 }  // namespace
@@ -121,6 +147,7 @@ int resume_command(const RunArgs& args) {
       scene = read_scene_file(scene_path, {"run.duration=" + format_plain(args.duration)});
     }
     packing = load_packing(dir + "/packing.txt");
+    verify_checkpoint(dir, scene, packing);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -168,9 +195,13 @@ int run_command(const RunArgs& args) {
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     if (!scene.prep.packing_file.empty()) {
       packing = load_packing(scene.prep.packing_file);
-      check_packing_matches(scene, packing);
+      check_packing_for_scene(scene, packing, scene.prep.packing_file);
     } else {
-      packing = obtain_packing(scene, args.quiet);  // may refuse (grains jam): nothing written
+      try {
+        packing = obtain_packing(scene, args.quiet);  // may refuse (grains jam): nothing written
+      } catch (const InputError& e) {
+        throw locate_in_scene(e, args.scene);
+      }
     }
     prepare_run_directory(out_dir, args.force);
   });

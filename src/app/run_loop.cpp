@@ -19,6 +19,7 @@
 #include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
 #include "output/viewer_dumps.h"
+#include "scene/scene_io.h"
 
 namespace granbox {
 namespace {
@@ -50,6 +51,17 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
+CheckpointIdentity run_identity(const Scene& scene, const Packing& packing) {
+  CheckpointIdentity id;
+  std::istringstream in(write_scene_toml(scene));
+  for (std::string line; std::getline(in, line);)
+    if (line.empty() || line.front() != '#') id.scene.append(line).append("\n");
+  id.packing = packing_fingerprint(packing);
+  id.engine = scene.run.engine;
+  id.format = checkpoint_build_format();
+  return id;
+}
+
 RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir, bool quiet,
                  const std::atomic<int>* signal)
     : scene_(scene),
@@ -58,6 +70,7 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
       quiet_(quiet),
       signal_(signal) {
   engine_ = make_engine(scene_, packing_);
+  state_.identity = run_identity(scene_, packing_);
   runaway_limits_ = runaway_limits(scene_);
   const double dt = engine_->dt();
   total_steps_ = std::llround(scene_.run.duration / dt);
@@ -116,7 +129,11 @@ RunLoop::~RunLoop() = default;
 void RunLoop::resume_from_checkpoint() {
   const std::string path = out_dir_ + "/checkpoint.bin";
   std::string engine_state;
+  const CheckpointIdentity now = state_.identity;
   decode_checkpoint(read_file(path), path, state_, engine_state);
+  if (const std::string why = checkpoint_identity_mismatch(state_.identity, now); !why.empty())
+    throw std::runtime_error("checkpoint '" + path + "' does not continue this run: " + why);
+  state_.identity = now;
   engine_->restore_state(engine_state);
   if (engine_->steps() != state_.step)
     throw std::runtime_error("checkpoint '" + path + "' is inconsistent (step count)");
@@ -133,6 +150,7 @@ void RunLoop::resume_from_checkpoint() {
     observers_[k]->restore_state(state_.observers[k].bytes);
   }
   state_.observers.clear();
+  last_checkpoint_time_ = state_.time;
   resumed_ = true;
 }
 
@@ -207,6 +225,7 @@ void RunLoop::write_checkpoint() {
   s.observers.clear();
   for (const auto& o : observers_) s.observers.push_back({o->name(), o->save_state()});
   write_file_atomic(out_dir_ + "/checkpoint.bin", encode_checkpoint(s, engine_->save_state()));
+  last_checkpoint_time_ = s.time;
 }
 
 void RunLoop::progress_line(bool final_line) {
@@ -229,6 +248,12 @@ void RunLoop::progress_line(bool final_line) {
 
 RunOutcome RunLoop::run() {
   wall_start_ = wall_seconds();
+  // Reserved now, while the disk has room: what is left to say if the end cannot be written.
+  ReservedNote note(out_dir_ + "/NOTE.txt",
+                    "granbox is running this run (pid " + std::to_string(::getpid()) +
+                        "), or was stopped without ending it (killed, or the machine stopped).\n"
+                        "Continue it from its last checkpoint: granbox run --resume " +
+                        out_dir_ + "\n");
   RunOutcome outcome;
   try {
     if (!resumed_) {
@@ -285,10 +310,28 @@ RunOutcome RunLoop::run() {
       // Already failing; the summary below still records the first error.
     }
   }
-  write_summary(outcome);
+  try {
+    write_summary(outcome);
+    if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
+  } catch (const std::exception& e) {
+    // The run's end cannot be recorded (a full disk, most often): it is not complete, and the
+    // reserved note says what happened.
+    note.write("granbox could not record the end of this run: " + std::string(e.what()) +
+               "\nThe run ended " + outcome.status + " (" + outcome.reason +
+               ") at t = " + std::to_string(engine_->time()) +
+               " s; summary.json and DONE are missing or out of date. The other outputs hold "
+               "what was written before. Free space and continue from the last checkpoint: "
+               "granbox run --resume " +
+               out_dir_ + "\n");
+    outcome.exit_code = 1;
+    outcome.message = outcome.message + "; but the run's end could not be recorded (" + e.what() +
+                      "): see " + out_dir_ + "/NOTE.txt";
+    outcome.status = "failed";
+    return outcome;
+  }
+  note.discard();
   if (!quiet_)
     for (const auto& o : observers_) std::fprintf(stderr, "%s", o->end_text().c_str());
-  if (outcome.status == "completed") write_file_atomic(out_dir_ + "/DONE", "completed\n");
   return outcome;
 }
 
@@ -309,7 +352,20 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["simulated_time_s"] = engine_->time();
   s["wall_time_s"] = wall_time();
   s["sample_interval_s"] = static_cast<double>(sample_every_) * engine_->dt();
-  s["checkpoints"] = checkpoint_note_.empty() ? "written" : checkpoint_note_;
+  // What checkpoint.bin holds now, if anything.
+  if (!checkpoint_note_.empty()) {
+    s["checkpoints"] = checkpoint_note_;
+  } else if (last_checkpoint_time_ >= 0) {
+    s["checkpoints"] = "written";
+    s["checkpoint_time_s"] = last_checkpoint_time_;
+  } else if (!engine_->supports_checkpoints()) {
+    s["checkpoints"] = "none: the " + std::string(engine_->name()) + " engine cannot checkpoint";
+  } else {
+    s["checkpoints"] = checkpoint_every_ > 0
+                           ? "none: the run ended before its first checkpoint"
+                           : "none: output.checkpoint_interval = 0 (one is written only on "
+                             "SIGINT/SIGTERM)";
+  }
   s["grains"] = static_cast<int>(packing_.disks.size()) - packing_.intruder_count;
   s["intruders"] = packing_.intruder_count;
   s["packing_fraction"] = packing_.packing_fraction();

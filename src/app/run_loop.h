@@ -24,6 +24,9 @@ struct RunOutcome {
   std::string message;  // one human-readable line
 };
 
+// The identity of a run of scene on packing (what its checkpoints record and a resume checks).
+CheckpointIdentity run_identity(const Scene& scene, const Packing& packing);
+
 class RunLoop {
  public:
   // signal: set asynchronously to a signal number to stop the run cleanly (may be null).
@@ -64,11 +67,12 @@ class RunLoop {
   double max_energy_ratio_ = 0.0;      // largest kinetic energy / energy supplied seen
                                        // (both since this process started)
   RunawayLimits runaway_limits_;
-  RunLoopState state_;           // the loop's own checkpoint state (observers keep theirs)
-  double wall_start_ = 0.0;      // s
-  double last_progress_ = 0.0;   // wall time of the last progress line, s
-  std::int64_t first_step_ = 0;  // engine steps when this process started stepping
-  std::string checkpoint_note_;  // why checkpoints are not written, if they are not
+  RunLoopState state_;                  // the loop's own checkpoint state (observers keep theirs)
+  double wall_start_ = 0.0;             // s
+  double last_progress_ = 0.0;          // wall time of the last progress line, s
+  std::int64_t first_step_ = 0;         // engine steps when this process started stepping
+  std::string checkpoint_note_;         // why checkpoints are not written, if they are not
+  double last_checkpoint_time_ = -1.0;  // simulated time of the newest checkpoint.bin, s
   // Everything that consumes the run, called in this order (core/run_observer.h): the drag
   // measure, snapshot files, intruders.csv, the sample measures, frames, viewer dumps.
   std::vector<std::unique_ptr<RunObserver>> observers_;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/byte_codec.h"
 #include "core/snapshot.h"
 #include "core/vec2.h"
 
@@ -26,5 +27,18 @@ struct Packing {
   // Disk area / cell area, intruders included (as the paper counts).
   double packing_fraction() const;
 };
+
+// A fingerprint of everything a packing says (cell, periodicity, seed, every disk's kind,
+// centre and radius, bit for bit): checkpoints record the packing they continue.
+inline std::uint64_t packing_fingerprint(const Packing& p) {
+  ByteWriter w;
+  w.value(p.length_x), w.value(p.length_y), w.value(p.periodic_x), w.value(p.seed);
+  w.value(p.intruder_count);
+  for (const Disk& d : p.disks) {
+    w.value(d.position.x()), w.value(d.position.y()), w.value(d.radius);
+    w.value(static_cast<int>(d.kind));
+  }
+  return fnv1a64(w.take());
+}
 
 }  // namespace granbox

@@ -15,7 +15,10 @@
 namespace granbox {
 namespace {
 
-constexpr char kMagic[8] = {'G', 'B', 'S', 'N', 'A', 'P', '1', '\n'};
+// Layout 2 ends with the checksum of every byte before it (core/byte_codec.h seal); layout 1,
+// the same without it, is still read.
+constexpr char kMagic[8] = {'G', 'B', 'S', 'N', 'A', 'P', '2', '\n'};
+constexpr char kMagic1[8] = {'G', 'B', 'S', 'N', 'A', 'P', '1', '\n'};
 
 // Bytes per body and per contact record in the file.
 constexpr std::size_t kBodyBytes = 2 * sizeof(std::int32_t) + 17 * sizeof(double);
@@ -47,13 +50,24 @@ std::string encode_snapshot(const Snapshot& s) {
                      c.tangential_force, c.overlap})
       out.value(v);
   }
-  return out.take();
+  std::string bytes;
+  seal(out, bytes);
+  return bytes;
 }
 
 Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
-  ByteReader r(bytes, "snapshot file '" + source + "' is truncated");
-  if (!r.skip_prefix(std::string_view(kMagic, sizeof(kMagic))))
+  const std::string_view all(bytes);
+  const std::string_view magic = all.substr(0, sizeof(kMagic));
+  const bool sealed = magic == std::string_view(kMagic, sizeof(kMagic));
+  if (!sealed && magic != std::string_view(kMagic1, sizeof(kMagic1)))
     throw std::runtime_error("'" + source + "' is not a granbox snapshot file");
+  ByteReader r(sealed ? unseal(all, "snapshot file '" + source + "'") : all,
+               "snapshot file '" + source + "' is truncated");
+  r.skip_prefix(magic);
+  const auto bad = [&](const std::string& what) {
+    throw std::runtime_error("snapshot file '" + source + "' is corrupt: " + what + " (at byte " +
+                             std::to_string(r.offset()) + ")");
+  };
   Snapshot s;
   s.time = r.value<double>();
   s.step = r.value<std::int64_t>();
@@ -69,8 +83,8 @@ Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
   for (BodyState& b : s.bodies) {
     b.id = r.value<std::int32_t>();
     const std::int32_t kind = r.value<std::int32_t>();
-    if (kind < 0 || kind > 2)
-      throw std::runtime_error("snapshot file '" + source + "' has an invalid body kind");
+    if (kind < 0 || kind > 2) bad("invalid body kind " + std::to_string(kind));
+    if (b.id != static_cast<int>(&b - s.bodies.data())) bad("body id " + std::to_string(b.id));
     b.kind = static_cast<BodyKind>(kind);
     double v[17];
     for (double& x : v) x = r.value<double>();
@@ -91,6 +105,8 @@ Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
   for (ContactRecord& c : s.contacts) {
     c.i = r.value<std::int32_t>();
     c.j = r.value<std::int32_t>();
+    if (c.i < 0 || c.i >= body_count || c.j >= body_count || (c.j < 0 && c.j < -4))
+      bad("contact between bodies " + std::to_string(c.i) + " and " + std::to_string(c.j));
     double v[7];
     for (double& x : v) x = r.value<double>();
     c.point = {v[0], v[1]};

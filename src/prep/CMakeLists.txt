@@ -1,6 +1,7 @@
 add_library(granbox_prep STATIC
   grain_counts.cpp
   intruder_layout.cpp
+  packing_checks.cpp
   packing_file.cpp
   packing_prep.cpp
   random_placement.cpp

@@ -50,4 +50,12 @@ Packing prepare_packing(const Scene& scene, const std::function<void(double)>& p
 void save_packing(const Packing& packing, const std::string& path);
 Packing load_packing(const std::string& path);
 
+// A loaded packing (from `path`) against the scene it is to run with: the same cell and
+// periodicity, the intruders the scene places (count, radius, centres within 1e-9 of the cell
+// size), the grain counts the scene asks for (grain_counts) with the scene's radii, the seed
+// run.seed, every disk inside the cell, and no disk overlapping another or a wall by more than
+// 1% of the smaller radius. Throws InputError (the packing file, the line of the disk or the
+// header, and the scene keys to change) at the first contradiction.
+void check_packing_for_scene(const Scene& scene, const Packing& packing, const std::string& path);
+
 }  // namespace granbox

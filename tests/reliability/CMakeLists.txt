@@ -6,3 +6,7 @@ granbox_add_test(NAME runaway_run_test SOURCES runaway_run_test.cpp
 granbox_add_test(NAME frames_failure_test
   SOURCES frames_failure_test.cpp ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp
   LIBS granbox_app)
+# Resumes, packings and summaries that are never silently wrong, through the command line.
+granbox_add_test(NAME trust_test SOURCES trust_test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(trust_test granbox)

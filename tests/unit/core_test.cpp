@@ -96,7 +96,7 @@ TEST(ByteCodec, LayoutRoundTripAndTruncation) {
     cut.vector(v);
     ADD_FAILURE() << "a truncated vector was read";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "cut short");
+    EXPECT_STREQ(e.what(), "cut short (at byte 36)");  // where the reading broke
   }
   ByteWriter huge;
   huge.value<std::uint64_t>(std::uint64_t(1) << 60);  // a count no input can hold

@@ -1,5 +1,6 @@
 #include "output/snapshot_io.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -103,10 +104,13 @@ TEST(Checkpoint, RoundTripIsLossless) {
   s.max_overlap_ratio = 0.037;
   s.max_energy_ratio = 0.75;
   s.observers = {{"drag", std::string("\0\1drag", 6)}, {"empty", ""}, {"csv", "4096"}};
+  s.identity = {"name = \"x\"\n\n[cell]\nLx = 0.4\n", 0x1234567890abcdefull, "dem",
+                checkpoint_build_format()};
   const std::string engine_state("\0\1binary engine bytes", 21);
   RunLoopState r;
   std::string e;
   decode_checkpoint(encode_checkpoint(s, engine_state), "mem", r, e);
+  EXPECT_EQ(r.identity, s.identity);
   EXPECT_EQ(r.energy.initial, s.energy.initial);
   EXPECT_EQ(r.energy.drive_work, s.energy.drive_work);
   EXPECT_EQ(r.step, s.step);
@@ -127,31 +131,76 @@ TEST(Checkpoint, RoundTripIsLossless) {
   EXPECT_THROW(decode_checkpoint("GBSNAP1\nxxxx", "foreign", r, e), std::runtime_error);
 }
 
-// A checkpoint of layout 3 (written before the runaway margins were kept) is still read: the
-// same fields, margins from zero. Its bytes are layout 4's without the two margin doubles
-// that follow the magic and six 8-byte fields.
-TEST(Checkpoint, ReadsLayout3WithoutTheMargins) {
+// A checkpoint is sealed by its checksum: a change of any one byte, a cut or an added byte is
+// refused before anything is decoded; so are the older layouts (no checksum, no identity)
+// and a checkpoint of another build format.
+TEST(Checkpoint, RefusesEveryDamagedByteOlderLayoutsAndOtherFormats) {
   RunLoopState s;
   s.step = 42;
   s.time = 0.5;
-  s.energy.drive_work = 0.25;
-  s.max_overlap_ratio = 0.1;
-  s.max_energy_ratio = 0.2;
   s.observers = {{"drag", "bytes"}};
-  const std::string v4 = encode_checkpoint(s, "engine");
-  ASSERT_EQ(v4.substr(0, 8), std::string("GBCKPT4\n"));
-  const std::string v3 = "GBCKPT3\n" + v4.substr(8, 48) + v4.substr(72);
+  s.identity = {"[run]\nengine = \"dem\"\n", 7, "dem", checkpoint_build_format()};
+  const std::string good = encode_checkpoint(s, "engine");
+  ASSERT_EQ(good.substr(0, 8), std::string("GBCKPT5\n"));
   RunLoopState r;
   std::string e;
-  decode_checkpoint(v3, "v3", r, e);
-  EXPECT_EQ(r.step, 42);
-  EXPECT_EQ(r.time, 0.5);
-  EXPECT_EQ(r.energy.drive_work, 0.25);
-  EXPECT_EQ(r.max_overlap_ratio, 0.0);
-  EXPECT_EQ(r.max_energy_ratio, 0.0);
-  ASSERT_EQ(r.observers.size(), 1u);
-  EXPECT_EQ(r.observers[0].bytes, "bytes");
-  EXPECT_EQ(e, "engine");
+  for (std::size_t at = 0; at < good.size(); ++at) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x01);
+    EXPECT_THROW(decode_checkpoint(bad, "flip", r, e), std::runtime_error) << "byte " << at;
+  }
+  try {
+    std::string bad = good;
+    bad[good.size() / 2] ^= 0x40;
+    decode_checkpoint(bad, "flip", r, e);
+    ADD_FAILURE() << "a damaged checkpoint was read";
+  } catch (const std::runtime_error& err) {
+    EXPECT_THAT(err.what(), testing::HasSubstr("checksum does not match"));
+  }
+  EXPECT_THROW(decode_checkpoint(good + "x", "longer", r, e), std::runtime_error);
+  for (const char* older : {"GBCKPT4\n", "GBCKPT3\n"}) {
+    try {
+      decode_checkpoint(older + good.substr(8), "old", r, e);
+      ADD_FAILURE() << older;
+    } catch (const std::runtime_error& err) {
+      EXPECT_THAT(err.what(), testing::HasSubstr("older granbox"));
+    }
+  }
+  s.identity.format = "granbox checkpoint layout 5; big-endian";
+  try {
+    decode_checkpoint(encode_checkpoint(s, "engine"), "other", r, e);
+    ADD_FAILURE() << "another build format was read";
+  } catch (const std::runtime_error& err) {
+    EXPECT_THAT(err.what(), testing::HasSubstr("another byte format"));
+  }
+}
+
+// What a resume may change and what it refuses, named by key.
+TEST(Checkpoint, IdentityMismatchNamesTheKeysThatChanged) {
+  const std::string scene =
+      "name = \"a\"\n\n[driving]\nvelocity = 0.0027  # m/s\n\n[run]\nduration = 10  # s\n"
+      "threads = 1\n\n[output]\ncheckpoint_interval = 1\ncontacts_interval = 0.5\n";
+  const CheckpointIdentity saved{scene, 1, "dem", checkpoint_build_format()};
+  EXPECT_EQ(checkpoint_identity_mismatch(saved, saved), "");
+  CheckpointIdentity allowed = saved;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"duration = 10", "duration = 200"},
+           {"threads = 1", "threads = 2"},
+           {"checkpoint_interval = 1", "checkpoint_interval = 5"},
+           {"name = \"a\"", "name = \"b\""}})
+    allowed.scene.replace(allowed.scene.find(from), from.size(), to);
+  EXPECT_EQ(checkpoint_identity_mismatch(saved, allowed), "");
+  CheckpointIdentity edited = saved;
+  edited.scene.replace(edited.scene.find("0.0027"), 6, "0.0075");
+  edited.scene.replace(edited.scene.find("contacts_interval = 0.5"), 23, "contacts_interval = 1");
+  const std::string why = checkpoint_identity_mismatch(saved, edited);
+  EXPECT_THAT(why, testing::StartsWith("the scene differs from the one it continues in "
+                                       "driving.velocity, output.contacts_interval ("));
+  CheckpointIdentity other = saved;
+  other.packing = 2;
+  other.engine = "box2d";
+  EXPECT_THAT(checkpoint_identity_mismatch(saved, other), testing::HasSubstr("packing"));
+  EXPECT_THAT(checkpoint_identity_mismatch(saved, other), testing::HasSubstr("box2d"));
 }
 
 TEST(CsvWriter, ContinuesFromARecordedRowBoundary) {

@@ -2,6 +2,8 @@
 // velocities, forces, contact list with tangential history, rebuild reference,
 // time, step count), so a restored engine continues bit for bit as the saved
 // one would.
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +20,34 @@ std::vector<std::vector<double> *> dynamic_arrays(Particles &p) {
 }
 
 constexpr char kStateMagic[] = "granbox-dem-state-2";
+
+[[noreturn]] void corrupt(const std::string &what) {
+  throw std::runtime_error("dem checkpoint: " + what + " (the state is corrupt)");
+}
+
+bool all_finite(const std::vector<double> &v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+bool all_finite(const std::vector<Vec2> &v) {
+  return std::all_of(v.begin(), v.end(), [](const Vec2 &x) { return x.allFinite(); });
+}
+
+// Every slot names real bodies: first ascending in [0, n), second a later disk or a wall of
+// the box (contact_list.h); otherwise a restored list would index outside the particles.
+void check_slots(const ContactList &list, int n, const Box &box) {
+  const std::vector<int> walls = box_walls(box);
+  for (int k = 0; k < list.size(); ++k) {
+    const int i = list.first[k], j = list.second[k];
+    if (i < 0 || i >= n || (k > 0 && i < list.first[k - 1]))
+      corrupt("contact slot " + std::to_string(k) + " names disk " + std::to_string(i));
+    const bool wall = j < 0 && std::find(walls.begin(), walls.end(), j) != walls.end();
+    if (!wall && (j <= i || j >= n))
+      corrupt("contact slot " + std::to_string(k) + " pairs disk " + std::to_string(i) + " with " +
+              std::to_string(j));
+    if (!std::isfinite(list.spring[k])) corrupt("contact slot " + std::to_string(k));
+  }
+}
 
 }  // namespace
 
@@ -44,14 +74,26 @@ void DemEngine::restore_state(const std::string &bytes) {
   std::vector<int> order;
   r.vector(order);
   if (order != order_) throw std::runtime_error("dem checkpoint: made from a different packing");
-  for (auto *v : dynamic_arrays(p_)) r.vector(*v);
+  const std::size_t n = static_cast<std::size_t>(p_.count);
+  const std::size_t drive_size = drive_force_.size();
+  for (auto *v : dynamic_arrays(p_)) {
+    r.vector(*v);
+    if (v->size() != n || !all_finite(*v))
+      corrupt("a body array has the wrong size or a non-finite value");
+  }
   r.vector(ref_x_), r.vector(ref_y_), r.vector(drive_force_);
+  if (ref_x_.size() != n || ref_y_.size() != n || drive_force_.size() != drive_size ||
+      !all_finite(ref_x_) || !all_finite(ref_y_) || !all_finite(drive_force_))
+    corrupt("the rebuild reference or the drive force has the wrong size");
   std::vector<SlotForce> force;
   r.vector(list_.first), r.vector(list_.second), r.vector(list_.spring), r.vector(force);
   if (!r.done()) throw std::runtime_error("dem checkpoint: trailing bytes");
   if (force.size() != list_.first.size() || list_.second.size() != list_.first.size() ||
       list_.spring.size() != list_.first.size())
     throw std::runtime_error("dem checkpoint: inconsistent contact list");
+  if (!(time_ >= 0.0) || !std::isfinite(time_) || steps_ < 0 || rebuilds_ < 0)
+    corrupt("time or step count out of range");
+  check_slots(list_, p_.count, box_);
   finish_contact_list(p_, list_);
   for (int k = 0; k < list_.size(); ++k) list_.set_slot_force(k, force[k]);
   predict_all();
