@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace granbox {
 
 struct SceneArgs {
@@ -81,6 +83,9 @@ int prepare_command(const SceneArgs& args, const std::string& packing_path, bool
 // Reads the scene with its overrides; InputError propagates.
 struct Scene;
 Scene load_scene(const SceneArgs& args);
+// A refusal of a check made after reading args' scene (line 0, a scene key, e.g. a packing
+// that cannot be prepared) placed at its key's line or "(given by --set)" (locate_refusal).
+InputError locate_in_scene(const InputError& e, const SceneArgs& args);
 // Reads a series (a scene with or without [sweep]) and checks every case's packing request.
 struct Series;
 Series load_series(const SceneArgs& args);

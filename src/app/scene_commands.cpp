@@ -12,11 +12,28 @@
 
 namespace granbox {
 
-Scene load_scene(const SceneArgs& args) {
+namespace {
+
+std::vector<std::string> all_overrides(const SceneArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (!args.engine.empty()) overrides.push_back("run.engine=\"" + args.engine + "\"");
-  Scene scene = read_scene_file(args.scene_path, overrides);
-  validate_packing_request(scene);
+  return overrides;
+}
+
+}  // namespace
+
+InputError locate_in_scene(const InputError& e, const SceneArgs& args) {
+  if (e.file() != args.scene_path) return e;
+  return locate_refusal(e, args.scene_path, all_overrides(args));
+}
+
+Scene load_scene(const SceneArgs& args) {
+  Scene scene = read_scene_file(args.scene_path, all_overrides(args));
+  try {
+    validate_packing_request(scene);
+  } catch (const InputError& e) {
+    throw locate_in_scene(e, args);
+  }
   return scene;
 }
 

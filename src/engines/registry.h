@@ -19,8 +19,11 @@ class Engine;
 
 // One thing an engine check found in a scene: the dotted key at fault and one sentence.
 struct SceneFinding {
+  SceneFinding(std::string k, std::string m, std::string a = "")
+      : key(std::move(k)), message(std::move(m)), also(std::move(a)) {}
   std::string key;      // dotted scene key, e.g. "run.dem.dt"
   std::string message;  // what is wrong, with the allowed values
+  std::string also;     // another key at fault, where the file gives it and not `key` ("": none)
 };
 
 struct SceneFindings {

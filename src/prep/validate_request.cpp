@@ -1,5 +1,7 @@
 // Up-front checks of a packing request: everything that would make prepare_packing fail or
 // silently produce something other than what the scene asks for.
+#include <unistd.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -24,8 +26,8 @@ void require_positive(const Scene& scene, const std::string& key, double v) {
 }
 
 void check_sizes(const Scene& scene) {
-  require_positive(scene, "cell.length_x", scene.cell.length_x);
-  require_positive(scene, "cell.length_y", scene.cell.length_y);
+  require_positive(scene, "cell.Lx", scene.cell.length_x);
+  require_positive(scene, "cell.Ly", scene.cell.length_y);
   require_positive(scene, "grains.small_diameter", scene.grains.small_diameter);
   require_positive(scene, "grains.large_diameter", scene.grains.large_diameter);
   require_positive(scene, "intruders.diameter", scene.intruders.diameter);
@@ -149,10 +151,47 @@ void check_grain_number(const Scene& scene) {
                " with whole grains (best: " + text(c.packing_fraction) + ")");
 }
 
+// Memory a run takes per disk, bytes: measured 2.1 KB (box2d) and 1.2 KB (dem) per disk
+// between the 0.4 m and 0.8 m cells (bench/RESULTS.md, "Memory per disk"), taken 4x.
+constexpr double kBytesPerDisk = 8192.0;
+// Disks a run can count (int indices everywhere, with room for contacts).
+constexpr double kMaxDisks = 1e8;
+
+double physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// What the cell needs, said before anything is counted or allocated: the number of grains the
+// scene asks for, and the memory a run of them takes, against what this machine has.
+void check_grain_budget(const Scene& scene) {
+  const GrainSpec& g = scene.grains;
+  const double cell_area = scene.cell.length_x * scene.cell.length_y;
+  const double mean_area =
+      0.25 * M_PI * 0.5 *
+      (g.small_diameter * g.small_diameter + g.large_diameter * g.large_diameter);
+  const double grains = g.count ? static_cast<double>(*g.count)
+                                : g.packing_fraction.value_or(0.0) * cell_area / mean_area;
+  const std::string key = g.count ? "grains.count" : "cell.Lx";
+  const std::string cell =
+      text(scene.cell.length_x) + " x " + text(scene.cell.length_y) + " m cell";
+  if (!std::isfinite(grains) || grains > kMaxDisks)
+    refuse(scene, key,
+           "the " + cell + " needs about " + text(grains) + " grains; granbox runs at most " +
+               text(kMaxDisks) + " disks");
+  const double need = (grains + 1.0) * kBytesPerDisk, have = physical_memory();
+  if (have > 0 && need > 0.8 * have)
+    refuse(scene, key,
+           "the " + cell + " needs about " + text(std::round(grains)) + " grains and ~" +
+               text(std::round(need / 1e9 * 10) / 10) + " GB of memory; this machine has " +
+               text(std::round(have / 1e9 * 10) / 10) + " GB (a run may use 80% of it)");
+}
+
 }  // namespace
 
 void validate_packing_request(const Scene& scene) {
   check_sizes(scene);
+  check_grain_budget(scene);
   const std::vector<Vec2> centres = intruder_positions(scene);
   check_intruders_in_cell(scene, centres);
   check_intruders_apart(scene, centres);

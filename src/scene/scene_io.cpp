@@ -34,12 +34,53 @@ Scene read_scene_string(const std::string& text, const std::string& source_name,
   return scene_detail::scene_from_document(root, locator, source_name, overrides);
 }
 
-Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_scene_text(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw InputError(path, 0, "", "is a directory, not a " + what + " file");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError(path, 0, "", "is not a regular file (a " + what + " file is TOML text)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the scene file");
+  if (!in) throw InputError(path, 0, "", "cannot open the " + what + " file");
   std::ostringstream text;
   text << in.rdbuf();
-  return read_scene_string(text.str(), path, overrides);
+  if (in.bad()) throw InputError(path, 0, "", "cannot read the " + what + " file");
+  std::istringstream lines(text.str());
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find_first_not_of(" \t\r\f\v");
+    if (at != std::string::npos && line[at] != '#') return text.str();
+  }
+  throw InputError(path, 0, "",
+                   "the " + what +
+                       " file holds no keys (empty or comments only); granbox does not run its "
+                       "built-in defaults from it: write the keys you mean (docs/scene-format.md)");
+}
+
+InputError locate_refusal(const InputError& e, const std::string& path,
+                          const std::vector<std::string>& overrides) {
+  if (e.line() > 0 || e.key().empty()) return e;
+  for (const std::string& o : overrides) {
+    const std::size_t eq = o.find('=');
+    std::string key = o.substr(0, eq);
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    if (eq != std::string::npos && key == e.key())
+      return InputError(path, 0, e.key(), e.message() + " (given by --set)");
+  }
+  try {
+    const toml::table root = toml::parse_file(path);
+    if (const toml::node* node = root.at_path(e.key()).node(); node && node->source().begin.line)
+      return InputError(path, static_cast<int>(node->source().begin.line), e.key(), e.message());
+  } catch (const std::exception&) {
+    return e;  // the reader read it; a file changed since is refused by the next reading
+  }
+  return InputError(path, 0, e.key(),
+                    e.message() + " (the file does not set " + e.key() + ": its default applies)");
+}
+
+Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_scene_string(read_scene_text(path, "scene"), path, overrides);
 }
 
 std::vector<std::string> scene_warnings(const Scene& scene) {

@@ -12,6 +12,17 @@ namespace granbox {
 // applied before validation, as if written in the file. Throws InputError on bad input.
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The text of a scene or series file; throws InputError for a path that is not a readable
+// regular file, or a file with no key at all (empty, or comments only: granbox does not run
+// its built-in defaults from a file that says nothing). `what`: "scene" or "series".
+std::string read_scene_text(const std::string& path, const std::string& what);
+
+// A refusal found after reading (line 0, a scene key) placed where the key comes from: its
+// line in the file, "(given by --set)" for an override, or a note that the file does not give
+// it (its default applies). Other errors are returned unchanged.
+InputError locate_refusal(const InputError& e, const std::string& path,
+                          const std::vector<std::string>& overrides);
+
 // Same, from a string (tests, fuzzing). source_name is used in messages.
 Scene read_scene_string(const std::string& text, const std::string& source_name,
                         const std::vector<std::string>& overrides = {});

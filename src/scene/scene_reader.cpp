@@ -7,6 +7,7 @@
 #include "engines/registry.h"
 #include "scene/scene_materials.h"
 #include "scene/scene_names.h"
+#include "scene/sweep.h"
 
 namespace granbox::scene_detail {
 namespace {
@@ -198,12 +199,17 @@ void check_engine(const Section& doc, const Scene& scene) {
   const SceneFindings findings = check_scene_for_engine(scene);
   if (findings.refusals.empty()) return;
   const SceneFinding& f = findings.refusals.front();
-  Section table = doc;
+  for (const std::string& key : {f.key, f.also}) {
+    if (key.empty()) continue;
+    Section table = doc;
+    std::string_view rest = key;
+    for (std::size_t dot; (dot = rest.find('.')) != std::string_view::npos;
+         rest.remove_prefix(dot + 1))
+      table = table.sub(rest.substr(0, dot));
+    if (table.has(rest)) table.fail(rest, f.message);
+  }
   std::string_view rest = f.key;
-  for (std::size_t dot; (dot = rest.find('.')) != std::string_view::npos;
-       rest.remove_prefix(dot + 1))
-    table = table.sub(rest.substr(0, dot));
-  if (table.has(rest)) table.fail(rest, f.message);
+  rest.remove_prefix(rest.rfind('.') == std::string_view::npos ? 0 : rest.rfind('.') + 1);
   doc.sub("run").fail_at(
       "engine", f.key, f.message + "; the default " + std::string(rest) + " applies: set " + f.key);
 }
@@ -284,8 +290,16 @@ void read_compare(const Section& s, CompareSpec& c) {
   s.number("noise", c.noise, non_negative());
 }
 
+// The name names the run's default directory (runs/<name>) and its tables: the rule of sweep
+// case names (sweep.h), so that every name a scene gives is a directory name on any system.
 void read_name(const Section& root, std::string& name) {
-  if (root.string("name", name) && name.empty()) root.fail("name", "must not be empty");
+  std::string given;
+  if (!root.string("name", given)) return;
+  if (!is_valid_case_name(given))
+    root.fail("name", "'" + (given.size() > 60 ? given.substr(0, 60) + "...'" : given + "'") +
+                          " cannot name a run directory: use 1-100 characters of A-Z a-z 0-9 . _ "
+                          "= + -, not starting with '.' or '-', and not 'logs' or 'report'");
+  name = given;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "scene/nearest_name.h"
 #include "scene/scene_document.h"
+#include "scene/scene_io.h"
 #include "scene/scene_keys.h"
 
 namespace granbox {
@@ -397,11 +398,7 @@ Series read_series_string(const std::string& text, const std::string& source_nam
 }
 
 Series read_series_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the series file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_series_string(text.str(), path, overrides);
+  return read_series_string(read_scene_text(path, "series"), path, overrides);
 }
 
 }  // namespace granbox

@@ -28,7 +28,7 @@ const std::string kGranbox = std::string(GRANBOX_BINARY_DIR) + "/src/app/granbox
 
 struct Case {
   const char* name;        // test name
-  const char* scene;       // scene text ("" = use `args` alone)
+  const char* scene;       // scene text ("" = a name alone: `args` say the rest)
   const char* extra_args;  // after the scene path
   const char* message;     // regex the one error line must match (after "error: ")
 };
@@ -49,7 +49,7 @@ TEST_P(BadInput, ExitsWithCode2AndOneClearLineBeforeAnyWork) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path scene = dir / "scene.toml";
-  std::ofstream(scene) << c.scene;
+  std::ofstream(scene) << (*c.scene ? c.scene : "name = \"bad_input\"\n");
   std::ofstream(dir / "garbage.packing") << "granbox-packing 1 0.1 0.1 0 1 1 2\nnot a disk line\n";
   fs::create_directories(dir / "occupied");
   std::ofstream(dir / "occupied" / "notes.txt") << "someone's data";
@@ -95,7 +95,7 @@ const Case kCases[] = {
     {"periodic_box2d_in_file", "[cell]\nperiodic_x = true\n", "",
      "scene.toml:2: key 'cell.periodic_x'.*use walls"},
     {"packing_fraction_jams", "[cell]\nLx = 0.1\nLy = 0.1\n[grains]\npacking_fraction = 0.84\n",
-     "--quiet", "scene.toml: key 'grains.packing_fraction': the grains jam"},
+     "--quiet", "scene.toml:5: key 'grains.packing_fraction': the grains jam"},
     {"unknown_engine", "[run]\nengine = \"bullet\"\n", "",
      "scene.toml:2: key 'run.engine'.*box2d.*dem"},
     {"bad_override", "", "--set grains.packing_fraction=high", "--set"},
@@ -105,10 +105,71 @@ const Case kCases[] = {
      "[cell]\nLx = 0.1\nLy = 0.1\n[prep]\npacking_file = \"garbage.packing\"\n", "",
      "garbage.packing:1: not a packing file"},
     {"output_dir_conflict", "", "-o DIR/occupied", "not empty"},
+    // Runs that would take no step, or steps no clock can count, or a drive no step follows.
+    {"dt_longer_than_run", "[run]\nduration = 1.0\n[run.box2d]\ndt = 10\n", "",
+     "scene.toml:4: key 'run.box2d.dt': .*longer than run.duration.*no step"},
+    {"dt_longer_than_run_default_dt", "[run]\nduration = 1e-4\nsample_interval = 1e-4\n", "",
+     "scene.toml:2: key 'run.duration': run.box2d.dt = .* longer than run.duration"},
+    {"endless_duration", "[run]\nduration = 1e300\n", "",
+     "scene.toml:2: key 'run.duration': .*2\\^52"},
+    {"vanishing_dt", "[run.box2d]\ndt = 1e-300\n", "",
+     "scene.toml:2: key 'run.box2d.dt': .*2\\^52"},
+    {"velocity_beyond_wave_speed", "[driving]\nvelocity = 1e12\n", "",
+     "scene.toml:2: key 'driving.velocity': .*elastic wave speed"},
+    {"velocity_beyond_a_radius_per_step", "[driving]\nvelocity = 20.0\n", "",
+     "scene.toml:2: key 'driving.velocity': .*per step"},
+    {"velocity_by_set", "", "--engine dem --set driving.velocity=1e12",
+     "key 'driving.velocity': .*given by --set"},
+    // Names that no directory takes.
+    {"escaping_name", "name = \"../escaped\"\n", "", "scene.toml:1: key 'name': .*run directory"},
+    {"long_name",
+     "name = "
+     "\"aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
+     "aaaaaaaaaaa\"\n",
+     "", "scene.toml:1: key 'name': .*1-100 characters"},
+    // What a cell needs, said before anything is counted or allocated.
+    {"cell_beyond_any_count", "[cell]\nLx = 1e9\n", "",
+     "scene.toml:2: key 'cell.Lx': .*grains; granbox runs at most"},
+    {"cell_beyond_memory", "[cell]\nLx = 40\nLy = 40\n", "",
+     "scene.toml:2: key 'cell.Lx': .*GB of memory; this machine has"},
+    {"cell_by_set", "", "--set cell.Lx=300 --set cell.Ly=300",
+     "scene.toml: key 'cell.Lx': .*given by --set"},
+    {"packing_check_by_set", "", "--set grains.packing_fraction=0.9",
+     "scene.toml: key 'grains.packing_fraction': .*given by --set"},
+    {"packing_check_at_its_line", "name = \"x\"\n[grains]\npacking_fraction = 0.9\n", "",
+     "scene.toml:3: key 'grains.packing_fraction'"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// An empty scene file (or one of comments only), and a directory given as the scene, are
+// refused: granbox does not run its built-in defaults from a file that says nothing.
+TEST(BadInputCatalogue, EmptyOrDirectorySceneIsRefused) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("granbox_bad_empty_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a_directory.toml");
+  std::ofstream(dir / "empty.toml") << "";
+  std::ofstream(dir / "comments.toml") << "# nothing but a comment\n\n   \n";
+  for (const char* scene : {"empty.toml", "comments.toml", "a_directory.toml"}) {
+    for (const char* command : {"run", "check", "sweep"}) {
+      const std::string out = std::string(command) == "check" ? "" : " -o out";
+      const std::string cmd = "cd " + dir.string() + " && " + kGranbox + " " + command + " " +
+                              scene + out + " 2>err >/dev/null";
+      const int status = std::system(cmd.c_str());
+      ASSERT_TRUE(WIFEXITED(status));
+      EXPECT_EQ(WEXITSTATUS(status), 2) << command << " " << scene;
+      const std::string err = slurp(dir / "err");
+      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+      EXPECT_TRUE(err.find("holds no keys") != std::string::npos ||
+                  err.find("is a directory") != std::string::npos)
+          << err;
+      EXPECT_FALSE(fs::exists(dir / "out")) << command << " " << scene;
+    }
+  }
+  fs::remove_all(dir);
+}
 
 TEST(BadInputCatalogue, MissingSceneFile) {
   const std::string cmd =

@@ -362,22 +362,14 @@ TEST(Sweep, AnInterruptedSweepResumesItsCaseFromTheCheckpoint) {
 
 TEST(Sweep, AFailedCaseIsRetriedOnceAndReported) {
   const fs::path dir = temp_dir("retry");
-  // Case "broken": its packing has a grain outside the cell (the run fails at step 0, every
-  // time). Case "resumable": a corrupt checkpoint (resuming fails; the retry starts afresh).
+  // Case "broken": a thrust that takes the intruders past the wave speed in two steps (the
+  // run fails, a runaway, every time). Case "resumable": a corrupt checkpoint (the resume is
+  // refused; the retry starts afresh).
   const std::string series = tiny_series() +
-                             "[[sweep.case]]\nname = \"broken\"\nprep.packing_file = "
-                             "\"bad.packing\"\n[[sweep.case]]\nname = \"resumable\"\n";
+                             "[[sweep.case]]\nname = \"broken\"\ndriving.mode = \"thrust\"\n"
+                             "driving.thrust = 1000.0\n[[sweep.case]]\nname = \"resumable\"\n";
   spit(dir / "series.toml", tiny_series());
   ASSERT_EQ(granbox("prepare series.toml -o good.packing", dir).exit_code, 0);
-  std::istringstream good(slurp(dir / "good.packing"));
-  std::string line, bad;
-  for (int k = 0; std::getline(good, line); ++k) {
-    if (line.rfind("small ", 0) == 0 && bad.find("small 0.5 ") == std::string::npos) {
-      line = "small 0.5 " + line.substr(line.find(' ', 6) + 1);  // x = 0.5 m: outside
-    }
-    bad += line + "\n";
-  }
-  spit(dir / "bad.packing", bad);
   spit(dir / "series.toml", series);
   ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel", dir).exit_code, 0);
   fs::copy_file(dir / "good.packing", dir / "out" / "resumable" / "packing.txt");
@@ -393,11 +385,13 @@ TEST(Sweep, AFailedCaseIsRetriedOnceAndReported) {
   EXPECT_EQ(broken["status"], "failed");
   ASSERT_EQ(broken["attempts"].size(), 2u);
   EXPECT_EQ(broken["attempts"][1]["exit_code"], 1);
-  EXPECT_THAT(slurp(dir / "out" / "logs" / "broken.log"), HasSubstr("left the cell"));
+  EXPECT_THAT(slurp(dir / "out" / "logs" / "broken.log"), HasSubstr("runaway"));
   const json resumable = read_json(dir / "out" / "logs" / "resumable.json");
   ASSERT_EQ(resumable["attempts"].size(), 2u);
   EXPECT_THAT(resumable["attempts"][0]["command"].get<std::string>(), HasSubstr("--resume"));
-  EXPECT_EQ(resumable["attempts"][0]["exit_code"], 1);
+  EXPECT_EQ(resumable["attempts"][0]["exit_code"], 2);  // the damaged checkpoint is refused
+  EXPECT_THAT(slurp(dir / "out" / "logs" / "resumable.log"),
+              HasSubstr("is not a granbox checkpoint"));
   EXPECT_THAT(resumable["attempts"][1]["command"].get<std::string>(), HasSubstr("--force"));
   EXPECT_EQ(resumable["status"], "completed");
   EXPECT_TRUE(fs::exists(dir / "out" / "resumable" / "DONE"));

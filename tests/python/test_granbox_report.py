@@ -144,16 +144,12 @@ class LoadSweepTest(unittest.TestCase):
         (cls.tmp / "base.toml").write_text(BASE)
         done = granbox("prepare", "base.toml", "-o", "good.packing", cwd=cls.tmp)
         assert done.returncode == 0, done.stderr
-        # A packing with one grain outside the cell: that run fails at step 0.
-        lines = (cls.tmp / "good.packing").read_text().splitlines()
-        k = next(i for i, line in enumerate(lines) if line.startswith("small "))
-        parts = lines[k].split()
-        parts[1] = "0.5"
-        lines[k] = " ".join(parts)
-        (cls.tmp / "bad.packing").write_text("\n".join(lines) + "\n")
+        # A thrust of 1000 N takes the intruders past the grains' wave speed in two steps:
+        # that run fails (runaway) at its first check.
         (cls.tmp / "series.toml").write_text(BASE + NARROW_AND_WIDE + """[[sweep.case]]
 name = "broken"
-prep.packing_file = "bad.packing"
+driving.mode = "thrust"
+driving.thrust = 1000.0
 [[sweep.case]]
 name = "never"
 """)
@@ -175,7 +171,7 @@ name = "never"
                          ["completed", "completed", "failed", "not started"])
         self.assertEqual([c.name for c in sweep.incomplete()], ["broken", "never"])
         self.assertEqual(len(sweep.case("broken").attempts), 2)
-        self.assertIn("left the cell", sweep.case("broken").log.read_text())
+        self.assertIn("runaway", sweep.case("broken").log.read_text())
         with self.assertRaises(KeyError):
             sweep.case("nope")
 

@@ -133,7 +133,9 @@ const std::vector<BadCase>& bad_cases() {
        "[run]\nengine = \"dem\"\n[materials.steel]\nE = 1e14\n[materials.polyurethane]\nE = "
        "1e14\n",
        "run.dem.dt", 2, "the default dt applies"},
-      {"EmptyName", "name = \"\"\n", "name", 1, "must not be empty"},
+      {"EmptyName", "name = \"\"\n", "name", 1, "cannot name a run directory"},
+      {"EscapingName", "name = \"../escaped\"\n", "name", 1, "cannot name a run directory"},
+      {"SlashInName", "name = \"a/b\"\n", "name", 1, "cannot name a run directory"},
       {"ZeroFrameWidth", "[output]\nframe_width = 0\n", "output.frame_width", 2, "must be in"},
       {"SpreadBelowOne", "[prep]\ninitial_spread = 0.9\n", "prep.initial_spread", 2,
        "must be >= 1"},

@@ -86,7 +86,7 @@ TEST(SceneFiles, EveryBadExampleIsRefusedAsExpected) {
 // A scene with every field away from its default survives write + read.
 Scene everything_changed() {
   Scene s;
-  s.name = "all \"changed\"";
+  s.name = "all_changed+1";
   s.cell = {0.8, 0.3, true};
   s.wall_material = {"perspex", 3.2e9, 0.35, 1180.0};
   s.grains.small_diameter = 0.0041;
