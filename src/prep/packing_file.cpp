@@ -24,6 +24,7 @@ namespace {
 
 constexpr const char* format_name = "granbox-packing";
 constexpr int format_version = 1;
+constexpr long long kMaxDisks = 100000000;  // of each kind; far beyond what memory allows
 
 // A packing file error names no scene key.
 [[noreturn]] void file_error(const std::string& path, int line, const std::string& message) {
@@ -118,7 +119,9 @@ Header read_header(const LineReader& in) {
   if (periodic > 1) in.fail("periodic_x flag must be 0 or 1, got " + in.word(4));
   h.packing.periodic_x = periodic == 1;
   h.packing.seed = in.seed(5);
-  h.packing.intruder_count = static_cast<int>(in.integer(6, "intruder count", 0));
+  const long long intruders = in.integer(6, "intruder count", 0);
+  if (intruders > kMaxDisks) in.fail("intruder count " + in.word(6) + " is beyond any packing");
+  h.packing.intruder_count = static_cast<int>(intruders);
   h.small = in.integer(7, "small grain count", 0);
   h.large = in.integer(8, "large grain count", 0);
   return h;
@@ -173,9 +176,21 @@ void save_packing(const Packing& p, const std::string& path) {
 Packing load_packing(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) file_error(path, 0, "cannot open packing file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return read_packing_text(text.str(), path);
+}
+
+Packing read_packing_text(const std::string& bytes, const std::string& path) {
+  std::istringstream file(bytes);
   std::string text;
   if (!std::getline(file, text)) file_error(path, 0, "empty packing file");
   Header h = read_header(LineReader(path, 1, text));
+  if (h.packing.intruder_count < 0 || h.small > kMaxDisks || h.large > kMaxDisks ||
+      h.packing.intruder_count > kMaxDisks)
+    file_error(path, 1,
+               "the header announces more disks than a packing holds (at most " +
+                   std::to_string(static_cast<long long>(kMaxDisks)) + " of a kind)");
   const long long total = h.packing.intruder_count + h.small + h.large;
   long long small = 0, large = 0;
   int line = 1;

@@ -49,6 +49,8 @@ Packing prepare_packing(const Scene& scene, const std::function<void(double)>& p
 // (file, line, no key) for an unreadable or malformed file.
 void save_packing(const Packing& packing, const std::string& path);
 Packing load_packing(const std::string& path);
+// The same from the file's text (`path` names it in messages).
+Packing read_packing_text(const std::string& text, const std::string& path);
 
 // A loaded packing (from `path`) against the scene it is to run with: the same cell and
 // periodicity, the intruders the scene places (count, radius, centres within 1e-9 of the cell

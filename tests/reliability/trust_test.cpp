@@ -200,6 +200,22 @@ TEST_F(Trust, ADamagedSnapshotIsRefusedByAResumeBeforeAnythingChanges) {
   EXPECT_THAT(r.err, HasSubstr("checksum"));
 }
 
+TEST_F(Trust, ADamagedSnapshotIsRefusedByAnalyzeBeforeAnythingIsWritten) {
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(run_ / "snapshots")) snaps.push_back(e.path());
+  ASSERT_FALSE(snaps.empty());
+  std::sort(snaps.begin(), snaps.end());
+  std::string bytes = slurp(snaps.back());
+  bytes.resize(bytes.size() - 5);  // cut short
+  spit(snaps.back(), bytes);
+  const auto before = contents(run_);
+  const Result r = granbox("analyze " + run_.string());
+  expect_one_error_line(r);
+  EXPECT_THAT(r.err, HasSubstr(snaps.back().filename().string()));
+  EXPECT_TRUE(contents(run_) == before);
+  EXPECT_FALSE(fs::exists(run_ / "analysis"));
+}
+
 // Packings that contradict the scene they are run with: refused at the packing file's line,
 // nothing written.
 class PackingTrust : public testing::Test {
