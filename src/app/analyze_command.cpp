@@ -88,6 +88,14 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
       throw InputError(run_dir, 0, "",
                        "no snapshot files under snapshots/ (was output.contacts off?)");
     check_analysis_target(run_dir, out_dir);
+    // Every snapshot is read whole before anything is written: a damaged one is refused.
+    for (const std::string& file : files) {
+      try {
+        read_snapshot_file(file);
+      } catch (const std::exception& e) {
+        throw InputError(file, 0, "", std::string(e.what()) + "; nothing was analysed");
+      }
+    }
     std::error_code ec;
     if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
       throw InputError(out_dir, 0, "", "exists and is not a directory");

@@ -213,8 +213,9 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     footer.append("\n");
     if (::write(log_fd, footer.data(), footer.size()) < 0) {
     }
-    // Bad input will not improve, and an interruption asked by the user is not retried.
-    if (code == 0 || code == 2 || g_case_signal.load()) break;
+    // Bad input will not improve, and an interruption asked by the user is not retried; a
+    // refused resume (a damaged checkpoint or snapshot, one of another run) starts afresh.
+    if (code == 0 || (code == 2 && !resume) || g_case_signal.load()) break;
     resume_failed = resume;
   }
   ::close(log_fd);

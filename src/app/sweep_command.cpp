@@ -288,9 +288,18 @@ Series load_series(const SceneArgs& args) {
   for (const SweepCase& c : series.cases) {
     try {
       validate_packing_request(c.scene);
+      if (!c.scene.prep.packing_file.empty())
+        check_packing_for_scene(c.scene, load_packing(c.scene.prep.packing_file),
+                                c.scene.prep.packing_file);
     } catch (const InputError& e) {
-      if (series.form == "scene") throw;
-      throw InputError(e.file(), e.line(), e.key(), "case '" + c.name + "': " + e.message());
+      // At the key's line (or "given by --set"), unless the case's own sweep value sets it.
+      const bool by_case = std::any_of(c.values.begin(), c.values.end(),
+                                       [&](const SweepValue& v) { return v.key == e.key(); });
+      const InputError at = by_case ? e : locate_in_scene(e, args);
+      if (series.form == "scene") throw at;
+      throw InputError(at.file(), at.line(), at.key(),
+                       "case '" + c.name + "': " + at.message() +
+                           (by_case ? " (the case's value in [sweep])" : ""));
     }
   }
   return series;
