@@ -1,5 +1,7 @@
 #include "output/run_output.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -246,9 +248,27 @@ void remove_granbox_outputs(const std::string& dir, OutputLayout layout) {
   remove_owned(dir, layout_entries(layout));
 }
 
+namespace {
+
+// A directory that does not exist yet must be creatable: its nearest existing ancestor a
+// directory this process can write into (said before any work, not after the packing).
+void check_creatable(const std::string& dir) {
+  std::error_code ec;
+  fs::path at = fs::absolute(dir, ec).lexically_normal();
+  while (!at.empty() && !fs::exists(at, ec) && at != at.parent_path()) at = at.parent_path();
+  if (!fs::is_directory(at, ec))
+    throw std::invalid_argument(dir + ": cannot create the output directory: " + at.string() +
+                                " is not a directory");
+  if (::access(at.c_str(), W_OK | X_OK) != 0)
+    throw std::invalid_argument(dir + ": cannot create the output directory: " + at.string() +
+                                " is not writable");
+}
+
+}  // namespace
+
 void check_run_directory(const std::string& dir, bool force) {
   std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
+  if (!fs::exists(dir, ec)) return check_creatable(dir);
   if (!fs::is_directory(dir, ec))
     throw std::invalid_argument(dir + ": output path exists and is not a directory");
   if (fs::is_empty(dir, ec)) return;

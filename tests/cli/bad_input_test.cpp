@@ -120,6 +120,8 @@ const Case kCases[] = {
      "scene.toml:2: key 'driving.velocity': .*per step"},
     {"velocity_by_set", "", "--engine dem --set driving.velocity=1e12",
      "key 'driving.velocity': .*given by --set"},
+    {"output_dir_not_creatable", "", "-o DIR/garbage.packing/run",
+     "cannot create the output directory: .*garbage.packing is not a directory"},
     // Names that no directory takes.
     {"escaping_name", "name = \"../escaped\"\n", "", "scene.toml:1: key 'name': .*run directory"},
     {"long_name",
