@@ -243,7 +243,7 @@ TEST(Cli, QuietRunStillPrintsWhyItFailed) {
   const fs::path out = temp_dir("quiet_failure");
   const Result r = granbox(
       "run " + kScenes +
-      "/small.toml --set driving.mode='\"thrust\"' --set driving.thrust=1e4 "
+      "/small.toml --engine dem --set driving.mode='\"thrust\"' --set driving.thrust=500 "
       "--set run.duration=0.05 --set run.drag_skip=0 --set output.frames_interval=0 --quiet -o " +
       out.string() + " --force");
   EXPECT_EQ(r.exit_code, 1) << r.err;

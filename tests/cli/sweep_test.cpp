@@ -362,12 +362,13 @@ TEST(Sweep, AnInterruptedSweepResumesItsCaseFromTheCheckpoint) {
 
 TEST(Sweep, AFailedCaseIsRetriedOnceAndReported) {
   const fs::path dir = temp_dir("retry");
-  // Case "broken": a thrust that takes the intruders past the wave speed in two steps (the
-  // run fails, a runaway, every time). Case "resumable": a corrupt checkpoint (the resume is
-  // refused; the retry starts afresh).
+  // Case "broken": a thrust of 500 N on dem takes the intruders past the wave speed within
+  // 1 ms (the run fails, a runaway, every time). Case "resumable": a corrupt checkpoint (the
+  // resume is refused; the retry starts afresh).
   const std::string series = tiny_series() +
-                             "[[sweep.case]]\nname = \"broken\"\ndriving.mode = \"thrust\"\n"
-                             "driving.thrust = 1000.0\n[[sweep.case]]\nname = \"resumable\"\n";
+                             "[[sweep.case]]\nname = \"broken\"\nrun.engine = \"dem\"\n"
+                             "driving.mode = \"thrust\"\ndriving.thrust = 500.0\n"
+                             "[[sweep.case]]\nname = \"resumable\"\n";
   spit(dir / "series.toml", tiny_series());
   ASSERT_EQ(granbox("prepare series.toml -o good.packing", dir).exit_code, 0);
   spit(dir / "series.toml", series);

@@ -144,12 +144,13 @@ class LoadSweepTest(unittest.TestCase):
         (cls.tmp / "base.toml").write_text(BASE)
         done = granbox("prepare", "base.toml", "-o", "good.packing", cwd=cls.tmp)
         assert done.returncode == 0, done.stderr
-        # A thrust of 1000 N takes the intruders past the grains' wave speed in two steps:
-        # that run fails (runaway) at its first check.
+        # A thrust of 500 N on dem takes the intruders past the grains' wave speed within
+        # 1 ms: that run fails (runaway).
         (cls.tmp / "series.toml").write_text(BASE + NARROW_AND_WIDE + """[[sweep.case]]
 name = "broken"
+run.engine = "dem"
 driving.mode = "thrust"
-driving.thrust = 1000.0
+driving.thrust = 500.0
 [[sweep.case]]
 name = "never"
 """)
@@ -235,7 +236,8 @@ name = "never"
         sweep = load_sweep(self.tmp / "sw").select(["wide", "narrow"])
         self.assertEqual([(c.index, c.name) for c in sweep.cases], [(1, "narrow"), (2, "wide")])
         two = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"]).select(["wide"])
-        self.assertEqual([c.name for c in two.cases], ["pytiny@box2d/wide", "pytiny@box2d#2/wide"])
+        # The sweep ran one case ("broken") on dem: its label names both engines.
+        self.assertEqual([c.name for c in two.cases], ["pytiny@box2d+dem/wide", "pytiny@box2d/wide"])
         with self.assertRaises(ValueError):
             load_sweep(self.tmp / "sw").select(["wide", "nope"])
         done = granbox("report", "sw", "--cases", "wide,narrow", "-o", "sel", cwd=self.tmp)
@@ -254,10 +256,16 @@ name = "never"
 
     def test_several_sweeps_make_one_table(self):
         both = load_sweeps([self.tmp / "sw", self.tmp / "sw" / "wide"])
-        # The same series twice on the same engine: series@engine, then "#2".
+        # The same series twice: series@engines (the sweep ran "broken" on dem), then the case
+        # directory on box2d alone.
         self.assertEqual([c.name for c in both.cases],
-                         ["pytiny@box2d/narrow", "pytiny@box2d/wide", "pytiny@box2d/broken",
-                          "pytiny@box2d/never", "pytiny@box2d#2/wide"])
+                         ["pytiny@box2d+dem/narrow", "pytiny@box2d+dem/wide",
+                          "pytiny@box2d+dem/broken", "pytiny@box2d+dem/never",
+                          "pytiny@box2d/wide"])
+        # The same series twice on the same engine: series@engine, then "#2".
+        twice = load_sweeps([self.tmp / "sw" / "wide", self.tmp / "sw" / "narrow"])
+        self.assertEqual([c.name for c in twice.cases],
+                         ["pytiny@box2d/wide", "pytiny@box2d#2/narrow"])
         self.assertEqual([c.local_name for c in both.cases],
                          ["narrow", "wide", "broken", "never", "wide"])
         self.assertEqual([c.index for c in both.cases], [1, 2, 3, 4, 5])
