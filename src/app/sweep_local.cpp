@@ -16,6 +16,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -157,7 +158,7 @@ class LocalSweep {
       }
       if (g_sweep_signal.load()) {
         // Interrupted: the cases another process runs are its own; stop waiting for them.
-        for (const auto& [k, since] : waiting_) busy_.push_back(series_.cases[k].name);
+        for (const auto& [k, w] : waiting_) busy_.push_back(series_.cases[k].name);
         waiting_.clear();
       }
       if (running_.empty() && waiting_.empty() && (next_ == pending_.size() || forwarded)) break;
@@ -259,18 +260,18 @@ class LocalSweep {
       wall_total_ += wall;
       line = "complete in " + format_duration(wall) + (attempts > 1 ? " (after a retry)" : "");
     } else if (code == 3) {
+      // Another process holds the case's lock: a cooperating sweep (another shell, another
+      // machine on the shared directory) is waited for, and how the case ended there read
+      // (look_at_waiting); anything else holding it is "running elsewhere".
+      Waiting& w = waiting_[k];
+      w.since = started_file_time_[k];
       const LockHolder holder = read_lock_holder(lock_path(k));
-      if (holder.alive() || !lock_is_held(lock_path(k))) {
-        // A cooperating sweep (another shell, another machine on the shared directory) runs
-        // it: wait for it, then read how it ended.
-        waiting_[k] = started_file_time_[k];
-        line = "running in another process" +
-               (holder.known ? " (granbox sweep-case, " + holder.text() + ")" : std::string()) +
-               "; waiting for it";
-      } else {
-        busy_.push_back(name);
-        line = "running elsewhere (another process holds " + name + ".lock), not started here";
+      if (!holder.alive()) {
+        w.unknown_since = std::chrono::steady_clock::now();
+        return;  // its line comes when look_at_waiting settles it
       }
+      line =
+          "running in another process (granbox sweep-case, " + holder.text() + "); waiting for it";
     } else if (code > 128) {
       interrupted_.push_back(name);
       line = "interrupted (exit " + std::to_string(code) + "); the next sweep resumes it";
@@ -283,19 +284,37 @@ class LocalSweep {
     print_line(name, line);
   }
 
-  // The cases another process was running when this sweep came to them: one whose lock is
+  // The cases another process was running when this sweep came to them. One whose lock is
   // free now is complete (DONE), failed there (its fresh logs/<case>.json says so), or else
-  // (interrupted there) taken up here. Returns whether one was settled.
+  // (interrupted there) taken up here; one whose lock is held, for kUnknownHolder, by what
+  // names no live granbox sweep-case is running elsewhere, not waited for (a lock file names
+  // nobody for a moment as a sweep-case takes or gives up the lock). Returns whether one was
+  // settled.
   bool look_at_waiting() {
+    constexpr auto kUnknownHolder = std::chrono::seconds(2);
     bool settled = false;
     for (auto it = waiting_.begin(); it != waiting_.end();) {
       const std::size_t k = it->first;
+      const std::string& name = series_.cases[k].name;
+      Waiting& w = it->second;
       if (lock_is_held(lock_path(k))) {
+        const auto now = std::chrono::steady_clock::now();
+        if (read_lock_holder(lock_path(k)).alive()) {
+          w.unknown_since.reset();
+        } else if (!w.unknown_since) {
+          w.unknown_since = now;
+        } else if (now - *w.unknown_since > kUnknownHolder) {
+          busy_.push_back(name);
+          print_line(name, "running elsewhere (another process holds " + name +
+                               ".lock), not started here");
+          it = waiting_.erase(it);
+          settled = true;
+          continue;
+        }
         ++it;
         continue;
       }
-      const std::string& name = series_.cases[k].name;
-      const json record = fresh_record(name, it->second);
+      const json record = fresh_record(name, w.since);
       const std::string status = record.is_object() ? record.value("status", std::string()) : "";
       if (fs::exists(dir_ / name / "DONE")) {
         elsewhere_.push_back(name);
@@ -398,7 +417,11 @@ class LocalSweep {
   std::vector<std::size_t> pending_;  // the cases to start here, in order; taken up ones last
   std::size_t next_ = 0;              // the next of pending_ to start
   std::map<pid_t, std::size_t> running_;
-  std::map<std::size_t, fs::file_time_type> waiting_;  // run by another process: since when
+  struct Waiting {
+    fs::file_time_type since;  // when this sweep found the case locked
+    std::optional<std::chrono::steady_clock::time_point> unknown_since;  // held, holder unknown
+  };
+  std::map<std::size_t, Waiting> waiting_;  // the cases another process holds
   std::map<std::size_t, std::chrono::steady_clock::time_point> started_at_;
   std::map<std::size_t, fs::file_time_type> started_file_time_;
   std::map<std::size_t, double> start_fraction_;

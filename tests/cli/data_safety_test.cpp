@@ -311,8 +311,8 @@ TEST(DataSafety, TwoCooperatingSweepsShareTheCasesAndBothExit0) {
   const pid_t b = start(sweep, dir / "b.err");
   const int code_a = finish(a), code_b = finish(b);
   const std::string err_a = slurp(dir / "a.err"), err_b = slurp(dir / "b.err");
-  EXPECT_EQ(code_a, 0) << err_a;
-  EXPECT_EQ(code_b, 0) << err_b;
+  EXPECT_EQ(code_a, 0) << err_a << "--- the other:\n" << err_b;
+  EXPECT_EQ(code_b, 0) << err_b << "--- the other:\n" << err_a;
   const std::vector<std::string> ran_a = listed(err_a, "run here"),
                                  ran_b = listed(err_b, "run here");
   std::vector<std::string> ran = ran_a;
