@@ -14,12 +14,14 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
+#include "app/intruder_table.h"
 #include "app/run_loop.h"
 #include "core/error.h"
 #include "core/number_text.h"
 #include "engines/engine.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
+#include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
@@ -79,6 +81,14 @@ void verify_checkpoint(const std::string& dir, const Scene& scene, const Packing
                      "checkpoint.bin does not continue this run: " + why +
                          "; put back the scene.toml and packing.txt it was written with, or "
                          "start a new run");
+  // The files the checkpoint continues must be as it left them.
+  for (const ObserverState& o : saved.observers) {
+    std::string why;
+    if (o.name == "intruders_csv")
+      why = IntruderTable::check_saved(dir + "/intruders.csv", o.bytes);
+    if (o.name == "snapshot_files") why = SnapshotFiles::check_saved(dir, o.bytes);
+    if (!why.empty()) throw InputError(dir, 0, "", why + "; the run cannot be resumed");
+  }
   // The measures of a resumed run are rebuilt from the saved snapshots: each must be whole.
   for (const std::string& file : list_snapshot_files(dir)) {
     try {

@@ -26,6 +26,27 @@ std::string SnapshotFiles::save_state() {
   return out.take();
 }
 
+std::string SnapshotFiles::check_saved(const std::string& run_dir, const std::string& bytes) {
+  try {
+    ByteReader r(bytes, "the snapshot files' state is truncated");
+    const auto written = r.value<std::int32_t>();
+    const auto last = r.value<std::int64_t>();
+    std::int32_t kept = 0;
+    for (const std::string& f : list_snapshot_files(run_dir)) {
+      const std::string name = std::filesystem::path(f).filename().string();
+      kept += std::stoll(name.substr(5, 9)) <= last;
+    }
+    if (kept != written)
+      return run_dir + "/snapshots holds " + std::to_string(kept) + " of the " +
+             std::to_string(written) +
+             " snapshot files written by the checkpoint; the measures of a resumed run are "
+             "rebuilt from them";
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
 void SnapshotFiles::restore_state(const std::string& bytes) {
   ByteReader r(bytes, "checkpoint: the snapshot files' state is truncated");
   written_ = r.value<std::int32_t>();

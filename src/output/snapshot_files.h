@@ -19,6 +19,9 @@ class SnapshotFiles : public RunObserver {
   void on_end(nlohmann::json& summary) override;  // snapshots_written
   std::string save_state() override;
   void restore_state(const std::string& bytes) override;
+  // Why the checkpoint state `bytes` cannot continue the snapshot files in run_dir (some of
+  // those written by then are missing); "" when it can.
+  static std::string check_saved(const std::string& run_dir, const std::string& bytes);
 
  private:
   std::string run_dir_;

@@ -200,6 +200,31 @@ TEST_F(Trust, ADamagedSnapshotIsRefusedByAResumeBeforeAnythingChanges) {
   EXPECT_THAT(r.err, HasSubstr("checksum"));
 }
 
+TEST_F(Trust, AnEditedIntruderTableOrAMissingSnapshotIsRefused) {
+  const std::string table = slurp(run_ / "intruders.csv");
+  std::string edited = table;
+  edited[edited.size() / 2] = edited[edited.size() / 2] == '1' ? '2' : '1';
+  spit(run_ / "intruders.csv", edited);
+  Result r = refused_resume();
+  EXPECT_THAT(r.err, HasSubstr("intruders.csv was changed after the checkpoint"));
+  spit(run_ / "intruders.csv", table.substr(0, table.size() / 2));
+  r = refused_resume();
+  EXPECT_THAT(r.err, HasSubstr("intruders.csv is shorter"));
+  spit(run_ / "intruders.csv", table);
+
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(run_ / "snapshots")) snaps.push_back(e.path());
+  std::sort(snaps.begin(), snaps.end());
+  ASSERT_GE(snaps.size(), 2u);
+  const std::string kept = slurp(snaps[1]);
+  fs::remove(snaps[1]);
+  r = refused_resume();
+  EXPECT_THAT(r.err, MatchesRegex(".*snapshots holds [0-9]+ of the [0-9]+ snapshot files.*"));
+  spit(snaps[1], kept);
+  const Result ok = granbox("run --resume " + run_.string() + " --duration 0.1 --quiet");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST_F(Trust, ADamagedSnapshotIsRefusedByAnalyzeBeforeAnythingIsWritten) {
   std::vector<fs::path> snaps;
   for (const auto& e : fs::directory_iterator(run_ / "snapshots")) snaps.push_back(e.path());
