@@ -92,6 +92,16 @@ void check_intruders_in_cell(const Scene& scene, const std::vector<Vec2>& centre
         listed ? "intruders.positions" : (p.axis == "x" ? "intruders.dx" : "intruders.dy");
     refuse(scene, key, position_text(static_cast<int>(i), centres[i]) + " " + p.problem);
   }
+  // A run that stops at the far wall must not start there: it would end before its first step.
+  const RunSpec& run = scene.run;
+  if (run.stop_at_far_wall)
+    for (std::size_t i = 0; i < centres.size(); ++i)
+      if (centres[i].x() >= scene.cell.length_x - run.far_wall_distance)
+        refuse(scene, listed ? "intruders.positions" : "intruders.start",
+               position_text(static_cast<int>(i), centres[i]) +
+                   " starts within run.far_wall_distance = " + text(run.far_wall_distance) +
+                   " m of the far wall (x = " + text(scene.cell.length_x) +
+                   " m), where run.stop_at_far_wall ends the run: it would take no step");
 }
 
 void check_intruders_apart(const Scene& scene, const std::vector<Vec2>& centres) {
