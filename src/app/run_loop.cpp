@@ -53,9 +53,7 @@ std::string read_file(const std::string& path) {
 
 CheckpointIdentity run_identity(const Scene& scene, const Packing& packing) {
   CheckpointIdentity id;
-  std::istringstream in(write_scene_toml(scene));
-  for (std::string line; std::getline(in, line);)
-    if (line.empty() || line.front() != '#') id.scene.append(line).append("\n");
+  id.scene = without_comments(write_scene_toml(scene));
   id.packing = packing_fingerprint(packing);
   id.engine = scene.run.engine;
   id.format = checkpoint_build_format();

@@ -56,15 +56,6 @@ std::string values_text(const SweepCase& c) {
   return text.empty() ? "(the base scene)" : text;
 }
 
-// A resolved scene without its comment lines (they name the file it was read from).
-std::string without_comments(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.empty() || line.front() != '#') out.append(line).append("\n");
-  return out;
-}
-
 int max_threads(const Series& series) {
   int threads = 1;
   for (const SweepCase& c : series.cases) threads = std::max(threads, c.scene.run.threads);

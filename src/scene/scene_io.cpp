@@ -79,6 +79,14 @@ InputError locate_refusal(const InputError& e, const std::string& path,
                     e.message() + " (the file does not set " + e.key() + ": its default applies)");
 }
 
+std::string without_comments(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.empty() || line.front() != '#') out.append(line).append("\n");
+  return out;
+}
+
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
   return read_scene_string(read_scene_text(path, "scene"), path, overrides);
 }

@@ -32,6 +32,10 @@ Scene read_scene_string(const std::string& text, const std::string& source_name,
 // different materials share a name (a file cannot express that).
 std::string write_scene_toml(const Scene& scene);
 
+// A resolved scene's text without its comment lines (they name the file it was read from):
+// two scenes are the same run when these agree.
+std::string without_comments(const std::string& scene_text);
+
 // Conditions that are allowed but suspicious (e.g. run.dem.dt above 10% of the Rayleigh
 // time), one sentence each, for the CLI to print; empty when there are none.
 std::vector<std::string> scene_warnings(const Scene& scene);
