@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   add_scene_options(compare, compare_args.scene);
   compare->add_option("-o,--output", compare_args.out_dir,
                       "output directory (default runs/<scene name>-compare)");
-  compare->add_flag("--force", compare_args.force, "replace an earlier comparison there");
+  compare->add_flag("--force", compare_args.force,
+                    "replace an earlier comparison there (only what granbox wrote)");
   compare->add_flag("-q,--quiet", compare_args.quiet, "no progress line");
   compare->add_option("--jobs", compare_args.jobs,
                       "2: both engines at once, dem on one thread (default); 1: one after the "
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
   render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
   render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");
   render->add_flag("--follow", render_args.follow, "a window that follows the intruders");
-  render->add_flag("--force", render_args.force, "replace earlier frames");
+  render->add_flag("--force", render_args.force,
+                   "replace an earlier render's frames (only those) and the movie file");
 
   granbox::SweepArgs sweep_args;
   CLI::App* sweep = app.add_subcommand(

@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/frames.h"
 #include "core/error.h"
+#include "output/run_output.h"
 #include "output/snapshot_io.h"
 #include "scene/scene_io.h"
 
@@ -37,16 +38,26 @@ int render_command(const RenderArgs& args) {
       settings.height = h;
     }
     if (args.follow) scene.output.frame_follow = true;
-    if (fs::exists(settings.directory) && !fs::is_empty(settings.directory) && !args.force)
-      throw InputError(settings.directory, 0, "", "frame directory is not empty; pass --force");
+    if (fs::exists(settings.directory) && !fs::is_empty(settings.directory)) {
+      if (!args.force)
+        throw InputError(settings.directory, 0, "", "frame directory is not empty; pass --force");
+      // --force replaces an earlier render's frames, and nothing else.
+      refuse_foreign_entries(settings.directory, OutputLayout::frames,
+                             "--force replaces only the frames an earlier granbox render wrote");
+    }
+    if (!settings.movie.empty() && fs::exists(settings.movie) && !args.force)
+      throw InputError(settings.movie, 0, "",
+                       "the movie file exists; choose another or pass --force");
   } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
   try {
-    if (args.force && fs::exists(settings.directory))
-      for (const auto& entry : fs::directory_iterator(settings.directory))
-        if (entry.path().extension() == ".png") fs::remove(entry.path());
+    if (args.force && fs::is_directory(settings.directory))
+      remove_granbox_outputs(settings.directory, OutputLayout::frames);
     FrameRecorder recorder(scene, settings);
     for (const std::string& f : files) recorder.on_sample(read_snapshot_file(f));
     recorder.finish();

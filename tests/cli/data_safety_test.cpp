@@ -235,6 +235,33 @@ TEST(DataSafety, AnalyzeRefusesAnotherRunAndTheRunsOwnFolders) {
 }
 
 // --force on an analysis directory replaces what analyze wrote there, and only that.
+// `render --force` replaces an earlier render's frames and nothing else; an existing movie
+// file is replaced only with --force.
+TEST(DataSafety, RenderForceReplacesOnlyAnEarlierRendersFrames) {
+  const fs::path dir = temp_dir("safety_render_force");
+  const fs::path run = make_run(dir, "run");
+  const fs::path pics = dir / "pics";
+  const std::string render =
+      "render " + run.string() + " --every 0.025 --size 64x64 -o " + pics.string();
+  ASSERT_EQ(granbox(render).exit_code, 0);
+  ASSERT_EQ(granbox(render + " --force").exit_code, 0);  // an earlier render is replaced
+  spit(pics / "my_holiday.png", "the user's own picture");
+  const auto before = contents(pics);
+  const Result r = granbox(render + " --force");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  expect_one_error_line(r);
+  EXPECT_NE(r.err.find("my_holiday.png"), std::string::npos) << r.err;
+  EXPECT_EQ(contents(pics), before);
+
+  spit(dir / "movie.mp4", "the user's own movie");
+  const Result m = granbox("render " + run.string() + " --size 64x64 -o " + (dir / "p2").string() +
+                           " --movie " + (dir / "movie.mp4").string());
+  EXPECT_EQ(m.exit_code, 2) << m.err;
+  EXPECT_EQ(slurp(dir / "movie.mp4"), "the user's own movie");
+  EXPECT_FALSE(fs::exists(dir / "p2"));
+  fs::remove_all(dir);
+}
+
 TEST(DataSafety, AnalyzeForceReplacesOnlyAnEarlierAnalysis) {
   const fs::path dir = temp_dir("safety_analyze_force");
   const fs::path run = make_run(dir, "run");
