@@ -65,6 +65,32 @@ TEST(SnapshotIo, RejectsTruncatedAndForeignFiles) {
   EXPECT_THROW(decode_snapshot(bytes + "x", "trailing"), std::runtime_error);
 }
 
+// A snapshot file is sealed by its checksum: a change of any one byte is refused, as are a cut
+// and an added byte; a wrong structure under a good checksum (layout 1, unsealed) is refused
+// at the byte where it breaks.
+TEST(SnapshotIo, RefusesEveryDamagedByte) {
+  const std::string good = encode_snapshot(sample_snapshot());
+  ASSERT_EQ(good.substr(0, 8), std::string("GBSNAP2\n"));
+  for (std::size_t at = 0; at < good.size(); ++at) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x20);
+    EXPECT_THROW(decode_snapshot(bad, "flip"), std::runtime_error) << "byte " << at;
+  }
+  EXPECT_THROW(decode_snapshot(good + "x", "longer"), std::runtime_error);
+  EXPECT_THROW(decode_snapshot(good.substr(0, good.size() - 1), "cut"), std::runtime_error);
+  // Layout 1 (no checksum) with a body kind of 7: refused, naming the byte.
+  std::string v1 = "GBSNAP1\n" + good.substr(8, good.size() - 16);
+  const std::size_t kind_at = 8 + 8 + 8 + 4 + 4 + 4 + 4;  // header, then body 0's id
+  v1[kind_at] = 7;
+  try {
+    decode_snapshot(v1, "v1");
+    ADD_FAILURE() << "a bad body kind was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("invalid body kind 7 (at byte " +
+                                             std::to_string(kind_at + 4) + ")"));
+  }
+}
+
 TEST(SnapshotIo, FilesAreListedInStepOrder) {
   const auto dir = std::filesystem::temp_directory_path() / "granbox_snapshot_io_test";
   std::filesystem::remove_all(dir);
