@@ -1,6 +1,6 @@
 #pragma once
 // The engine-neutral description of a run: SI units, every default resolved.
-// Defaults are the values of docs/paper-setup (Carvalho & Franklin 2022); the scene file
+// Defaults are the values of docs/physical-setup.md (Carvalho & Franklin 2022); the scene file
 // (src/scene) overrides them. See docs/scene-format.md for the file keys.
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Drag on an intruder (paper-setup.md, "Driving").
+// Drag on an intruder (docs/physical-setup.md, "Driving").
 #include "core/scene.h"
 #include "core/snapshot.h"
 

@@ -1,4 +1,4 @@
-// The drag formula (paper-setup.md, "Driving") on synthetic forces.
+// The drag formula (docs/physical-setup.md, "Driving") on synthetic forces.
 #include "measure/drag.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Arrangement geometry, against the centres written out from the definitions of
-// paper-setup.md (s = group centroid, dx, dy = centre-centre separations).
+// docs/physical-setup.md (s = group centroid, dx, dy = centre-centre separations).
 #include <gtest/gtest.h>
 
 #include "prep/packing_prep.h"

@@ -22,7 +22,7 @@ from granbox_report.table import (drag_windows, engine_pairs, f_survival, over_s
                                   series_variation)
 
 GRANBOX = os.environ.get("GRANBOX", "granbox")
-D_INT = 0.016  # the default intruder diameter, m (paper-setup.md)
+D_INT = 0.016  # the default intruder diameter, m (docs/physical-setup.md)
 
 BASE = """name = "pytiny"
 [cell]

@@ -1,4 +1,4 @@
-// The defaults of an empty scene file are the paper's setup (docs/paper-setup.md).
+// The defaults of an empty scene file are the paper's setup (docs/physical-setup.md).
 #include <gtest/gtest.h>
 
 #include "core/rayleigh.h"

@@ -31,7 +31,7 @@ const std::string kBase =
     "[run]\n"                      // 9
     "duration = 0.5\n";            // 10
 
-constexpr double kDiameter = 0.016;  // the default intruder diameter, m (paper-setup.md)
+constexpr double kDiameter = 0.016;  // the default intruder diameter, m (docs/physical-setup.md)
 
 InputError refusal(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
@@ -229,7 +229,7 @@ TEST(Series, ABadSetNamesTheCaseAndLineZero) {
   EXPECT_THAT(e.what(), HasSubstr("(given by --set)"));
 }
 
-// The study's series (scenes/paper/) read, with as many cases as paper-setup.md lists.
+// The study's series (scenes/paper/) read, with as many cases as docs/physical-setup.md lists.
 TEST(Series, PaperSeriesHaveThePapersCases) {
   const std::string dir = std::string(GRANBOX_SOURCE_DIR) + "/scenes/paper/";
   const std::map<std::string, std::size_t> expected = {
