@@ -250,6 +250,7 @@ std::string run_plot(const std::string& dir, const std::string& title) {
 int compare_command(const CompareArgs& args) {
   Scene scene;
   std::string dir;
+  RunDirectoryLock lock;
   // Everything that can be bad input is checked (for both engines) before anything is written.
   const int refused = check_input([&] {
     if (args.jobs < 1) throw InputError("--jobs", 0, "", "must be 1 or more");
@@ -262,7 +263,7 @@ int compare_command(const CompareArgs& args) {
     if (!scene.prep.packing_file.empty())
       check_packing_for_scene(scene, load_packing(scene.prep.packing_file),
                               scene.prep.packing_file);
-    prepare_run_directory(dir, args.force);
+    lock = prepare_run_directory(dir, args.force);
   });
   if (refused != 0) return refused;
   try {

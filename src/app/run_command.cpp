@@ -116,6 +116,7 @@ int resume_command(const RunArgs& args) {
   const bool extend = args.duration != 0;
   Scene scene;
   Packing packing;
+  RunDirectoryLock lock;
   try {
     if (!args.scene.scene_path.empty() || !args.scene.overrides.empty() ||
         !args.scene.engine.empty() || !args.out_dir.empty())
@@ -123,6 +124,7 @@ int resume_command(const RunArgs& args) {
                        "--resume continues a run as it was: give no scene, --set, --engine or -o "
                        "(--duration T runs it for longer)");
     if (!fs::is_directory(dir)) throw InputError(dir, 0, "", "no such run directory");
+    lock = RunDirectoryLock(dir);  // no other granbox process writes it while this one runs
     const bool done = fs::exists(fs::path(dir) / "DONE");
     if (done && !extend)
       throw InputError(dir, 0, "",
@@ -197,6 +199,7 @@ int run_command(const RunArgs& args) {
   Scene scene;
   Packing packing;
   std::string out_dir;
+  RunDirectoryLock lock;
   // Everything that can be bad input is checked before the output directory is touched.
   const int refused = check_input([&] {
     scene = load_scene(args.scene);
@@ -213,7 +216,7 @@ int run_command(const RunArgs& args) {
         throw locate_in_scene(e, args.scene);
       }
     }
-    prepare_run_directory(out_dir, args.force);
+    lock = prepare_run_directory(out_dir, args.force);  // held while this process writes
   });
   if (refused != 0) return refused;
 

@@ -1,9 +1,12 @@
 #include "output/run_output.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -284,12 +287,42 @@ void check_run_directory(const std::string& dir, bool force) {
                          "--force replaces only what an earlier granbox run wrote");
 }
 
-void prepare_run_directory(const std::string& dir, bool force) {
+RunDirectoryLock::RunDirectoryLock(const std::string& dir) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) return;  // the directory is checked and created by the callers
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  const int err = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (err == EWOULDBLOCK)
+    throw InputError(dir, 0, "",
+                     "another granbox process is writing this run directory now; wait for it "
+                     "to end, or choose another with -o");
+  // No locks on this file system: go on unlocked.
+}
+
+RunDirectoryLock& RunDirectoryLock::operator=(RunDirectoryLock&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = other.fd_;
+    other.fd_ = -1;
+  }
+  return *this;
+}
+
+RunDirectoryLock::~RunDirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+RunDirectoryLock prepare_run_directory(const std::string& dir, bool force) {
   check_run_directory(dir, force);
   std::error_code ec;
-  if (fs::is_directory(dir, ec)) remove_granbox_outputs(dir, OutputLayout::run);
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
+  RunDirectoryLock lock(dir);
+  check_run_directory(dir, force);  // again, now that no other granbox process can write it
+  if (!fs::is_empty(dir, ec)) remove_granbox_outputs(dir, OutputLayout::run);
+  return lock;
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)

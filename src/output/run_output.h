@@ -49,9 +49,28 @@ void remove_granbox_outputs(const std::string& dir, OutputLayout layout);
 // there.
 void check_run_directory(const std::string& dir, bool force);
 
-// Creates `dir` for a new run after check_run_directory; with `force` what an earlier run
-// wrote there is removed (remove_granbox_outputs), nothing else.
-void prepare_run_directory(const std::string& dir, bool force);
+// An exclusive lock on a run directory (flock on the directory itself; best effort where the
+// file system has none), held for as long as a granbox process writes there, so that two
+// processes never write one run directory at once. Throws InputError (exit code 2) when
+// another process holds it.
+class RunDirectoryLock {
+ public:
+  RunDirectoryLock() = default;
+  explicit RunDirectoryLock(const std::string& dir);
+  RunDirectoryLock(RunDirectoryLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  RunDirectoryLock& operator=(RunDirectoryLock&& other) noexcept;
+  RunDirectoryLock(const RunDirectoryLock&) = delete;
+  RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
+  ~RunDirectoryLock();
+
+ private:
+  int fd_ = -1;
+};
+
+// Creates `dir` for a new run after check_run_directory, locks it, checks it again under the
+// lock, and with `force` removes what an earlier run wrote there (remove_granbox_outputs),
+// nothing else. The lock is held until the returned object goes.
+[[nodiscard]] RunDirectoryLock prepare_run_directory(const std::string& dir, bool force);
 
 // A CSV file written row by row in the one CSV format (core/csv.h); the header names every
 // column with its unit (t_s, x_m, ...).

@@ -295,10 +295,15 @@ void read_compare(const Section& s, CompareSpec& c) {
 void read_name(const Section& root, std::string& name) {
   std::string given;
   if (!root.string("name", given)) return;
-  if (!is_valid_case_name(given))
-    root.fail("name", "'" + (given.size() > 60 ? given.substr(0, 60) + "...'" : given + "'") +
-                          " cannot name a run directory: use 1-100 characters of A-Z a-z 0-9 . _ "
-                          "= + -, not starting with '.' or '-', and not 'logs' or 'report'");
+  if (!is_valid_case_name(given)) {
+    // Built with append(): GCC 12 warns falsely (-Wrestrict) on chained operator+.
+    std::string message = "'";
+    message.append(given, 0, 60).append(given.size() > 60 ? "...'" : "'");
+    message.append(
+        " cannot name a run directory: use 1-100 characters of A-Z a-z 0-9 . _ = + -, not "
+        "starting with '.' or '-', and not 'logs' or 'report'");
+    root.fail("name", message);
+  }
   name = given;
 }
 

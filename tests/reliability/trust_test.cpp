@@ -6,6 +6,7 @@
 // scenes/small.toml (seconds each).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -239,6 +240,33 @@ TEST_F(Trust, ADamagedSnapshotIsRefusedByAnalyzeBeforeAnythingIsWritten) {
   EXPECT_THAT(r.err, HasSubstr(snaps.back().filename().string()));
   EXPECT_TRUE(contents(run_) == before);
   EXPECT_FALSE(fs::exists(run_ / "analysis"));
+}
+
+// Two granbox processes never write one run directory at once: while a run writes it, a new
+// run (even with --force) and a resume into it are refused.
+TEST_F(Trust, ARunDirectoryBeingWrittenIsRefusedToAnotherProcess) {
+  const fs::path busy = dir_ / "busy";
+  const fs::path pid = dir_ / "pid";
+  const std::string start = cli_test::kGranbox + " run " + kScenes +
+                            "/small.toml --engine dem --set run.duration=5 "
+                            "--set output.frames_interval=0 --quiet -o " +
+                            busy.string() + " >/dev/null 2>&1 & echo $! > " + pid.string();
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  for (int k = 0; k < 600 && !fs::exists(busy / "scene.toml"); ++k) usleep(50000);
+  ASSERT_TRUE(fs::exists(busy / "scene.toml"));
+  const Result run = granbox("run " + kShortDem + " --force -o " + busy.string());
+  expect_one_error_line(run);
+  EXPECT_THAT(run.err, HasSubstr("another granbox process is writing this run directory"));
+  const Result resume = granbox("run --resume " + busy.string() + " --quiet");
+  expect_one_error_line(resume);
+  EXPECT_THAT(resume.err, HasSubstr("another granbox process is writing this run directory"));
+  const std::string stop = "kill $(cat " + pid.string() + ")";
+  ASSERT_EQ(std::system(stop.c_str()), 0);
+  const std::string alive = "kill -0 $(cat " + pid.string() + ") 2>/dev/null";
+  for (int k = 0; k < 600 && std::system(alive.c_str()) == 0; ++k) usleep(50000);
+  // Once it has ended, the directory is free again.
+  const Result again = granbox("run " + kShortDem + " --force -o " + busy.string());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
 }
 
 // Packings that contradict the scene they are run with: refused at the packing file's line,
