@@ -41,6 +41,7 @@ class ByteWriter {
   template <class T>
   void elements(const std::vector<T>& v) {
     static_assert(kStoredAsBytes<T>);
+    if (v.empty()) return;  // data() may be null
     bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void raw(std::string_view bytes) { bytes_.append(bytes); }
@@ -97,6 +98,7 @@ class ByteReader {
  private:
   void take(void* out, std::size_t n) {
     if (n > left()) fail();
+    if (n == 0) return;  // an empty vector's data() may be null: no memcpy from or to it
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
   }
