@@ -56,9 +56,11 @@ void expect_golden(const std::string& name, std::uint64_t got, std::uint64_t gol
 // Golden hashes: x86-64, GCC 12, -ffp-contract=off, Release and sanitizer builds alike.
 constexpr std::uint64_t kBox2dGolden = 0xe67ab36b707a9765ULL;
 // dem: changed 2026-12-14 when the engine began keeping the disks in locality order (the sums
-// over a disk's contacts run in another order; same physics, other rounding).
-constexpr std::uint64_t kDemGolden1 = 0x1b37a98d801fd545ULL;
-constexpr std::uint64_t kDemGolden2 = 0x1b37a98d801fd545ULL;
+// over a disk's contacts run in another order; same physics, other rounding), and again
+// 2026-12-21 when a disk the plate holds below its limit is set to rest exactly instead of to
+// the rounded sum of its forces (basal_force.h; a rounding-level change).
+constexpr std::uint64_t kDemGolden1 = 0xe0e1a0b50e764aedULL;
+constexpr std::uint64_t kDemGolden2 = 0xe0e1a0b50e764aedULL;
 
 TEST(Determinism, Box2dFinalStateMatchesGolden) {
   const std::uint64_t a = run_and_hash("box2d", 1, 500);

@@ -12,6 +12,10 @@
 //    component along itself within dt (no reversal, no energy injected).
 // The torque follows the same rule with I, omega and the torque limit mu m g 2r/3. The caller
 // picks one regime for both from the slip speed |v| + |omega| r.
+// When the static hold stays below its limit (`held`), the velocity after the step is zero by
+// construction; the caller sets it to exactly zero rather than adding the rounded sum of the
+// forces, so that a disk the plate holds is at rest bit for bit (what the dem engine's sleeping
+// relies on, dem_integrator.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -22,13 +26,18 @@ namespace granbox::dem {
 
 // Basal friction force on a disk, N. velocity: m/s; other_force: every in-plane force but the
 // plate's (contacts, thrust), N; mass: kg; inverse_dt: 1 / dt, 1/s.
+// held (optional): set true when the static regime holds below its limit, false otherwise.
 inline Vec2 basal_friction_force(const Vec2& velocity, const Vec2& other_force, double mass,
-                                 double inverse_dt, const BasalLimits& limits) {
+                                 double inverse_dt, const BasalLimits& limits,
+                                 bool* held = nullptr) {
+  if (held) *held = false;
   if (!limits.sliding) {
     Vec2 hold = -other_force - (mass * inverse_dt) * velocity;  // = -(m / dt) * free velocity
     const double magnitude2 = hold.squaredNorm();
     if (magnitude2 > limits.max_force * limits.max_force)
       hold *= limits.max_force / std::sqrt(magnitude2);
+    else if (held)
+      *held = true;
     return hold;
   }
   const double speed = velocity.norm();
@@ -40,10 +49,12 @@ inline Vec2 basal_friction_force(const Vec2& velocity, const Vec2& other_force, 
 }
 
 // Basal friction torque on a disk, N m, same rule about the vertical axis. omega: rad/s;
-// other_torque: N m; inertia: kg m^2; inverse_dt: 1/s.
+// other_torque: N m; inertia: kg m^2; inverse_dt: 1/s; held as for the force.
 inline double basal_friction_torque(double omega, double other_torque, double inertia,
-                                    double inverse_dt, const BasalLimits& limits) {
+                                    double inverse_dt, const BasalLimits& limits,
+                                    bool* held = nullptr) {
   const double stopping = other_torque + (inertia * inverse_dt) * omega;  // = (I / dt) * free omega
+  if (held) *held = !limits.sliding && std::fabs(stopping) <= limits.max_torque;
   if (!limits.sliding) return -std::clamp(stopping, -limits.max_torque, limits.max_torque);
   if (omega == 0.0) return 0.0;
   const double sign = omega > 0.0 ? 1.0 : -1.0;

@@ -112,21 +112,33 @@ double DemEngine::update_body(int i, double kick, double angle_dt) {
   const double speed = std::sqrt(vx * vx + vy * vy);
   const BasalLimits limits =
       basal_limits(mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
-  const Vec2 basal = imposed(i)
-                         ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
-                         : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits);
-  const double basal_torque = basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits);
+  bool held = false, spin_held = false;
+  const Vec2 basal =
+      imposed(i) ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
+                 : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits, &held);
+  const double basal_torque =
+      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits, &spin_held);
   const double plate_torque = basal_torque_ ? basal_torque : 0.0;
   p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
   fx += basal.x(), fy += basal.y(), tq += plate_torque;
   p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
   if (intruder) drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+  // Inside a step (kick = dt) a hold below the plate's limit stops the disk within the step:
+  // exactly zero (basal_force.h), not the rounded sum. The opening half kick (dt/2) halves.
+  const bool full_kick = kick == dt_;
   if (imposed(i)) {
     if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
   } else {
-    p.vx[i] += kick * fx * p.inv_mass[i];
-    p.vy[i] += kick * fy * p.inv_mass[i];
-    p.omega[i] += kick * tq * p.inv_inertia[i];
+    if (held && full_kick) {
+      p.vx[i] = 0.0, p.vy[i] = 0.0;
+    } else {
+      p.vx[i] += kick * fx * p.inv_mass[i];
+      p.vy[i] += kick * fy * p.inv_mass[i];
+    }
+    if (spin_held && basal_torque_ && full_kick)
+      p.omega[i] = 0.0;
+    else
+      p.omega[i] += kick * tq * p.inv_inertia[i];
   }
   return predict(i);
 }
