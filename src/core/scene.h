@@ -107,6 +107,9 @@ struct DemSettings {
   double skin = 0.0005;              // Verlet-list skin, m
   double inertia_factor = 0.5;       // I = factor m r^2: 0.5 flat disk; 0.4 matches LIGGGHTS
                                      // spheres, non-dimensional
+  // Skip the disks the plate holds at rest and the contacts between them while nothing that
+  // could change them moves (exact: on and off give the same bytes; docs/dem-engine.md).
+  bool sleeping = true;
 };
 
 struct RunSpec {

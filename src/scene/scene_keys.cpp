@@ -44,7 +44,7 @@ const std::vector<TableSchema>& scene_schema() {
         "warm_starting", "allow_sleeping", "substep_motion", "max_substeps", "freeze_time",
         "freeze_speed", "freeze_load", "thaw_load"},
        {}},
-      {"run.dem", {"dt", "normal_law", "skin", "inertia_factor"}, {}},
+      {"run.dem", {"dt", "normal_law", "skin", "inertia_factor", "sleeping"}, {}},
       {"prep", {"initial_spread", "packing_file"}, {}},
       {"output",
        {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",

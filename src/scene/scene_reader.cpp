@@ -169,6 +169,7 @@ void read_dem(const Section& s, DemSettings& d) {
   read_name_choice(s, "normal_law", law_names("dem"), d.normal_law);
   s.number("skin", d.skin, non_negative());
   s.number("inertia_factor", d.inertia_factor, interval(0.0, false, 1.0, true));
+  s.boolean("sleeping", d.sleeping);
 }
 
 void read_end_conditions(const Section& s, RunSpec& r) {

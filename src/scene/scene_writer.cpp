@@ -203,6 +203,7 @@ void write_run(TomlWriter& w, const RunSpec& r) {
   w.string("normal_law", r.dem.normal_law, "\"hertz\" or \"hertz_disk\"");
   w.number("skin", r.dem.skin, "Verlet-list skin, m");
   w.number("inertia_factor", r.dem.inertia_factor, "I = factor m r^2");
+  w.boolean("sleeping", r.dem.sleeping, "skip disks held at rest (exact)");
 }
 
 void write_prep_output(TomlWriter& w, const PrepSpec& p, const OutputSpec& o) {

@@ -84,6 +84,7 @@ inline void expect_same_run(const RunSpec& a, const RunSpec& b) {
   EXPECT_EQ(a.dem.dt, b.dem.dt);
   EXPECT_EQ(a.dem.normal_law, b.dem.normal_law);
   EXPECT_EQ(a.dem.skin, b.dem.skin);
+  EXPECT_EQ(a.dem.sleeping, b.dem.sleeping);
   EXPECT_EQ(a.dem.inertia_factor, b.dem.inertia_factor);
 }
 

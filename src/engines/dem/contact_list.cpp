@@ -113,6 +113,8 @@ void build_refs(int body_count, ContactList& list) {
     list.at_second[k] = list.second[k] >= 0 ? fill_second[list.second[k]]++ : -1;
   }
   list.contrib.assign(list.offsets.back(), BodyForce{});
+  list.steady.assign(list.size(), 0);
+  list.fresh.assign(list.offsets.back(), 1);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // pass writes what a slot gives each of its bodies to that body's own entries of a body-major
 // array (contrib), each entry written by exactly one slot; every body then sums its entries in
 // a fixed order: results do not depend on the number of threads or on scheduling.
+#include <cstdint>
 #include <vector>
 
 #include "engines/dem/particles.h"
@@ -44,6 +45,11 @@ struct ContactList {
   std::vector<BodyForce> contrib;
   std::vector<int> offsets;
   std::vector<int> at_first, at_second;
+  // Sleeping (dem_integrator.cpp): steady[k] = slot k's last evaluation left its history
+  // unchanged bit for bit; fresh[e] = entry e was written by the last force pass (its slot was
+  // evaluated, not skipped). Valid only after a full pass; set by the neighbour loop.
+  std::vector<std::uint8_t> steady;
+  std::vector<std::uint8_t> fresh;
 
   int size() const { return static_cast<int>(first.size()); }
   // The force of slot k (from the entries of its bodies).

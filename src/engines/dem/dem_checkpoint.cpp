@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/byte_codec.h"
@@ -19,7 +20,7 @@ std::vector<std::vector<double> *> dynamic_arrays(Particles &p) {
           &p.fx, &p.fy, &p.torque, &p.basal_fx, &p.basal_fy, &p.basal_torque};
 }
 
-constexpr char kStateMagic[] = "granbox-dem-state-2";
+constexpr char kStateMagic[] = "granbox-dem-state-3";
 
 [[noreturn]] void corrupt(const std::string &what) {
   throw std::runtime_error("dem checkpoint: " + what + " (the state is corrupt)");
@@ -55,12 +56,16 @@ std::string DemEngine::save_state() const {
   ByteWriter w;
   for (char c : std::string(kStateMagic)) w.value(c);
   w.value(p_.count), w.value(time_), w.value(steps_), w.value(rebuilds_);
+  w.value(at_rest_last_), w.value(at_rest_max_), w.value(at_rest_sum_), w.value(census_passes_);
   w.vector(order_);
   for (const auto *v : dynamic_arrays(const_cast<Particles &>(p_))) w.vector(*v);
   w.vector(ref_x_), w.vector(ref_y_), w.vector(drive_force_);
   std::vector<SlotForce> force(list_.size());
   for (int k = 0; k < list_.size(); ++k) force[k] = list_.slot_force(k);
   w.vector(list_.first), w.vector(list_.second), w.vector(list_.spring), w.vector(force);
+  // The sleeping flags: the continuation keeps what the saved run would have kept, and counts
+  // the same census.
+  w.value(static_cast<std::uint8_t>(full_pass_)), w.vector(still_), w.vector(list_.steady);
   return w.take();
 }
 
@@ -71,6 +76,8 @@ void DemEngine::restore_state(const std::string &bytes) {
   if (r.value<int>() != p_.count)
     throw std::runtime_error("dem checkpoint: packing has a different number of disks");
   time_ = r.value<double>(), steps_ = r.value<std::int64_t>(), rebuilds_ = r.value<std::int64_t>();
+  at_rest_last_ = r.value<std::int64_t>(), at_rest_max_ = r.value<std::int64_t>();
+  at_rest_sum_ = r.value<std::int64_t>(), census_passes_ = r.value<std::int64_t>();
   std::vector<int> order;
   r.vector(order);
   if (order != order_) throw std::runtime_error("dem checkpoint: made from a different packing");
@@ -87,15 +94,28 @@ void DemEngine::restore_state(const std::string &bytes) {
     corrupt("the rebuild reference or the drive force has the wrong size");
   std::vector<SlotForce> force;
   r.vector(list_.first), r.vector(list_.second), r.vector(list_.spring), r.vector(force);
+  const std::uint8_t full_pass = r.value<std::uint8_t>();
+  std::vector<std::uint8_t> still, steady;
+  r.vector(still), r.vector(steady);
   if (!r.done()) throw std::runtime_error("dem checkpoint: trailing bytes");
+  const auto flags = [](const std::vector<std::uint8_t> &v) {
+    return std::all_of(v.begin(), v.end(), [](std::uint8_t f) { return f <= 1; });
+  };
+  if (full_pass > 1 || still.size() != n || steady.size() != list_.first.size() || !flags(still) ||
+      !flags(steady))
+    corrupt("the sleeping flags have the wrong size or value");
   if (force.size() != list_.first.size() || list_.second.size() != list_.first.size() ||
       list_.spring.size() != list_.first.size())
     throw std::runtime_error("dem checkpoint: inconsistent contact list");
-  if (!(time_ >= 0.0) || !std::isfinite(time_) || steps_ < 0 || rebuilds_ < 0)
+  if (!(time_ >= 0.0) || !std::isfinite(time_) || steps_ < 0 || rebuilds_ < 0 ||
+      at_rest_last_ < 0 || at_rest_max_ < 0 || at_rest_sum_ < 0 || census_passes_ < 0)
     corrupt("time or step count out of range");
   check_slots(list_, p_.count, box_);
   finish_contact_list(p_, list_);
   for (int k = 0; k < list_.size(); ++k) list_.set_slot_force(k, force[k]);
+  list_.steady = std::move(steady);
+  still_ = std::move(still);
+  full_pass_ = full_pass != 0;
   predict_all();
 }
 

@@ -32,6 +32,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   dt_ = scene.run.dem.dt;
   inverse_dt_ = 1.0 / dt_;
   skin_ = scene.run.dem.skin;
+  sleeping_ = scene.run.dem.sleeping;
   threads_ = scene.run.threads;
   intruder_count_ = packing.intruder_count;
   velocity_mode_ = scene.driving.mode == DrivingMode::velocity;
@@ -58,12 +59,15 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
   next_x_.resize(p_.count);
   next_y_.resize(p_.count);
+  still_.assign(p_.count, 0);
+  move2_.assign(p_.count, 0.0);
   body_split_ = even_split(p_.count, threads_);
   slot_split_.resize(threads_ + 1);
   busy_.assign(threads_, 0.0);
   rebuild();
   evaluate_forces(0.0, 0.5 * dt_,
                   0.0);  // F_0, and the opening half kick to v_{1/2}
+  full_pass_ = true;     // the first step's kick and history step differ from this pass's
 }
 
 void DemEngine::rebuild() {
@@ -71,6 +75,7 @@ void DemEngine::rebuild() {
   ref_x_ = p_.x;
   ref_y_ = p_.y;
   ++rebuilds_;
+  full_pass_ = true;  // new slots, and moves measured from the new reference
 }
 
 void DemEngine::step() {
@@ -85,16 +90,27 @@ void DemEngine::step() {
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
   for (const auto *v :
-       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,    &p_.omega,
-        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque,
-        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass, &p_.inv_inertia,
-        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring})
+       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,     &p_.omega,
+        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy,  &p_.basal_torque,
+        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass,  &p_.inv_inertia,
+        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring, &move2_})
     total += bytes(*v);
+  total += bytes(still_) + bytes(list_.steady) + bytes(list_.fresh);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
            bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
            bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +
            bytes(index_of_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
+}
+
+std::vector<std::pair<std::string, double>> DemEngine::diagnostics() const {
+  const auto d = [](std::int64_t v) { return static_cast<double>(v); };
+  const double mean = census_passes_ > 0 ? d(at_rest_sum_) / d(census_passes_) : 0.0;
+  return {{"list_rebuilds", d(rebuilds_)},
+          {"disks", d(p_.count)},
+          {"disks_at_rest_mean", mean},
+          {"disks_at_rest_max", d(at_rest_max_)},
+          {"disks_at_rest_at_end", d(at_rest_last_)}};
 }
 
 }  // namespace dem

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/basal.h"
@@ -38,7 +39,8 @@ class DemEngine final : public Engine {
   std::string save_state() const override;
   void restore_state(const std::string &bytes) override;
   DemEngineInfo info() const;
-  void set_basal_torque(bool enabled) { basal_torque_ = enabled; }
+  void set_basal_torque(bool enabled) { basal_torque_ = enabled, full_pass_ = true; }
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
   void set_velocity(int body_id, const Vec2 &velocity, double omega);
 
@@ -53,6 +55,10 @@ class DemEngine final : public Engine {
   void rebalance();
   void gather_contacts(int i, double &fx, double &fy, double &torque) const;
   double update_body(int i, double kick, double angle_dt);
+  // Sleeping: update_body unless disk i may keep its state (counted in at_rest; kept only if
+  // sleeping_), and whether it came out still.
+  double update_or_keep(int i, double kick, double angle_dt, bool census, std::int64_t &at_rest);
+  bool any_fresh(int i) const;
   BodyState body_state(int i) const;
   void append_contact(int k, std::vector<ContactRecord> &out) const;
 
@@ -82,6 +88,21 @@ class DemEngine final : public Engine {
   double next_move2_ = 0.0;              // largest squared move of next_ since the rebuild, m^2
   std::vector<Vec2> drive_force_;        // per intruder, N
   std::int64_t rebuilds_ = 0;
+  // Sleeping (dem_integrator.cpp). A disk is still when its last update left its position,
+  // velocity, spin and angle the same bits; a still disk none of whose slots was evaluated in
+  // this pass has the inputs of the last update, so it keeps its state. full_pass_: the last
+  // pass cannot stand for this one (construction, rebuild, restore, a hook) and every slot and
+  // disk is evaluated. The census (disks that could keep their state) is the same with
+  // sleeping on or off.
+  bool sleeping_ = true;
+  bool full_pass_ = true;
+  std::vector<std::uint8_t> still_;  // per disk
+  std::vector<double> move2_;        // per disk, its squared move since the rebuild at its
+                                     // last update, m^2
+  std::int64_t at_rest_last_ = 0;    // disks that could keep their state, last pass
+  std::int64_t at_rest_max_ = 0;     // the most in one pass
+  std::int64_t at_rest_sum_ = 0;     // summed over the passes inside steps
+  std::int64_t census_passes_ = 0;   // those passes
   // Work sharing (work_split.h, dem_threading.cpp): thread t takes the disks
   // [body_split_[t], body_split_[t+1]) and the slots whose first disk is among
   // them, a contiguous, spatially compact range each; the split follows the

@@ -45,7 +45,10 @@ inline double DemEngine::predict(int i) {
 // same.
 void DemEngine::predict_all() {
   next_move2_ = 0.0;
-  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, predict(i));
+  for (int i = 0; i < p_.count; ++i) {
+    move2_[i] = predict(i);
+    next_move2_ = std::max(next_move2_, move2_[i]);
+  }
 }
 
 // Contact forces at x_{n+1} with the half-step velocities, then every body's
@@ -54,12 +57,16 @@ void DemEngine::predict_all() {
 // kick (dt inside a step, 0 at the start). Each loop runs over the threads'
 // ranges (dem_threading.cpp).
 void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
-  const KernelContext ctx{&p_, box_, table_, history_dt};
+  const bool census = !full_pass_;
+  const KernelContext ctx{&p_,      box_, table_, history_dt, census ? still_.data() : nullptr,
+                          sleeping_};
   const int ranges = threads_;
   split_slots();
   using Clock = std::chrono::steady_clock;
   double max_move2 = 0.0;
-#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
+  std::int64_t at_rest = 0;
+#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2) \
+    reduction(+ : at_rest)
   {
     // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
     // threads).
@@ -73,12 +80,44 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
     for (int t = me; t < ranges; t += team) {
       const auto begin = Clock::now();
       for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
-        max_move2 = std::max(max_move2, update_body(i, kick, angle_dt));
+        max_move2 = std::max(max_move2, update_or_keep(i, kick, angle_dt, census, at_rest));
       busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
     }
   }
   next_move2_ = max_move2;
+  if (census) {
+    at_rest_last_ = at_rest, at_rest_max_ = std::max(at_rest_max_, at_rest);
+    at_rest_sum_ += at_rest, ++census_passes_;
+  }
+  full_pass_ = false;
   if (ranges > 1 && ++balance_steps_ == 32) rebalance();
+}
+
+bool DemEngine::any_fresh(int i) const {
+  const std::uint8_t *fresh = list_.fresh.data();
+  const int end = list_.offsets[i + 1];
+  for (int e = list_.offsets[i]; e < end; ++e)
+    if (fresh[e]) return true;
+  return false;
+}
+
+// A grain that is still and none of whose slots was evaluated has the inputs of its last
+// update (position, velocity, spin, angle, the same contact entries, the same kick): the
+// update would give the same bits, so with sleeping on it keeps them (next_x_ already holds
+// its position: the buffers it swaps are equal). Intruders are always updated.
+double DemEngine::update_or_keep(int i, double kick, double angle_dt, bool census,
+                                 std::int64_t &at_rest) {
+  if (census && i >= intruder_count_ && still_[i] && !any_fresh(i)) {
+    ++at_rest;
+    if (sleeping_) return move2_[i];
+  }
+  const double vx = p_.vx[i], vy = p_.vy[i], w = p_.omega[i], angle = p_.angle[i];
+  const double move2 = update_body(i, kick, angle_dt);
+  still_[i] = same_bits(vx, p_.vx[i]) && same_bits(vy, p_.vy[i]) && same_bits(w, p_.omega[i]) &&
+              same_bits(angle, p_.angle[i]) && same_bits(p_.x[i], next_x_[i]) &&
+              same_bits(p_.y[i], next_y_[i]);
+  move2_[i] = move2;
+  return move2;
 }
 
 // Sums disk i's contact slots in list order (the same order whoever calls it).

@@ -15,6 +15,7 @@ void DemEngine::set_velocity(int body_id, const Vec2 &velocity, double omega) {
   p_.vy.at(body) = velocity.y() + half * p_.fy[body] * p_.inv_mass[body];
   p_.omega.at(body) = omega + half * p_.torque[body] * p_.inv_inertia[body];
   predict_all();
+  full_pass_ = true;
 }
 
 }  // namespace dem

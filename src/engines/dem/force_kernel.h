@@ -4,6 +4,8 @@
 // force (Mindlin spring, Coulomb cap), written to the slot. Pairs that do not touch get zero force
 // and lose their history.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "engines/dem/contact_laws.h"
 #include "engines/dem/contact_list.h"
@@ -24,6 +26,12 @@ struct KernelContext {
   Box box;
   const PairConstants* table = nullptr;  // table[3 * class_i + class_j]
   double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
+  // Sleeping: still[i] != 0 when disk i's position, velocity and spin are the same bits as at
+  // the previous force pass; nullptr evaluates every slot (a full pass). keep: slots that may
+  // keep their force are not evaluated (run.dem.sleeping); otherwise they are, and only
+  // counted as such (the census is the same either way).
+  const std::uint8_t* still = nullptr;
+  bool keep = true;
 };
 
 // Relative motion of a contact, j relative to i, in the contact frame.
@@ -42,6 +50,14 @@ struct ContactForce {
   double tangential = 0.0;  // along t = (-n_y, n_x), N
   double spring = 0.0;      // updated tangential history, m
 };
+
+// Equal as bits (+0 and -0 differ, as they may downstream).
+inline bool same_bits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
 
 template <class Law>
 [[gnu::always_inline]] inline ContactForce contact_force(const ContactKinematics& k,
