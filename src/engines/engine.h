@@ -15,6 +15,16 @@
 
 namespace granbox {
 
+// What the frequent runaway check needs of every body (app/runaway.h), gathered by the engine
+// from its own arrays without building a Snapshot: the same quantities find_runaway computes
+// from kinematics(), the kinetic energy summed in body-id order as kinetic_energy() does.
+struct KinematicCheck {
+  bool finite = true;    // every position, velocity, spin and force is finite
+  double max_speed = 0;  // largest |v|, m/s
+  double min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // bounds of the centres, m
+  double kinetic_energy = 0;                          // J
+};
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -29,6 +39,9 @@ class Engine {
   // be left at zero. For checks that run every few steps (runaway detection). Default: the
   // full snapshot without contacts.
   virtual void kinematics(Snapshot& out) const { snapshot(out, false); }
+  // The runaway check's figures (KinematicCheck) without a snapshot; false if the engine has
+  // no such shortcut (the run loop then checks kinematics()).
+  virtual bool kinematic_check(KinematicCheck& /*out*/) const { return false; }
   // The intruders only (bodies[0..intruder_count)); cheap enough to call every step.
   virtual void intruders(std::vector<BodyState>& out) const = 0;
 

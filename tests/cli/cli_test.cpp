@@ -213,6 +213,39 @@ TEST(Cli, DemRunResumedAfterSigtermIsBitIdenticalToAnUninterruptedRun) {
   fs::remove_all(dir);
 }
 
+// run.dem.sleeping is exact: a dem run gives the same bytes in every output with it on and
+// off (scene.toml records the key; summary.json differs in its wall time only), under
+// constant velocity and under thrust, and the census saw grains at rest.
+TEST(Cli, DemSleepingOnAndOffWriteTheSameBytes) {
+  const fs::path dir = temp_dir("sleeping");
+  for (const std::string mode : {"velocity", "thrust"}) {
+    const std::string common = kScenes + "/small.toml --engine dem --set 'driving.mode=\"" + mode +
+                               "\"' --set driving.thrust=0.1 --set run.duration=0.15 "
+                               "--set run.drag_skip=0.05 --set run.sample_interval=0.01 "
+                               "--set output.frames_interval=0 --set output.contacts_interval=0.05 "
+                               "--quiet";
+    const fs::path on = dir / (mode + "_on"), off = dir / (mode + "_off");
+    ASSERT_EQ(granbox("run " + common + " -o " + on.string()).exit_code, 0);
+    ASSERT_EQ(
+        granbox("run " + common + " --set run.dem.sleeping=false -o " + off.string()).exit_code, 0);
+    int compared = 0;
+    for (const auto& e : fs::recursive_directory_iterator(on)) {
+      if (!e.is_regular_file()) continue;
+      const fs::path rel = fs::relative(e.path(), on);
+      if (rel == "scene.toml" || rel == "summary.json") continue;
+      EXPECT_EQ(slurp(e.path()), slurp(off / rel)) << mode << ": " << rel;
+      ++compared;
+    }
+    EXPECT_GT(compared, 5);
+    auto a = nlohmann::json::parse(slurp(on / "summary.json"));
+    auto b = nlohmann::json::parse(slurp(off / "summary.json"));
+    a.erase("wall_time_s"), b.erase("wall_time_s");
+    EXPECT_EQ(a.dump(), b.dump()) << mode;
+    EXPECT_GT(a["engine_diagnostics"]["disks_at_rest_mean"].get<double>(), 100.0) << mode;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Cli, Box2dRunResumesAfterSigintAndCompletes) {
   // box2d continues from exact bodies and warm-started contacts, but Box2D rebuilds its
   // broad phase, so the continuation is not bit-identical (docs/box2d-engine.md): check that

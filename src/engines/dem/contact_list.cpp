@@ -113,8 +113,12 @@ void build_refs(int body_count, ContactList& list) {
     list.at_second[k] = list.second[k] >= 0 ? fill_second[list.second[k]]++ : -1;
   }
   list.contrib.assign(list.offsets.back(), BodyForce{});
+  list.slot_of_entry.resize(list.offsets.back());
+  for (int k = 0; k < list.size(); ++k) {
+    list.slot_of_entry[list.at_first[k]] = k;
+    if (list.at_second[k] >= 0) list.slot_of_entry[list.at_second[k]] = k;
+  }
   list.steady.assign(list.size(), 0);
-  list.fresh.assign(list.offsets.back(), 1);
 }
 
 }  // namespace

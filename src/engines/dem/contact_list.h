@@ -45,11 +45,10 @@ struct ContactList {
   std::vector<BodyForce> contrib;
   std::vector<int> offsets;
   std::vector<int> at_first, at_second;
+  std::vector<int> slot_of_entry;  // the slot that writes entry e
   // Sleeping (dem_integrator.cpp): steady[k] = slot k's last evaluation left its history
-  // unchanged bit for bit; fresh[e] = entry e was written by the last force pass (its slot was
-  // evaluated, not skipped). Valid only after a full pass; set by the neighbour loop.
+  // unchanged bit for bit (set by the neighbour loop; valid after the first full pass).
   std::vector<std::uint8_t> steady;
-  std::vector<std::uint8_t> fresh;
 
   int size() const { return static_cast<int>(first.size()); }
   // The force of slot k (from the entries of its bodies).

@@ -116,6 +116,7 @@ void DemEngine::restore_state(const std::string &bytes) {
   list_.steady = std::move(steady);
   still_ = std::move(still);
   full_pass_ = full_pass != 0;
+  list_from_flags();
   predict_all();
 }
 

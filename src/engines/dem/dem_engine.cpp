@@ -60,7 +60,8 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   next_x_.resize(p_.count);
   next_y_.resize(p_.count);
   still_.assign(p_.count, 0);
-  move2_.assign(p_.count, 0.0);
+  moving_.resize(threads_);
+  unsteady_.resize(threads_);
   body_split_ = even_split(p_.count, threads_);
   slot_split_.resize(threads_ + 1);
   busy_.assign(threads_, 0.0);
@@ -90,12 +91,15 @@ void DemEngine::step() {
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
   for (const auto *v :
-       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,     &p_.omega,
-        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy,  &p_.basal_torque,
-        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass,  &p_.inv_inertia,
-        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring, &move2_})
+       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,    &p_.omega,
+        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque,
+        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass, &p_.inv_inertia,
+        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring})
     total += bytes(*v);
-  total += bytes(still_) + bytes(list_.steady) + bytes(list_.fresh);
+  total += bytes(still_) + bytes(list_.steady) + bytes(list_.slot_of_entry) +
+           bytes(slot_marks_.words) + bytes(body_marks_.words);
+  for (const auto &v : moving_) total += bytes(v);
+  for (const auto &v : unsteady_) total += bytes(v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
            bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
            bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +

@@ -21,6 +21,7 @@
 #include "engines/dem/dem_engine.h"
 #include "engines/dem/force_kernel.h"
 #include "engines/dem/law_registry.h"
+#include "engines/dem/marks.h"
 #include "engines/dem/particles.h"
 
 namespace granbox::dem {
@@ -34,6 +35,7 @@ class DemEngine final : public Engine {
   std::int64_t steps() const override { return steps_; }
   void step() override;
   void snapshot(Snapshot &out, bool with_contacts) const override;
+  bool kinematic_check(KinematicCheck &out) const override;
   void intruders(std::vector<BodyState> &out) const override;
   bool supports_checkpoints() const override { return true; }
   std::string save_state() const override;
@@ -55,10 +57,11 @@ class DemEngine final : public Engine {
   void rebalance();
   void gather_contacts(int i, double &fx, double &fy, double &torque) const;
   double update_body(int i, double kick, double angle_dt);
-  // Sleeping: update_body unless disk i may keep its state (counted in at_rest; kept only if
-  // sleeping_), and whether it came out still.
-  double update_or_keep(int i, double kick, double angle_dt, bool census, std::int64_t &at_rest);
-  bool any_fresh(int i) const;
+  // update_body, and whether disk i came out still (listed in moving if not; intruders always).
+  double update_tracked(int i, double kick, double angle_dt, std::vector<int> &moving);
+  // Sleeping: marks the slots and disks this pass must evaluate; returns the grains at rest.
+  std::int64_t mark_awake();
+  void list_from_flags();  // moving_ and unsteady_ from still_ and list_.steady
   BodyState body_state(int i) const;
   void append_contact(int k, std::vector<ContactRecord> &out) const;
 
@@ -88,21 +91,24 @@ class DemEngine final : public Engine {
   double next_move2_ = 0.0;              // largest squared move of next_ since the rebuild, m^2
   std::vector<Vec2> drive_force_;        // per intruder, N
   std::int64_t rebuilds_ = 0;
+  mutable std::vector<double> energy_;  // kinematic_check's scratch, per disk, J
   // Sleeping (dem_integrator.cpp). A disk is still when its last update left its position,
-  // velocity, spin and angle the same bits; a still disk none of whose slots was evaluated in
-  // this pass has the inputs of the last update, so it keeps its state. full_pass_: the last
-  // pass cannot stand for this one (construction, rebuild, restore, a hook) and every slot and
-  // disk is evaluated. The census (disks that could keep their state) is the same with
-  // sleeping on or off.
+  // velocity, spin and angle the same bits. A slot is evaluated when its history moved last
+  // time or one of its disks is not still; a disk is updated when it is not still or one of
+  // its slots is evaluated; the rest have the inputs of their last evaluation and keep its
+  // bits. full_pass_: the last pass cannot stand for this one (construction, rebuild, a hook)
+  // and everything is evaluated. The census (grains that could keep their state) is the same
+  // with sleeping on or off.
   bool sleeping_ = true;
   bool full_pass_ = true;
-  std::vector<std::uint8_t> still_;  // per disk
-  std::vector<double> move2_;        // per disk, its squared move since the rebuild at its
-                                     // last update, m^2
-  std::int64_t at_rest_last_ = 0;    // disks that could keep their state, last pass
-  std::int64_t at_rest_max_ = 0;     // the most in one pass
-  std::int64_t at_rest_sum_ = 0;     // summed over the passes inside steps
-  std::int64_t census_passes_ = 0;   // those passes
+  std::vector<std::uint8_t> still_;         // per disk
+  std::vector<std::vector<int>> moving_;    // per range: disks not still after its last pass
+  std::vector<std::vector<int>> unsteady_;  // per range: slots whose history moved
+  Marks slot_marks_, body_marks_;           // what this pass evaluates
+  std::int64_t at_rest_last_ = 0;           // disks that could keep their state, last pass
+  std::int64_t at_rest_max_ = 0;            // the most in one pass
+  std::int64_t at_rest_sum_ = 0;            // summed over the passes inside steps
+  std::int64_t census_passes_ = 0;          // those passes
   // Work sharing (work_split.h, dem_threading.cpp): thread t takes the disks
   // [body_split_[t], body_split_[t+1]) and the slots whose first disk is among
   // them, a contiguous, spatially compact range each; the split follows the

@@ -45,79 +45,7 @@ inline double DemEngine::predict(int i) {
 // same.
 void DemEngine::predict_all() {
   next_move2_ = 0.0;
-  for (int i = 0; i < p_.count; ++i) {
-    move2_[i] = predict(i);
-    next_move2_ = std::max(next_move2_, move2_[i]);
-  }
-}
-
-// Contact forces at x_{n+1} with the half-step velocities, then every body's
-// resultant, its kick by `kick` (dt inside a step, dt/2 at the start) and its
-// next position; the angle advances by angle_dt with the velocity before the
-// kick (dt inside a step, 0 at the start). Each loop runs over the threads'
-// ranges (dem_threading.cpp).
-void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
-  const bool census = !full_pass_;
-  const KernelContext ctx{&p_,      box_, table_, history_dt, census ? still_.data() : nullptr,
-                          sleeping_};
-  const int ranges = threads_;
-  split_slots();
-  using Clock = std::chrono::steady_clock;
-  double max_move2 = 0.0;
-  std::int64_t at_rest = 0;
-#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2) \
-    reduction(+ : at_rest)
-  {
-    // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
-    // threads).
-    const int team = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < ranges; t += team) {  // busy_[t] is written by its thread only
-      const auto begin = Clock::now();
-      law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1]);
-      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
-    }
-#pragma omp barrier
-    for (int t = me; t < ranges; t += team) {
-      const auto begin = Clock::now();
-      for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
-        max_move2 = std::max(max_move2, update_or_keep(i, kick, angle_dt, census, at_rest));
-      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
-    }
-  }
-  next_move2_ = max_move2;
-  if (census) {
-    at_rest_last_ = at_rest, at_rest_max_ = std::max(at_rest_max_, at_rest);
-    at_rest_sum_ += at_rest, ++census_passes_;
-  }
-  full_pass_ = false;
-  if (ranges > 1 && ++balance_steps_ == 32) rebalance();
-}
-
-bool DemEngine::any_fresh(int i) const {
-  const std::uint8_t *fresh = list_.fresh.data();
-  const int end = list_.offsets[i + 1];
-  for (int e = list_.offsets[i]; e < end; ++e)
-    if (fresh[e]) return true;
-  return false;
-}
-
-// A grain that is still and none of whose slots was evaluated has the inputs of its last
-// update (position, velocity, spin, angle, the same contact entries, the same kick): the
-// update would give the same bits, so with sleeping on it keeps them (next_x_ already holds
-// its position: the buffers it swaps are equal). Intruders are always updated.
-double DemEngine::update_or_keep(int i, double kick, double angle_dt, bool census,
-                                 std::int64_t &at_rest) {
-  if (census && i >= intruder_count_ && still_[i] && !any_fresh(i)) {
-    ++at_rest;
-    if (sleeping_) return move2_[i];
-  }
-  const double vx = p_.vx[i], vy = p_.vy[i], w = p_.omega[i], angle = p_.angle[i];
-  const double move2 = update_body(i, kick, angle_dt);
-  still_[i] = same_bits(vx, p_.vx[i]) && same_bits(vy, p_.vy[i]) && same_bits(w, p_.omega[i]) &&
-              same_bits(angle, p_.angle[i]) && same_bits(p_.x[i], next_x_[i]) &&
-              same_bits(p_.y[i], next_y_[i]);
-  move2_[i] = move2;
-  return move2;
+  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, predict(i));
 }
 
 // Sums disk i's contact slots in list order (the same order whoever calls it).
@@ -136,7 +64,7 @@ void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out, double &t
 // Sums disk i's contact slots, adds basal friction and driving, kicks the
 // velocity and predicts the next position (returns its squared move since the
 // last rebuild).
-double DemEngine::update_body(int i, double kick, double angle_dt) {
+[[gnu::always_inline]] inline double DemEngine::update_body(int i, double kick, double angle_dt) {
   Particles &p = p_;
   if (angle_dt != 0.0) p.angle[i] += angle_dt * p.omega[i];
   double fx, fy, tq;
@@ -180,6 +108,107 @@ double DemEngine::update_body(int i, double kick, double angle_dt) {
       p.omega[i] += kick * tq * p.inv_inertia[i];
   }
   return predict(i);
+}
+
+// update_body, and whether the disk came out still (dem_engine_class.h).
+[[gnu::always_inline]] inline double DemEngine::update_tracked(int i, double kick, double angle_dt,
+                                                               std::vector<int> &moving) {
+  const double vx = p_.vx[i], vy = p_.vy[i], w = p_.omega[i], angle = p_.angle[i];
+  const double move2 = update_body(i, kick, angle_dt);
+  const bool still = same_bits(vx, p_.vx[i]) && same_bits(vy, p_.vy[i]) &&
+                     same_bits(w, p_.omega[i]) && same_bits(angle, p_.angle[i]) &&
+                     same_bits(p_.x[i], next_x_[i]) && same_bits(p_.y[i], next_y_[i]);
+  still_[i] = still;
+  if (!still || i < intruder_count_) moving.push_back(i);
+  return move2;
+}
+
+// Contact forces at x_{n+1} with the half-step velocities, then every body's
+// resultant, its kick by `kick` (dt inside a step, dt/2 at the start) and its
+// next position; the angle advances by angle_dt with the velocity before the
+// kick (dt inside a step, 0 at the start). Each loop runs over the threads'
+// ranges (dem_threading.cpp).
+void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
+  const bool census = !full_pass_;
+  const std::int64_t at_rest = census ? mark_awake() : 0;
+  const bool keep = census && sleeping_;  // otherwise every slot and disk is evaluated
+  const KernelContext ctx{&p_, box_, table_, history_dt};
+  const int ranges = threads_;
+  split_slots();
+  using Clock = std::chrono::steady_clock;
+  double max_move2 = 0.0;
+#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
+  {
+    // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
+    // threads).
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < ranges; t += team) {  // busy_[t] is written by its thread only
+      const auto begin = Clock::now();
+      unsteady_[t].clear();
+      if (keep)
+        law_->compute_marked(ctx, list_, slot_marks_, slot_split_[t], slot_split_[t + 1],
+                             unsteady_[t]);
+      else
+        law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1], unsteady_[t]);
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+#pragma omp barrier
+    for (int t = me; t < ranges; t += team) {
+      const auto begin = Clock::now();
+      std::vector<int> &moving = moving_[t];
+      moving.clear();
+      // A disk left out keeps its bits, and its move since the rebuild, which was within the
+      // skin's half when it was last updated (else the list would have been rebuilt and
+      // everything evaluated since): the rebuild comes at the same step either way.
+      if (keep)
+        body_marks_.for_each(body_split_[t], body_split_[t + 1], [&](int i) {
+          max_move2 = std::max(max_move2, update_tracked(i, kick, angle_dt, moving));
+        });
+      else
+        for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
+          max_move2 = std::max(max_move2, update_tracked(i, kick, angle_dt, moving));
+      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    }
+  }
+  next_move2_ = max_move2;
+  if (census) {
+    at_rest_last_ = at_rest, at_rest_max_ = std::max(at_rest_max_, at_rest);
+    at_rest_sum_ += at_rest, ++census_passes_;
+  }
+  full_pass_ = false;
+  if (ranges > 1 && ++balance_steps_ == 32) rebalance();
+}
+
+// What a pass must evaluate, from the last pass's lists: every slot whose history moved or
+// that has a disk that is not still, and every disk that is not still or has such a slot.
+// The rest have the inputs of their last evaluation, so it would give the same bits.
+std::int64_t DemEngine::mark_awake() {
+  slot_marks_.clear(list_.size());
+  body_marks_.clear(p_.count);
+  std::int64_t marked = 0;  // disks
+  const auto mark_slot = [&](int k) {
+    if (!slot_marks_.set(k)) return;
+    marked += body_marks_.set(list_.first[k]);
+    if (list_.second[k] >= 0) marked += body_marks_.set(list_.second[k]);
+  };
+  for (const std::vector<int> &slots : unsteady_)
+    for (int k : slots) mark_slot(k);
+  for (const std::vector<int> &disks : moving_)
+    for (int i : disks) {
+      marked += body_marks_.set(i);
+      for (int e = list_.offsets[i]; e < list_.offsets[i + 1]; ++e)
+        mark_slot(list_.slot_of_entry[e]);
+    }
+  return static_cast<std::int64_t>(p_.count) - marked;  // intruders are always moving_
+}
+
+void DemEngine::list_from_flags() {
+  for (auto &v : moving_) v.clear();
+  for (auto &v : unsteady_) v.clear();
+  for (int i = 0; i < p_.count; ++i)
+    if (!still_[i] || i < intruder_count_) moving_[0].push_back(i);
+  for (int k = 0; k < list_.size(); ++k)
+    if (!list_.steady[k]) unsteady_[0].push_back(k);
 }
 
 }  // namespace granbox::dem

@@ -3,6 +3,7 @@
 // the engine keeps the disks in.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "engines/dem/dem_engine_class.h"
@@ -32,6 +33,42 @@ BodyState DemEngine::body_state(int i) const {
   b.basal_torque = p.basal_torque[i];
   if (i < intruder_count_) b.drive_force = drive_force_[i];
   return b;
+}
+
+// The arithmetic of body_state without building the BodyStates: one pass in the engine's order
+// (each disk's kinetic energy into energy_), then the energy summed in body-id order, the same
+// sum as kinetic_energy() over a snapshot. A sum of the values is finite exactly when they all
+// are (a huge but finite sum that overflows only makes the caller look closer).
+bool DemEngine::kinematic_check(KinematicCheck &out) const {
+  const Particles &p = p_;
+  const int n = p.count;
+  energy_.resize(n);
+  double sum = 0.0, max_v2 = 0.0;
+  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
+  double min_y = min_x, max_y = -min_x;
+  const double half = 0.5 * dt_;
+  const auto visit = [&](int i, double back, double spin_back) {
+    const double vx = p.vx[i] - back * p.fx[i] * p.inv_mass[i];
+    const double vy = p.vy[i] - back * p.fy[i] * p.inv_mass[i];
+    const double w = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
+    const double v2 = vx * vx + vy * vy;
+    energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w * w;
+    sum += (p.x[i] + p.y[i]) + (vx + vy) + (w + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) +
+           p.basal_fy[i];
+    max_v2 = std::max(max_v2, v2);
+    min_x = std::min(min_x, p.x[i]), max_x = std::max(max_x, p.x[i]);
+    min_y = std::min(min_y, p.y[i]), max_y = std::max(max_y, p.y[i]);
+  };
+  for (int i = 0; i < intruder_count_; ++i)
+    visit(i, imposed(i) ? 0.0 : half, imposed(i) && fix_rotation_ ? 0.0 : half);
+  for (int i = intruder_count_; i < n; ++i) visit(i, half, half);
+  double energy = 0.0;
+  for (int id = 0; id < n; ++id) energy += energy_[index_of_[id]];
+  out.finite = std::isfinite(sum) && std::isfinite(max_v2);
+  out.max_speed = std::sqrt(max_v2);
+  out.min_x = min_x, out.max_x = max_x, out.min_y = min_y, out.max_y = max_y;
+  out.kinetic_energy = energy;
+  return true;
 }
 
 void DemEngine::append_contact(int k, std::vector<ContactRecord> &out) const {

@@ -26,12 +26,6 @@ struct KernelContext {
   Box box;
   const PairConstants* table = nullptr;  // table[3 * class_i + class_j]
   double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
-  // Sleeping: still[i] != 0 when disk i's position, velocity and spin are the same bits as at
-  // the previous force pass; nullptr evaluates every slot (a full pass). keep: slots that may
-  // keep their force are not evaluated (run.dem.sleeping); otherwise they are, and only
-  // counted as such (the census is the same either way).
-  const std::uint8_t* still = nullptr;
-  bool keep = true;
 };
 
 // Relative motion of a contact, j relative to i, in the contact frame.

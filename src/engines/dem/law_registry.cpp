@@ -2,50 +2,43 @@
 
 #include <array>
 #include <iterator>
+#include <vector>
 
 namespace granbox::dem {
 namespace {
 
+// One slot: its force, and whether its history moved (listed in unsteady if so).
+template <class Law>
+[[gnu::always_inline]] inline void evaluate_slot(const KernelContext& ctx, ContactList& list, int k,
+                                                 std::vector<int>& unsteady) {
+  const double before = list.spring[k];
+  if (list.second[k] >= 0)
+    disk_disk<Law>(ctx, list, k);
+  else
+    disk_wall<Law>(ctx, list, k);
+  const bool steady = same_bits(before, list.spring[k]);
+  list.steady[k] = steady;
+  if (!steady) unsteady.push_back(k);
+}
+
 // The neighbour loop over the pair slots [begin, end), once for every law (the engine's
 // threads each run it on their own range: each slot is written by one thread only).
 template <class Law>
-void compute_contact_forces(const KernelContext& ctx, ContactList& list, int begin, int end) {
-  if (!ctx.still) {  // a full pass: every slot, and whether its history moved
-    for (int k = begin; k < end; ++k) {
-      const double before = list.spring[k];
-      if (list.second[k] >= 0)
-        disk_disk<Law>(ctx, list, k);
-      else
-        disk_wall<Law>(ctx, list, k);
-      list.steady[k] = same_bits(before, list.spring[k]);
-    }
-    return;
-  }
-  // Sleeping: a slot whose two disks (or disk and wall) are still and whose history the last
-  // evaluation left unchanged has the same inputs as then, so it would give the same bits:
-  // its entries and history stay as they are. Every other slot is evaluated, and records
-  // whether its history moved.
-  const std::uint8_t* still = ctx.still;
-  for (int k = begin; k < end; ++k) {
-    const int j = list.second[k];
-    const int at_second = list.at_second[k];
-    const bool same_inputs = list.steady[k] && still[list.first[k]] && (j < 0 || still[j]);
-    const std::uint8_t fresh = same_inputs ? 0 : 1;
-    list.fresh[list.at_first[k]] = fresh;
-    if (at_second >= 0) list.fresh[at_second] = fresh;
-    if (same_inputs && ctx.keep) continue;
-    const double before = list.spring[k];
-    if (j >= 0)
-      disk_disk<Law>(ctx, list, k);
-    else
-      disk_wall<Law>(ctx, list, k);
-    list.steady[k] = same_bits(before, list.spring[k]);
-  }
+void compute_contact_forces(const KernelContext& ctx, ContactList& list, int begin, int end,
+                            std::vector<int>& unsteady) {
+  for (int k = begin; k < end; ++k) evaluate_slot<Law>(ctx, list, k, unsteady);
+}
+
+// The same over the marked slots of [begin, end) only (sleeping: the others keep their force).
+template <class Law>
+void compute_marked_forces(const KernelContext& ctx, ContactList& list, const Marks& marked,
+                           int begin, int end, std::vector<int>& unsteady) {
+  marked.for_each(begin, end, [&](int k) { evaluate_slot<Law>(ctx, list, k, unsteady); });
 }
 
 template <class Law>
 constexpr NormalLawEntry entry(const char* name) {
-  return {name, &compute_contact_forces<Law>, &Law::evaluate};
+  return {name, &compute_contact_forces<Law>, &compute_marked_forces<Law>, &Law::evaluate};
 }
 
 constexpr NormalLawEntry kNormalLaws[] = {

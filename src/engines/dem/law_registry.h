@@ -4,16 +4,23 @@
 // law_registry.cpp.
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "engines/dem/contact_laws.h"
 #include "engines/dem/force_kernel.h"
+#include "engines/dem/marks.h"
 
 namespace granbox::dem {
 
 struct NormalLawEntry {
   const char* name;  // scene key run.dem.normal_law
-  // The neighbour loop over the slots [begin, end).
-  void (*compute_forces)(const KernelContext&, ContactList&, int begin, int end);
+  // The neighbour loop over the slots [begin, end); slots whose history moved are appended to
+  // unsteady.
+  void (*compute_forces)(const KernelContext&, ContactList&, int begin, int end,
+                         std::vector<int>& unsteady);
+  // The same over the marked slots of [begin, end) only.
+  void (*compute_marked)(const KernelContext&, ContactList&, const Marks& marked, int begin,
+                         int end, std::vector<int>& unsteady);
   NormalSpring (*evaluate)(const NormalInput&);  // the law alone (tests)
 };
 
