@@ -2,7 +2,9 @@
 // 0.4 m x 0.4 m cell at phi ~ 0.76 with basal friction and one intruder driven at V, for 1 and
 // 2 threads in one run, plus the engine's memory per particle.
 //   dem_bench [steps=3000] [warmup=1000] [cell_m=0.4] [threads=12: 1 and 2; or 1; or 2]
-//             [rounds=1] [packing=lattice | paper | FILE]
+//             [rounds=1] [packing=lattice | paper | FILE] [sleeping=0 | 1]
+// sleeping: run.dem.sleeping; 0 (default) evaluates every disk and contact at every step,
+// the kernel's own speed.
 // lattice: a jittered bidisperse triangular lattice built here (4 and 5 mm grains,
 // N_large / N_small ~ 0.64, the packing the LIGGGHTS side of bench/peers runs), relaxed first;
 // the warm-up lets its remaining overlaps relax before timing.
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
   const std::string source = argc > 6 ? argv[6] : "lattice";
   scene.grains.packing_fraction = 0.76;
   scene.run.seed = 1;
+  scene.run.dem.sleeping = argc > 7 && std::atoi(argv[7]) != 0;
   const Packing packing =
       source == "lattice"
           ? dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000,
@@ -82,8 +85,9 @@ int main(int argc, char** argv) {
   const double n = packing.disks.size();
   std::printf(
       "dem_bench: %s packing, %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d "
-      "warm-up\n",
-      source.c_str(), n, packing.packing_fraction(), scene.run.dem.dt, steps, warmup);
+      "warm-up, sleeping %s\n",
+      source.c_str(), n, packing.packing_fraction(), scene.run.dem.dt, steps, warmup,
+      scene.run.dem.sleeping ? "on" : "off");
   std::printf(
       "| threads | wall s | CPU s | particle-steps / wall s | particle-steps / CPU s | "
       "rebuilds | memory B/particle |\n|---|---|---|---|---|---|---|\n");

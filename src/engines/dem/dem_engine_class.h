@@ -97,8 +97,8 @@ class DemEngine final : public Engine {
   // time or one of its disks is not still; a disk is updated when it is not still or one of
   // its slots is evaluated; the rest have the inputs of their last evaluation and keep its
   // bits. full_pass_: the last pass cannot stand for this one (construction, rebuild, a hook)
-  // and everything is evaluated. The census (grains that could keep their state) is the same
-  // with sleeping on or off.
+  // and everything is evaluated; so is a dense pass (a quarter of the disks moving). The census
+  // (grains that could keep their state) is the same with sleeping on or off.
   bool sleeping_ = true;
   bool full_pass_ = true;
   std::vector<std::uint8_t> still_;         // per disk

@@ -129,7 +129,12 @@ void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out, double &t
 // kick (dt inside a step, 0 at the start). Each loop runs over the threads'
 // ranges (dem_threading.cpp).
 void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
-  const bool census = !full_pass_;
+  // A pass is sparse (marked slots and disks only) unless the last cannot stand for it or a
+  // quarter of the disks moved: then marking costs more than it saves, and everything is
+  // evaluated. The choice depends on the lists alone, so it is the same with sleeping off.
+  std::size_t moving = 0;
+  for (const std::vector<int> &disks : moving_) moving += disks.size();
+  const bool census = !full_pass_ && 4 * moving < static_cast<std::size_t>(p_.count);
   const std::int64_t at_rest = census ? mark_awake() : 0;
   const bool keep = census && sleeping_;  // otherwise every slot and disk is evaluated
   const KernelContext ctx{&p_, box_, table_, history_dt};
@@ -171,7 +176,7 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
     }
   }
   next_move2_ = max_move2;
-  if (census) {
+  if (!full_pass_) {  // the passes inside steps; a dense one keeps nothing
     at_rest_last_ = at_rest, at_rest_max_ = std::max(at_rest_max_, at_rest);
     at_rest_sum_ += at_rest, ++census_passes_;
   }

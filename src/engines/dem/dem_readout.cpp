@@ -53,8 +53,8 @@ bool DemEngine::kinematic_check(KinematicCheck &out) const {
     const double w = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
     const double v2 = vx * vx + vy * vy;
     energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w * w;
-    sum += (p.x[i] + p.y[i]) + (vx + vy) + (w + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) +
-           p.basal_fy[i];
+    sum +=
+        (p.x[i] + p.y[i]) + (vx + vy) + (w + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) + p.basal_fy[i];
     max_v2 = std::max(max_v2, v2);
     min_x = std::min(min_x, p.x[i]), max_x = std::max(max_x, p.x[i]);
     min_y = std::min(min_y, p.y[i]), max_y = std::max(max_y, p.y[i]);

@@ -58,9 +58,9 @@ Scene case_scene(const Case& c, bool sleeping) {
   scene.run.engine = "dem";
   scene.cell = {0.08, 0.05, c.periodic};
   scene.intruders.start = Vec2(0.02, 0.025);
-  scene.driving = {c.mode, 0.05, 0.05, true};
+  scene.driving = {c.mode, 0.0075, 0.05, true};  // V: the paper's faster run
   scene.run.threads = c.threads;
-  scene.run.dem.skin = 0.0002;  // several rebuilds in the run
+  scene.run.dem.skin = 0.00005;  // several rebuilds in the run
   scene.run.dem.sleeping = sleeping;
   return scene;
 }
@@ -90,7 +90,7 @@ void expect_same_bits(const Case& c) {
   double mean = -1.0;
   for (const auto& [key, value] : on.diagnostics)
     if (key == "disks_at_rest_mean") mean = value;
-  EXPECT_GT(mean, 50.0) << "hardly anything slept: the comparison tests little";
+  EXPECT_GT(mean, 30.0) << "hardly anything slept: the comparison tests little";
 }
 
 TEST(Sleeping, OnAndOffGiveTheSameBitsUnderConstantVelocity) { expect_same_bits({}); }
@@ -146,7 +146,7 @@ TEST(Sleeping, CheckpointContinuesWithTheSameBitsAndCensus) {
     EXPECT_TRUE(bits_of(a) == bits_of(b)) << "sleeping " << sleeping;
     EXPECT_EQ(engine->diagnostics(), restored->diagnostics()) << "sleeping " << sleeping;
   }
-  EXPECT_GT(diagnostic(*engine, "disks_at_rest_mean"), 50.0);
+  EXPECT_GT(diagnostic(*engine, "disks_at_rest_mean"), 30.0);
 }
 
 }  // namespace
