@@ -1,13 +1,15 @@
 #pragma once
-// The dem engine's class, shared by the files that implement it by role
-// (internal to this folder; the rest of granbox sees engines/dem/dem_engine.h):
-//   dem_engine.cpp      construction, the step, the Verlet-list rebuild, facts,
-//   factory dem_integrator.cpp  forces, kicks and drifts (velocity Verlet), the
-//   two parallel loops dem_threading.cpp   how those loops share the disks and
-//   slots between threads dem_readout.cpp     Snapshot / BodyState /
-//   ContactRecord for the rest of granbox dem_checkpoint.cpp  save_state /
-//   restore_state dem_test_hooks.cpp  set_dem_body_velocity,
-//   set_dem_basal_torque, dem_engine_info
+// The dem engine's class, shared by the files that implement it by role (internal to this
+// folder; the rest of granbox sees engines/dem/dem_engine.h):
+//   dem_engine.cpp      construction, the step, the Verlet-list rebuild, facts, diagnostics,
+//                       the registry's factory
+//   dem_integrator.cpp  forces, kicks and drifts (velocity Verlet), the two parallel loops,
+//                       sleeping (what each pass evaluates, marks.h)
+//   dem_threading.cpp   how those loops share the disks and slots between threads
+//   dem_readout.cpp     Snapshot / BodyState / ContactRecord for the rest of granbox, and the
+//                       runaway check's figures (kinematic_check)
+//   dem_checkpoint.cpp  save_state / restore_state
+//   dem_test_hooks.cpp  set_dem_body_velocity, set_dem_basal_torque, dem_engine_info
 #include <cstdint>
 #include <string>
 #include <string_view>
