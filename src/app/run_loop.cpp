@@ -167,7 +167,8 @@ void RunLoop::step_observers() {
     // The engine's own figures when it has them; a snapshot, and find_runaway's message, only
     // when they show something (or the engine has none).
     KinematicCheck k;
-    if (engine_->kinematic_check(k) && within_limits(k)) {
+    if (engine_->kinematic_check(k) &&
+        within_runaway_limits(k, scene_, runaway_limits_, state_.energy)) {
       const double supplied = state_.energy.supplied() + runaway_limits_.energy_floor;
       max_energy_ratio_ = std::max(max_energy_ratio_, k.kinetic_energy / supplied);
       return;
@@ -175,17 +176,6 @@ void RunLoop::step_observers() {
     engine_->kinematics(check_snapshot_);
     check_runaway(check_snapshot_);
   }
-}
-
-// What find_runaway checks on a snapshot without contacts, on the engine's figures.
-bool RunLoop::within_limits(const KinematicCheck& k) const {
-  const RunawayLimits& l = runaway_limits_;
-  const double m = l.outside_margin;
-  const bool outside_x =
-      !scene_.cell.periodic_x && (k.min_x < -m || k.max_x > scene_.cell.length_x + m);
-  const bool outside = outside_x || k.min_y < -m || k.max_y > scene_.cell.length_y + m;
-  const double allowed = l.energy_factor * (state_.energy.supplied() + l.energy_floor);
-  return k.finite && !(k.max_speed > l.max_speed) && !outside && k.kinetic_energy <= allowed;
 }
 
 void RunLoop::check_runaway(const Snapshot& snapshot) {

@@ -41,7 +41,6 @@ class RunLoop {
   void sample(bool save_contacts);
   void step_observers();
   void check_runaway(const Snapshot& snapshot);
-  bool within_limits(const KinematicCheck& k) const;
   std::string check_end_conditions();
   void write_checkpoint();
   void progress_line(bool final_line);

@@ -81,6 +81,16 @@ void EnergyLedger::add_drive_power(const std::vector<BodyState>& intruders, doub
     drive_work += std::max(0.0, b.drive_force.dot(b.velocity)) * dt;
 }
 
+bool within_runaway_limits(const KinematicCheck& k, const Scene& scene, const RunawayLimits& limits,
+                           const EnergyLedger& energy) {
+  const double m = limits.outside_margin;
+  const bool outside_x =
+      !scene.cell.periodic_x && (k.min_x < -m || k.max_x > scene.cell.length_x + m);
+  const bool outside = outside_x || k.min_y < -m || k.max_y > scene.cell.length_y + m;
+  const double allowed = limits.energy_factor * (energy.supplied() + limits.energy_floor);
+  return k.finite && !(k.max_speed > limits.max_speed) && !outside && k.kinetic_energy <= allowed;
+}
+
 std::optional<std::string> find_runaway(const Snapshot& s, const Scene& scene,
                                         const RunawayLimits& limits, const EnergyLedger* energy) {
   const double lx = scene.cell.length_x, ly = scene.cell.length_y;

@@ -21,6 +21,7 @@
 
 #include "core/scene.h"
 #include "core/snapshot.h"
+#include "engines/engine.h"
 
 namespace granbox {
 
@@ -52,6 +53,11 @@ struct EnergyLedger {
 
 // The first problem found, or nothing. Contacts are checked when the snapshot has them; the
 // energy balance when a ledger is given.
+// What find_runaway checks on a snapshot without contacts, on an engine's own figures
+// (Engine::kinematic_check): true when none of the limits is crossed.
+bool within_runaway_limits(const KinematicCheck& k, const Scene& scene, const RunawayLimits& limits,
+                           const EnergyLedger& energy);
+
 std::optional<std::string> find_runaway(const Snapshot& snapshot, const Scene& scene,
                                         const RunawayLimits& limits,
                                         const EnergyLedger* energy = nullptr);

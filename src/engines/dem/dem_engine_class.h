@@ -65,6 +65,10 @@ class DemEngine final : public Engine {
   std::int64_t mark_awake();
   void list_from_flags();  // moving_ and unsteady_ from still_ and list_.steady
   BodyState body_state(int i) const;
+  struct Motion {
+    double vx, vy, omega;  // v_n, omega_n: m/s, rad/s
+  };
+  Motion reported_motion(int i) const;  // from the half-step values (dem_readout.cpp)
   void append_contact(int k, std::vector<ContactRecord> &out) const;
 
   double dt_ = 0.0;

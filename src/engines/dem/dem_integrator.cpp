@@ -134,9 +134,9 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
   // evaluated. The choice depends on the lists alone, so it is the same with sleeping off.
   std::size_t moving = 0;
   for (const std::vector<int> &disks : moving_) moving += disks.size();
-  const bool census = !full_pass_ && 4 * moving < static_cast<std::size_t>(p_.count);
-  const std::int64_t at_rest = census ? mark_awake() : 0;
-  const bool keep = census && sleeping_;  // otherwise every slot and disk is evaluated
+  const bool sparse = !full_pass_ && 4 * moving < static_cast<std::size_t>(p_.count);
+  const std::int64_t at_rest = sparse ? mark_awake() : 0;
+  const bool keep = sparse && sleeping_;  // otherwise every slot and disk is evaluated
   const KernelContext ctx{&p_, box_, table_, history_dt};
   const int ranges = threads_;
   split_slots();

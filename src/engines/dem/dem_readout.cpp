@@ -10,6 +10,15 @@
 
 namespace granbox::dem {
 
+// v_n = v_{n+1/2} - (dt/2) F_n / m (an imposed velocity is v_n itself), likewise omega.
+DemEngine::Motion DemEngine::reported_motion(int i) const {
+  const Particles &p = p_;
+  const double back = imposed(i) ? 0.0 : 0.5 * dt_;
+  const double spin_back = imposed(i) && fix_rotation_ ? 0.0 : 0.5 * dt_;
+  return {p.vx[i] - back * p.fx[i] * p.inv_mass[i], p.vy[i] - back * p.fy[i] * p.inv_mass[i],
+          p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i]};
+}
+
 BodyState DemEngine::body_state(int i) const {
   const Particles &p = p_;
   BodyState b;
@@ -20,11 +29,9 @@ BodyState DemEngine::body_state(int i) const {
   b.inertia = p.inertia[i];
   b.position = Vec2(p.x[i], p.y[i]);
   b.angle = p.angle[i];
-  const double back = imposed(i) ? 0.0 : 0.5 * dt_;  // v_n = v_{n+1/2} - (dt/2) F_n / m
-  b.velocity =
-      Vec2(p.vx[i] - back * p.fx[i] * p.inv_mass[i], p.vy[i] - back * p.fy[i] * p.inv_mass[i]);
-  const double spin_back = imposed(i) && fix_rotation_ ? 0.0 : 0.5 * dt_;
-  b.omega = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
+  const Motion m = reported_motion(i);
+  b.velocity = Vec2(m.vx, m.vy);
+  b.omega = m.omega;
   double fx, fy, tq;
   gather_contacts(i, fx, fy, tq);
   b.contact_force = Vec2(fx, fy);
@@ -46,22 +53,16 @@ bool DemEngine::kinematic_check(KinematicCheck &out) const {
   double sum = 0.0, max_v2 = 0.0;
   double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
   double min_y = min_x, max_y = -min_x;
-  const double half = 0.5 * dt_;
-  const auto visit = [&](int i, double back, double spin_back) {
-    const double vx = p.vx[i] - back * p.fx[i] * p.inv_mass[i];
-    const double vy = p.vy[i] - back * p.fy[i] * p.inv_mass[i];
-    const double w = p.omega[i] - spin_back * p.torque[i] * p.inv_inertia[i];
-    const double v2 = vx * vx + vy * vy;
-    energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w * w;
-    sum +=
-        (p.x[i] + p.y[i]) + (vx + vy) + (w + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) + p.basal_fy[i];
+  for (int i = 0; i < n; ++i) {
+    const Motion m = reported_motion(i);
+    const double v2 = m.vx * m.vx + m.vy * m.vy;
+    energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * m.omega * m.omega;
+    sum += (p.x[i] + p.y[i]) + (m.vx + m.vy) + (m.omega + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) +
+           p.basal_fy[i];
     max_v2 = std::max(max_v2, v2);
     min_x = std::min(min_x, p.x[i]), max_x = std::max(max_x, p.x[i]);
     min_y = std::min(min_y, p.y[i]), max_y = std::max(max_y, p.y[i]);
-  };
-  for (int i = 0; i < intruder_count_; ++i)
-    visit(i, imposed(i) ? 0.0 : half, imposed(i) && fix_rotation_ ? 0.0 : half);
-  for (int i = intruder_count_; i < n; ++i) visit(i, half, half);
+  }
   double energy = 0.0;
   for (int id = 0; id < n; ++id) energy += energy_[index_of_[id]];
   out.finite = std::isfinite(sum) && std::isfinite(max_v2);
