@@ -126,17 +126,27 @@ void zip_leaves(const Section& zip, const std::string& prefix,
   }
 }
 
+// Whether a [[sweep.case]] table sets the dotted key (as a.b = or in a [sweep.case.a] table).
+bool sets_dotted(const toml::table& table, const std::string& dotted) {
+  if (table.get(dotted)) return true;
+  const std::size_t dot = dotted.find('.');
+  if (dot == std::string::npos) return false;
+  const toml::node* sub = table.get(dotted.substr(0, dot));
+  return sub && sub->is_table() && sets_dotted(*sub->as_table(), dotted.substr(dot + 1));
+}
+
 // One case before it is read: where its values come from in the sweep table.
 struct CasePlan {
   std::string name;
-  std::size_t index = 0;  // value index (parameter, zip) or [[sweep.case]] index
-  int line = 0;           // where the case is given in the file
+  std::size_t index = 0;       // value index (parameter, zip) or [[sweep.case]] index
+  int line = 0;                // where the case is given in the file
+  std::size_t case_index = 0;  // product: the [[sweep.case]] this case crosses with a value
 };
 
 // The [sweep] table, checked; what a case needs to be built.
 struct SweepPlan {
   std::string series_name;
-  std::string form = "scene";
+  std::string form = "scene";     // "scene", "parameter", "zip", "cases" or "product"
   std::vector<std::string> keys;  // parameter / zip: the dotted keys (zip: in key order)
   std::vector<CasePlan> cases;
 };
@@ -174,17 +184,16 @@ SweepPlan plan_sweep(const toml::table& root, const Locator& locator) {
   const bool has_parameter = s.has("parameter");
   const bool has_zip = s.has("zip");
   const bool has_cases = s.has("case");
-  if (int(has_parameter) + int(has_zip) + int(has_cases) != 1) {
-    const char* key = has_zip ? "zip" : has_cases ? "case" : "parameter";
+  if ((has_parameter && has_zip) || (!has_parameter && !has_zip && !has_cases)) {
     const bool none = !has_parameter && !has_zip && !has_cases;
-    s.fail_at(none ? "" : key, none ? "sweep" : "sweep." + std::string(key),
-              "give exactly one of sweep.parameter (with sweep.values), [sweep.zip] or "
-              "[[sweep.case]]");
+    s.fail_at(none ? "" : "zip", none ? "sweep" : "sweep.zip",
+              "give one of sweep.parameter (with sweep.values), [sweep.zip] or [[sweep.case]], "
+              "or [[sweep.case]] with one of the other two (every case crossed with every value)");
   }
   if (s.has("values") && !has_parameter) s.fail("values", "sweep.values goes with sweep.parameter");
   if (s.has("names") && has_cases)
     s.fail("names",
-           "sweep.names goes with sweep.parameter or [sweep.zip]; each "
+           "sweep.names goes with sweep.parameter or [sweep.zip] alone; each "
            "[[sweep.case]] has its own name");
   std::size_t count = 0;
   const toml::array* first_zip = nullptr;
@@ -249,7 +258,9 @@ SweepPlan plan_sweep(const toml::table& root, const Locator& locator) {
           {names.empty() ? "" : names[k], k, static_cast<int>(first.get(k)->source().begin.line)});
   }
   if (has_cases) {
-    plan.form = "cases";
+    const std::vector<CasePlan> values = std::move(plan.cases);
+    plan.cases.clear();
+    plan.form = values.empty() ? "cases" : "product";
     const toml::array* cases = s.node("case")->as_array();
     if (!cases || !cases->is_array_of_tables())
       s.fail("case", "expected [[sweep.case]] tables, one per case");
@@ -263,8 +274,21 @@ SweepPlan plan_sweep(const toml::table& root, const Locator& locator) {
       if (!name->is_string())
         locator.fail("sweep.case.name", name->source(),
                      "expected a string, got " + scene_detail::describe_type(*name));
-      plan.cases.push_back(
-          {*name->value<std::string>(), k, static_cast<int>(name->source().begin.line)});
+      const int line = static_cast<int>(name->source().begin.line);
+      if (values.empty()) {
+        plan.cases.push_back({*name->value<std::string>(), k, line});
+        continue;
+      }
+      // The product: this case with each value, named "<case>_<key>=<value>" (filled in
+      // once the values are known) unless the value part is empty.
+      for (const std::string& key : plan.keys)
+        if (sets_dotted(table, key))
+          locator.fail("sweep.case." + key, table.source(),
+                       "case '" + *name->value<std::string>() + "' sets " + key + ", which sweep." +
+                           (has_zip ? "zip" : "parameter") +
+                           " sweeps over every case; set it in one place");
+      for (const CasePlan& v : values)
+        plan.cases.push_back({*name->value<std::string>(), v.index, line, k});
     }
   }
   return plan;
@@ -286,6 +310,21 @@ toml::table case_overlay(toml::table& sweep, const SweepPlan& series, const Case
       table->insert_or_assign(parts.back(), std::forward<decltype(value)>(value));
     });
   };
+  if (series.form == "product") {
+    // The case's own values first, then the swept value over them (they never share a key).
+    CasePlan as_case = plan;
+    as_case.index = plan.case_index;
+    SweepPlan cases = series;
+    cases.form = "cases";
+    toml::table own = case_overlay(sweep, cases, as_case, values);
+    SweepPlan swept = series;
+    swept.form = sweep.get("zip") ? "zip" : "parameter";
+    std::vector<SweepValue> value_part;
+    toml::table value = case_overlay(sweep, swept, plan, value_part);
+    scene_detail::merge(own, value);
+    values.insert(values.end(), value_part.begin(), value_part.end());
+    return own;
+  }
   if (series.form == "parameter") {
     put(series.keys.front(), std::move(*sweep.get("values")->as_array()->get(plan.index)));
   } else if (series.form == "zip") {
@@ -366,6 +405,11 @@ Series read_series_string(const std::string& text, const std::string& source_nam
     }
     sweep_case.name =
         c.name.empty() && plan.form != "scene" ? name_from_values(sweep_case.values) : c.name;
+    if (plan.form == "product")
+      sweep_case.name =
+          c.name + "_" +
+          name_from_values({sweep_case.values.end() - std::ptrdiff_t(plan.keys.size()),
+                            sweep_case.values.end()});
     const std::string label = sweep_case.name.empty() ? "" : "case '" + sweep_case.name + "': ";
     try {
       sweep_case.scene = scene_detail::scene_from_document(root, locator, source_name, overrides);
@@ -374,9 +418,9 @@ Series read_series_string(const std::string& text, const std::string& source_nam
       throw InputError(e.file(), e.line(), e.key(), label + e.message());
     }
     if (plan.form == "scene") sweep_case.name = sweep_case.scene.name;
-    const std::string where = plan.form == "cases"   ? "sweep.case.name"
-                              : plan.form == "scene" ? "name"
-                                                     : "sweep.names";
+    const std::string where = plan.form == "cases" || plan.form == "product" ? "sweep.case.name"
+                              : plan.form == "scene"                         ? "name"
+                                                                             : "sweep.names";
     if (!is_valid_case_name(sweep_case.name))
       locator.fail(where, c.line,
                    "case name '" + sweep_case.name +
@@ -384,9 +428,11 @@ Series read_series_string(const std::string& text, const std::string& source_nam
                        "characters of A-Z a-z 0-9 . _ = + -, not starting with '.' or '-', and not "
                        "'logs' or 'report'");
     if (!seen.insert(sweep_case.name).second)
-      locator.fail(where, c.line,
-                   "two cases are named '" + sweep_case.name + "'; case names must be unique" +
-                       (plan.form == "cases" ? "" : " (give sweep.names = [...])"));
+      locator.fail(
+          where, c.line,
+          "two cases are named '" + sweep_case.name + "'; case names must be unique" +
+              (plan.form == "parameter" || plan.form == "zip" ? " (give sweep.names = [...])"
+                                                              : ""));
     series.cases.push_back(std::move(sweep_case));
   }
   series.name = !plan.series_name.empty() ? plan.series_name : series.cases.front().scene.name;

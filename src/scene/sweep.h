@@ -2,7 +2,9 @@
 // A series: one scene file plus a [sweep] table that expands it into named cases
 // (docs/sweep.md). Three forms: one parameter and its values, a zip of several parameters
 // (the k-th value of each makes case k), or a list of named cases ([[sweep.case]]), each a
-// partial scene laid over the base. A file without [sweep] is a series of one case.
+// partial scene laid over the base; and the product of [[sweep.case]] with a parameter or a
+// zip (each case with each value, named "<case>_<key>=<value>"). A file without [sweep] is a
+// series of one case.
 #include <string>
 #include <vector>
 
@@ -28,7 +30,7 @@ struct SweepCase {
 struct Series {
   std::string name;         // sweep.name, or the base scene's name
   std::string source_path;  // the series file
-  std::string form;         // "scene" (no [sweep]), "parameter", "zip" or "cases"
+  std::string form;         // "scene" (no [sweep]), "parameter", "zip", "cases" or "product"
   std::vector<SweepCase> cases;
 };
 

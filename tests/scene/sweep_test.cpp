@@ -1,4 +1,4 @@
-// The series reader (src/scene/sweep.h): the three [sweep] forms expand into the right
+// The series reader (src/scene/sweep.h): the [sweep] forms expand into the right
 // cases, and every bad series is refused with its file, line and key before anything runs.
 #include "scene/sweep.h"
 
@@ -107,6 +107,49 @@ TEST(Series, NamedCasesLayPartialScenesOverTheBase) {
   EXPECT_EQ(s.cases[1].values.size(), 2u);
 }
 
+TEST(Series, CasesWithAParameterGiveTheirProduct) {
+  const Series s = read_series_string(kBase +
+                                          "[sweep]\nparameter = \"driving.thrust\"\n"
+                                          "values = [0.1, 0.25]\n"
+                                          "[[sweep.case]]\nname = \"single\"\n"
+                                          "intruders.arrangement = \"single\"\n"
+                                          "intruders.dy_d = 0.0\n"
+                                          "[[sweep.case]]\nname = \"IV\"\n"
+                                          "[sweep.case.run]\nseed = 5\n",
+                                      "s.toml", {"driving.mode=\"thrust\""});
+  EXPECT_EQ(s.form, "product");
+  ASSERT_EQ(s.cases.size(), 4u);
+  const char* names[] = {"single_thrust=0.1", "single_thrust=0.25", "IV_thrust=0.1",
+                         "IV_thrust=0.25"};
+  const double thrust[] = {0.1, 0.25, 0.1, 0.25};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(s.cases[k].name, names[k]);
+    EXPECT_DOUBLE_EQ(s.cases[k].scene.driving.thrust, thrust[k]);
+    EXPECT_EQ(s.cases[k].values.back().key, "driving.thrust");  // the case's own values first
+  }
+  EXPECT_EQ(s.cases[0].scene.intruders.arrangement, Arrangement::single);
+  EXPECT_EQ(s.cases[0].values.size(), 3u);
+  EXPECT_EQ(s.cases[3].scene.intruders.arrangement, Arrangement::type_IV);  // the base's
+  EXPECT_EQ(s.cases[3].scene.run.seed, 5u);
+  EXPECT_EQ(s.cases[1].scene.run.seed, s.cases[0].scene.run.seed);
+}
+
+TEST(Series, CasesWithAZipGiveTheirProduct) {
+  const Series s = read_series_string(kBase +
+                                          "[sweep.zip]\nrun.seed = [1, 2]\n"
+                                          "intruders.dy_d = [1.5, 2.5]\n"
+                                          "[[sweep.case]]\nname = \"a\"\n"
+                                          "[[sweep.case]]\nname = \"b\"\nrun.duration = 0.25\n",
+                                      "s.toml");
+  EXPECT_EQ(s.form, "product");
+  ASSERT_EQ(s.cases.size(), 4u);
+  EXPECT_EQ(s.cases[0].name, "a_dy_d=1.5_seed=1");
+  EXPECT_EQ(s.cases[3].name, "b_dy_d=2.5_seed=2");
+  EXPECT_DOUBLE_EQ(s.cases[3].scene.intruders.dy, 2.5 * kDiameter);
+  EXPECT_DOUBLE_EQ(s.cases[3].scene.run.duration, 0.25);
+  EXPECT_DOUBLE_EQ(s.cases[1].scene.run.duration, 0.5);
+}
+
 TEST(Series, SetAppliesToEveryCaseAfterItsValues) {
   const Series s =
       read_series_string(kBase + "[sweep]\nparameter = \"run.duration\"\nvalues = [1.0, 2.0]\n",
@@ -162,10 +205,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSeries{"UnknownSweepKey", "[sweep]\nparameter = \"run.seed\"\nvalues = [1]\nvalue = 2\n",
                   "sweep.value", 14, "did you mean 'values'?"},
-        BadSeries{"NoForm", "[sweep]\nname = \"x\"\n", "sweep", 11, "give exactly one of"},
+        BadSeries{"NoForm", "[sweep]\nname = \"x\"\n", "sweep", 11, "give one of"},
         BadSeries{"TwoForms",
                   "[sweep]\nparameter = \"run.seed\"\nvalues = [1]\n[sweep.zip]\nrun.seed = [1]\n",
-                  "sweep.zip", 14, "give exactly one of"},
+                  "sweep.zip", 14, "give one of"},
         BadSeries{"ValuesAlone", "[sweep]\nvalues = [1]\n[[sweep.case]]\nname = \"a\"\n",
                   "sweep.values", 12, "goes with sweep.parameter"},
         BadSeries{"ParameterNotAKey", "[sweep]\nparameter = \"intruders.dy_dd\"\nvalues = [1]\n",
@@ -202,6 +245,15 @@ INSTANTIATE_TEST_SUITE_P(
                   "case 1 has no name"},
         BadSeries{"UnknownKeyInCase", "[[sweep.case]]\nname = \"a\"\nrun.sed = 2\n", "run.sed", 13,
                   "did you mean 'seed'?"},
+        BadSeries{"ProductCaseSetsTheSweptKey",
+                  "[sweep]\nparameter = \"run.seed\"\nvalues = [1, 2]\n"
+                  "[[sweep.case]]\nname = \"a\"\n[[sweep.case]]\nname = \"b\"\nrun.seed = 3\n",
+                  "sweep.case.run.seed", 16,
+                  "case 'b' sets run.seed, which sweep.parameter sweeps"},
+        BadSeries{"ProductWithNames",
+                  "[sweep]\nparameter = \"run.seed\"\nvalues = [1]\nnames = [\"x\"]\n"
+                  "[[sweep.case]]\nname = \"a\"\n",
+                  "sweep.names", 14, "each [[sweep.case]] has its own name"},
         BadSeries{"ConflictInCase", "[[sweep.case]]\nname = \"a\"\nintruders.dy = 0.03\n",
                   "intruders.dy_d", 8, "case 'a': "}),
     [](const ::testing::TestParamInfo<BadSeries>& info) { return info.param.label; });
@@ -235,7 +287,7 @@ TEST(Series, PaperSeriesHaveThePapersCases) {
   const std::map<std::string, std::size_t> expected = {
       {"single_velocity.toml", 1},  {"duo_velocity_dy.toml", 11}, {"thrust_type_I.toml", 10},
       {"thrust_type_II.toml", 6},   {"thrust_type_III.toml", 3},  {"thrust_type_IV.toml", 5},
-      {"packing_fraction.toml", 4}, {"sensitivity.toml", 4}};
+      {"packing_fraction.toml", 4}, {"sensitivity.toml", 4},      {"thrust_map.toml", 48}};
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
