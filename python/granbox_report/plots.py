@@ -238,6 +238,120 @@ def thrust_drag_per_intruder(sweep, rows, out, written):
     _save(fig, out / "thrust_drag_per_intruder.png", written)
 
 
+def _group_label(r: dict) -> str:
+    """single / type IV (0, 1.88) / type III (2.5, 1.25): the group apart from its thrust."""
+    if r.get("arrangement") == "single":
+        return "single"
+    return f"{r.get('arrangement', '').replace('_', ' ')} ({r['dx_d']:.3g}, {r['dy_d']:.3g})"
+
+
+def thrust_map(sweep, rows, out, written):
+    """The thrust regime map, when the cases sweep driving.thrust: per group (and seed,
+    engine), against the thrust per intruder, the crossing time (reached: filled; implied
+    by the creep speed of a capped run: open, ± its error; stalled: a cross at the bottom),
+    the distance covered, the drag over the thrust and the final transverse separation."""
+    pts = [r for r in rows if r.get("mode") == "thrust" and _finite(r.get("driving.thrust"))]
+    if len({r["driving.thrust"] for r in pts}) < 2:
+        return
+    curves: dict[tuple, list[dict]] = {}
+    for r in pts:
+        curves.setdefault((_group_label(r), r.get("engine", ""), r.get("seed", "")), []).append(r)
+    labels = sorted({k[0] for k in curves})
+    colours = {g: f"C{k % 10}" for k, g in enumerate(labels)}
+    several = len({k[1:] for k in curves}) > 1
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
+    (ax_t, ax_x), (ax_f, ax_s) = axes
+    finite_t = [r["crossing_s"] for r in pts if _finite(r.get("crossing_s"))]
+    stall_y = min(finite_t) / 3 if finite_t else 0.1
+    for (group, engine, seed), curve in sorted(curves.items()):
+        curve.sort(key=lambda r: r["driving.thrust"])
+        f = [r["driving.thrust"] for r in curve]
+        name = group + (f", {engine} seed {seed}" if several else "")
+        kw = {"color": colours[group]}
+        reached = [r for r in curve if r.get("crossing") == "reached"]
+        implied = [r for r in curve if r.get("crossing") == "implied"]
+        stalled = [r for r in curve if r.get("crossing") in ("stalled", "not moving")]
+        line = [r for r in curve if _finite(r.get("crossing_s"))]
+        ax_t.plot([r["driving.thrust"] for r in line], [r["crossing_s"] for r in line], "-",
+                  lw=0.8, **kw)
+        ax_t.plot([r["driving.thrust"] for r in reached], [r["crossing_s"] for r in reached],
+                  "o", label=name, **kw)
+        if implied:
+            ax_t.errorbar([r["driving.thrust"] for r in implied],
+                          [r["crossing_s"] for r in implied],
+                          yerr=[r["crossing_stderr_s"] if _finite(r.get("crossing_stderr_s"))
+                                else 0 for r in implied], fmt="o", mfc="none", capsize=2, **kw)
+        ax_t.plot([r["driving.thrust"] for r in stalled], [stall_y] * len(stalled), "x", **kw)
+        ax_x.plot(f, [r["travel_m"] for r in curve], "o-", lw=0.8, label=name, **kw)
+        ax_f.plot(f, [r["drag_mean_N"] / r["driving.thrust"] for r in curve], "o-", lw=0.8,
+                  label=name, **kw)
+        if group != "single":
+            ax_s.plot(f, [r["final_gap_d"] for r in curve], "o-", lw=0.8, label=name, **kw)
+    ax_t.set_yscale("log")
+    ax_t.set_ylabel("time to the far wall (s)")
+    ax_t.set_title("crossing time: reached (filled), implied by the creep (open);\n"
+                   "x at the bottom: stalled", fontsize=9)
+    ax_x.set_ylabel("distance covered by the group (m)")
+    ax_x.set_title("distance covered (to the far wall, the stall or the cap)", fontsize=9)
+    ax_f.set_ylabel("mean drag / thrust")
+    ax_f.ticklabel_format(axis="y", useOffset=False)
+    ax_f.set_title("drag against the thrust", fontsize=9)
+    ax_s.axhline(1.0, color="k", ls="--", lw=0.8)
+    ax_s.set_ylabel(r"final $(\Delta y_f - d_{int})/d_{int}$")
+    ax_s.set_title("final transverse separation (dashed: the paper's 1)", fontsize=9)
+    for ax in axes.flat:
+        ax.set_xscale("log")
+        ax.set_xlabel("thrust per intruder (N)")
+        ax.grid(alpha=0.3, which="both")
+    ax_x.legend(fontsize=7)
+    fig.suptitle("Thrust regime map\n" + describe(sweep, pts), fontsize=10)
+    fig.tight_layout()
+    _save(fig, out / "thrust_map.png", written)
+
+
+def separation_time_series(sweep, rows, out, written, max_cases=24):
+    """Dx(t) and Dy(t) of the pair each thrust case is about (trajectories.csv), per case."""
+    by_name = {r["case"]: r for r in rows}
+    cases = []
+    for c in sweep.cases:
+        r = by_name.get(c.name)
+        if c.status != "completed" or not r or r.get("mode") != "thrust":
+            continue
+        pair = TRANSVERSE_PAIR.get(r.get("arrangement", ""))
+        t = c.run.trajectories()
+        if pair and {"t_s", pair + "_dx_m", pair + "_dy_m"} <= set(t.columns):
+            cases.append((c, r, t, pair))
+    if len(cases) < 1:
+        return
+    cases = cases[:max_cases]
+    fig, (ax_x, ax_y) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for c, r, t, pair in cases:
+        d = _intruder_diameter(c)
+        times = t.column("t_s")
+        line, = ax_y.plot(times, [v / d for v in t.column(pair + "_dy_m")], lw=0.8, label=c.name)
+        ax_x.plot(times, [v / d for v in t.column(pair + "_dx_m")], lw=0.8, color=line.get_color())
+    ax_y.axhline(2.0, color="k", ls="--", lw=0.8)
+    ax_x.set_ylabel(r"$\Delta x / d_{int}$")
+    ax_y.set_ylabel(r"$\Delta y / d_{int}$ (dashed: gap 1)")
+    for ax in (ax_x, ax_y):
+        ax.set_xlabel("t (s)")
+        ax.set_xscale("symlog", linthresh=1.0)
+        ax.grid(alpha=0.3)
+    ax_y.legend(fontsize=6, ncol=2)
+    fig.suptitle("Separation of the pair against time (thrust)\n" + describe(sweep, rows),
+                 fontsize=9)
+    fig.tight_layout()
+    _save(fig, out / "separation_time_series.png", written)
+
+
+def _intruder_diameter(case) -> float:
+    """The case's intruder diameter, m (its resolved scene)."""
+    try:
+        return float(case.run.scene.get("intruders", {}).get("diameter"))
+    except (TypeError, ValueError):
+        return math.nan
+
+
 def drag_time_series(sweep, rows, out, written, max_cases=12):
     cases = [c for c in sweep.cases if c.status == "completed"
              and {"t_s", "drag_mean_N"} <= set(c.run.intruders().columns)]
@@ -313,6 +427,8 @@ def all_plots(sweep: Sweep, rows: list[dict], out: Path, references=(), frames=N
     network_vs_separation(sweep, rows, out, written)
     final_vs_initial_separation(sweep, rows, out, written)
     thrust_drag_per_intruder(sweep, rows, out, written)
+    thrust_map(sweep, rows, out, written)
+    separation_time_series(sweep, rows, out, written)
     drag_time_series(sweep, rows, out, written)
     note = frame_strip(sweep, rows, out, written, frames, granbox)
     if note:

@@ -22,6 +22,13 @@ def reference_row(path: str | Sweep) -> dict | None:
     return None
 
 
+def _shown(path) -> str:
+    """A directory or file as the report names it: a relative path as given, an absolute one
+    by its name, not by the machine the report was made on (sweep.json has the full path)."""
+    p = Path(str(path).rstrip("/") or "/")
+    return p.name or str(p) if p.is_absolute() else str(p)
+
+
 def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str | None = None,
                  reference: str | list[str] | None = None, granbox: str | None = None,
                  windows: list[float] | None = None, cases: list[str] | None = None) -> int:
@@ -79,7 +86,8 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
                       if isinstance(r.get("run_length_s"), float) and r["run_length_s"] == r["run_length_s"]})
     md = [f"# Sweep {sweep.name}", "",
           f"Sweep director{'ies' if len(sweep_dirs) > 1 else 'y'} "
-          f"{', '.join(f'`{d}`' for d in sweep_dirs)}; series `{sweep.manifest.get('source', '?')}`"
+          f"{', '.join(f'`{_shown(d)}`' for d in sweep_dirs)}; series "
+          f"{', '.join(f'`{_shown(p)}`' for p in str(sweep.manifest.get('source', '?')).split(', '))}"
           + (f", overrides {' '.join(sweep.manifest['overrides'])}" if sweep.manifest.get("overrides") else "")
           + ".", "",
           f"{len(sweep.cases)} cases; run lengths reached (simulated time): {', '.join(lengths) or 'none'}.",
@@ -104,7 +112,7 @@ def write_report(sweep_dirs: list[str], out_dir: str | None = None, frames: str 
         # sensitivity series is set against the run it changes one thing in).
         what = ("Single-intruder reference" if ref.get("arrangement") == "single" else
                 f"Reference run, case {ref.get('case', '')} ({ref.get('arrangement', '')})")
-        md += [f"{what} (`{path}`): {ref['drag_mean_N']:.4g} ± "
+        md += [f"{what} (`{_shown(path)}`): {ref['drag_mean_N']:.4g} ± "
                f"{ref['drag_stderr_N']:.2g} N ({ref['engine']}, {ref['run_length_s']:.3g} s).", ""]
     md += ["## Cases", "", markdown_table(rows, value_keys)]
     if pairs:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from .load import Case, drag_samples, is_count
 from .load import finite_number as _number
+from .motion import MOTION_COLUMNS, motion
 
 # The pair of intruders whose transverse separation the study follows, per arrangement.
 TRANSVERSE_PAIR = {"type_I": "trailer_lower-trailer_upper", "type_II": "leader_lower-leader_upper",
@@ -92,7 +93,22 @@ def case_row(case: Case) -> dict:
     row["end_reason"] = end_reason
     for k in MEASURED_COLUMNS[2:4] + per_intruder + MEASURED_COLUMNS[4:]:
         row[k] = measured[k]
+    if row["mode"] == "thrust":
+        row.update(_motion(case, end_reason))
     return row
+
+
+def _motion(case: Case, end_reason: str) -> dict:
+    """The motion columns of a thrust case (motion.py); empty unless it completed."""
+    if case.status != "completed":
+        values = {k: math.nan for k in MOTION_COLUMNS}
+        values["crossing"] = ""
+        return values
+    scene = case.run.scene
+    wall_x = (_number(_section(scene, "cell").get("Lx"))
+              - _number(_section(scene, "run").get("far_wall_distance")))
+    slip = _number(_section(scene, "basal").get("threshold_speed"))
+    return motion(case.run.intruders(), end_reason, slip, wall_x)
 
 
 def _measured(case: Case, d: float) -> dict:

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from granbox_report import SweepFormatError, load_run, load_sweep, load_sweeps
 from granbox_report.load import check_manifest
+from granbox_report.motion import motion
 from granbox_report.report import main as report_main
 from granbox_report.table import (drag_windows, engine_pairs, f_survival, over_seeds, seed_spread,
                                   series_variation)
@@ -231,6 +232,43 @@ name = "never"
         shutil.copytree(self.tmp / "sw" / "narrow", bare, dirs_exist_ok=True)
         case = load_sweep(bare).cases[0]
         self.assertEqual((case.name, case.values, case.series), ("bare_run", {}, "pytiny"))
+
+    def test_a_thrust_map_series_gets_the_motion_columns_and_the_map(self):
+        # The product form over the thrust: two groups x two thrusts, 0.1 s each on box2d.
+        tmp = self.tmp / "map"
+        tmp.mkdir()
+        (tmp / "map.toml").write_text(BASE.replace("velocity = 7.5e-3", "mode = \"thrust\"")
+                                      .replace("duration = 0.15", "duration = 0.1\nstop_at_far_wall = true")
+                                      .replace("sample_interval = 0.05", "sample_interval = 0.01")
+                                      + """[sweep]
+parameter = "driving.thrust"
+values = [0.05, 0.4]
+[[sweep.case]]
+name = "single"
+intruders.arrangement = "single"
+[[sweep.case]]
+name = "IV"
+""")
+        done = granbox("sweep", "map.toml", "-o", "sw", "--jobs", "2", cwd=tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        done = granbox("report", "sw", "-o", "rep", cwd=tmp)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        rows = {r["case"]: r for r in read_rows(tmp / "rep" / "cases.csv")}
+        self.assertEqual(sorted(rows), ["IV_thrust=0.05", "IV_thrust=0.4", "single_thrust=0.05",
+                                        "single_thrust=0.4"])
+        for name, row in rows.items():
+            self.assertEqual(row["status"], "completed", name)
+            self.assertIn(row["crossing"], ("reached", "implied", "stalled", "not moving"), name)
+            self.assertTrue(math.isfinite(float(row["travel_m"])), name)
+            self.assertGreaterEqual(float(row["moving_share"]), 0.0, name)
+        # More thrust, farther in the same time (both groups, from rest).
+        for group in ("single", "IV"):
+            self.assertGreater(float(rows[f"{group}_thrust=0.4"]["travel_m"]),
+                               float(rows[f"{group}_thrust=0.05"]["travel_m"]), group)
+        self.assertTrue((tmp / "rep" / "thrust_map.png").stat().st_size > 0)
+        self.assertTrue((tmp / "rep" / "separation_time_series.png").stat().st_size > 0)
+        # The report names the sweep directory relative to itself, not by this machine's path.
+        self.assertNotIn(str(tmp), (tmp / "rep" / "report.md").read_text())
 
     def test_report_of_named_cases(self):
         sweep = load_sweep(self.tmp / "sw").select(["wide", "narrow"])
@@ -733,6 +771,79 @@ class SeriesVariationTest(unittest.TestCase):
         self.assertAlmostEqual(v["F_seeds"], 49.0, places=10)
         self.assertAlmostEqual(v["p_blocked"], 1 / 28, places=12)  # F(2, 2): 1/(1 + f)
         self.assertAlmostEqual(v["p_seeds"], 1 - 7 / math.sqrt(51), places=10)  # t(2), t = 7
+
+
+def track(times, xs, speeds=None, ids=1):
+    """An intruders.csv Table of `ids` intruders side by side at the given x(t)."""
+    from granbox_report.load import Table
+    cols = {"t_s": [], "id": [], "x_m": [], "y_m": [], "vx_m_s": [], "vy_m_s": []}
+    for k, (t, x) in enumerate(zip(times, xs)):
+        v = speeds[k] if speeds else 0.0
+        for i in range(ids):
+            cols["t_s"].append(t)
+            cols["id"].append(i)
+            cols["x_m"].append(x)
+            cols["y_m"].append(0.1 * i)
+            cols["vx_m_s"].append(v)
+            cols["vy_m_s"].append(0.0)
+    return Table(cols)
+
+
+class ThrustMotionTest(unittest.TestCase):
+    """motion.py against tracks whose answers are known by hand."""
+
+    def test_steady_motion_to_the_far_wall(self):
+        times = [0.01 * k for k in range(101)]
+        t = track(times, [0.1 + 0.2 * s for s in times], [0.2] * 101, ids=2)
+        m = motion(t, "far_wall", 5e-4, 0.368)
+        self.assertAlmostEqual(m["travel_m"], 0.2, places=12)
+        self.assertAlmostEqual(m["mean_speed_m_s"], 0.2, places=12)
+        self.assertAlmostEqual(m["median_speed_m_s"], 0.2, places=9)
+        self.assertEqual(m["moving_share"], 1.0)
+        self.assertAlmostEqual(m["creep_speed_m_s"], 0.2, places=9)
+        self.assertAlmostEqual(m["creep_speed_stderr_m_s"], 0.0, places=9)
+        self.assertEqual(m["crossing"], "reached")
+        self.assertAlmostEqual(m["crossing_s"], 1.0, places=12)
+
+    def test_stick_slip_capped_run_implies_a_crossing(self):
+        # 1 mm slips every second (one sample in ten moves), 40 s, capped.
+        times = [0.1 * k for k in range(401)]
+        xs, vs = [], []
+        x = 0.1
+        for k in range(401):
+            moving = k % 10 == 1
+            x += 1e-3 if moving else 0.0
+            xs.append(x)
+            vs.append(1e-2 if moving else 0.0)
+        m = motion(track(times, xs, vs), "duration", 5e-4, 0.368)
+        self.assertAlmostEqual(m["travel_m"], 0.040, places=12)
+        self.assertAlmostEqual(m["mean_speed_m_s"], 1e-3, places=12)
+        self.assertEqual(m["median_speed_m_s"], 0.0)
+        # An interval moves when a sample at either end moves: 2 in 10.
+        self.assertAlmostEqual(m["moving_share"], 0.2, places=12)
+        self.assertAlmostEqual(m["last_motion_s"], 39.2, places=9)
+        self.assertAlmostEqual(m["creep_speed_m_s"], 1e-3, delta=1e-4)
+        left = 0.368 - xs[-1]
+        self.assertEqual(m["crossing"], "implied")
+        self.assertAlmostEqual(m["crossing_s"], 40.0 + left / m["creep_speed_m_s"], places=9)
+        self.assertGreater(m["crossing_stderr_s"], 0.0)
+
+    def test_a_stalled_run_has_no_crossing(self):
+        times = [0.1 * k for k in range(61)]
+        xs = [0.1 + min(t, 1.0) * 0.02 for t in times]
+        vs = [0.02 if t < 1.0 else 0.0 for t in times]
+        m = motion(track(times, xs, vs), "stalled", 5e-4, 0.368)
+        self.assertEqual(m["crossing"], "stalled")
+        self.assertTrue(math.isnan(m["crossing_s"]))
+        self.assertAlmostEqual(m["travel_m"], 0.02, places=12)
+        self.assertAlmostEqual(m["last_motion_s"], 1.0, places=9)
+        self.assertEqual(m["creep_speed_m_s"], 0.0)
+
+    def test_a_table_without_the_columns_gives_no_values(self):
+        from granbox_report.load import Table
+        m = motion(Table({}), "far_wall", 5e-4, 0.368)
+        self.assertTrue(math.isnan(m["travel_m"]))
+        self.assertEqual(m["crossing"], "")
 
 
 class ManifestCheckTest(unittest.TestCase):
