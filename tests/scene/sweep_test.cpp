@@ -284,10 +284,17 @@ TEST(Series, ABadSetNamesTheCaseAndLineZero) {
 // The study's series (scenes/paper/) read, with as many cases as docs/physical-setup.md lists.
 TEST(Series, PaperSeriesHaveThePapersCases) {
   const std::string dir = std::string(GRANBOX_SOURCE_DIR) + "/scenes/paper/";
-  const std::map<std::string, std::size_t> expected = {
-      {"single_velocity.toml", 1},  {"duo_velocity_dy.toml", 11}, {"thrust_type_I.toml", 10},
-      {"thrust_type_II.toml", 6},   {"thrust_type_III.toml", 3},  {"thrust_type_IV.toml", 5},
-      {"packing_fraction.toml", 4}, {"sensitivity.toml", 4},      {"thrust_map.toml", 48}};
+  const std::map<std::string, std::size_t> expected = {{"single_velocity.toml", 1},
+                                                       {"duo_velocity_dy.toml", 11},
+                                                       {"thrust_type_I.toml", 10},
+                                                       {"thrust_type_II.toml", 6},
+                                                       {"thrust_type_III.toml", 3},
+                                                       {"thrust_type_IV.toml", 5},
+                                                       {"packing_fraction.toml", 4},
+                                                       {"sensitivity.toml", 4},
+                                                       {"thrust_map.toml", 48},
+                                                       {"velocity_decisive.toml", 48},
+                                                       {"velocity_decisive_long.toml", 48}};
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
