@@ -35,10 +35,35 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 if(GRANBOX_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+
+# `cmake --install BUILD --prefix P`: P/bin/granbox and, in P/share/granbox, what it runs
+# beside itself (src/app/install_paths.h) and the shipped scenes; the docs in P/share/doc.
+install(DIRECTORY python/granbox_report DESTINATION ${CMAKE_INSTALL_DATADIR}/granbox/python
+  PATTERN "__pycache__" EXCLUDE)
+install(PROGRAMS scripts/plot_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granbox/scripts)
+install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/granbox)
+install(FILES README.md ARCHITECTURE.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs PATTERN "results" EXCLUDE)
+
+# A Debian package of the same: cpack -G DEB in the build directory (scripts/build-deb.sh).
+set(CPACK_PACKAGE_NAME granbox)
+set(CPACK_PACKAGE_VENDOR "granbox developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "dense 2D granular media with driven intruders (box2d and soft-disk DEM engines)")
+set(CPACK_PACKAGE_CONTACT "granbox developers <granbox@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the shared libraries, from dpkg-shlibdeps
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, ffmpeg")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "parallel, slurm-wlm")
+include(CPack)
 
 if(GRANBOX_BUILD_TESTS)
   enable_testing()

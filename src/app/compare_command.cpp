@@ -20,16 +20,13 @@
 #include "app/commands.h"
 #include "app/compare.h"
 #include "app/frames.h"
+#include "app/install_paths.h"
 #include "core/error.h"
 #include "output/atomic_file.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
-
-#ifndef GRANBOX_SOURCE_DIR
-#define GRANBOX_SOURCE_DIR "."
-#endif
 
 namespace granbox {
 namespace {
@@ -232,7 +229,12 @@ std::string write_side_by_side(const Scene& scene, const std::string& dir, doubl
 
 std::string run_plot(const std::string& dir, const std::string& title) {
   const std::string python = "/usr/bin/python3";
-  const std::string script = std::string(GRANBOX_SOURCE_DIR) + "/scripts/plot_compare.py";
+  std::string script;
+  try {
+    script = granbox_data_dir() + "/scripts/plot_compare.py";
+  } catch (const std::exception& e) {
+    return std::string("no plot: ") + e.what();
+  }
   if (!fs::exists(python)) return "no plot: Debian's /usr/bin/python3 is missing";
   if (!fs::exists(script)) return "no plot: " + script + " is missing";
   const std::string cmd =

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/install_paths.h"
 #include "app/sweep_dir.h"
 
 namespace {
@@ -20,7 +21,7 @@ void add_scene_options(CLI::App* command, granbox::SceneArgs& args, bool require
 int main(int argc, char** argv) {
   CLI::App app{"granbox: dense 2D granular media with driven intruders"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "granbox 0.1.0");
+  app.set_version_flag("--version", std::string("granbox ") + granbox::granbox_version());
 
   granbox::SceneArgs check_args;
   std::string check_case;

@@ -1,5 +1,6 @@
 // granbox report SWEEP_DIR: hands the sweep directory to the Python package
-// python/granbox_report (tables, plots; docs/sweep.md) run by Debian's /usr/bin/python3.
+// python/granbox_report (tables, plots; docs/sweep.md) run by Debian's /usr/bin/python3,
+// found beside the installed binary or in the source tree (install_paths.h).
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
+#include "app/install_paths.h"
 
 extern char** environ;
 
@@ -37,7 +39,13 @@ int report_command(const ReportArgs& args) {
     return 1;
   }
   const char* package_env = std::getenv("GRANBOX_PYTHON_DIR");
-  const std::string package = package_env && *package_env ? package_env : GRANBOX_PYTHON_DIR;
+  std::string package;
+  try {
+    package = package_env && *package_env ? package_env : granbox_data_dir() + "/python";
+  } catch (const std::exception& e) {
+    std::cerr << "error: granbox report: " << e.what() << "\n";
+    return 1;
+  }
   const char* old_path = std::getenv("PYTHONPATH");
   std::string python_path = package;
   if (old_path && *old_path) python_path.append(":").append(old_path);

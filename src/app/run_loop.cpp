@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/frames.h"
+#include "app/install_paths.h"
 #include "app/intruder_table.h"
 #include "core/atomic_file.h"
 #include "core/rayleigh.h"
@@ -345,7 +346,7 @@ RunOutcome RunLoop::run() {
 void RunLoop::write_summary(const RunOutcome& outcome) {
   using nlohmann::json;
   json s;
-  s["granbox_version"] = "0.1.0";
+  s["granbox_version"] = granbox_version();
   s["scene"] = scene_.name;
   s["scene_file"] = scene_.source_path;
   s["engine"] = std::string(engine_->name());

@@ -26,3 +26,8 @@ endif()
 granbox_add_test(NAME data_safety_test SOURCES data_safety_test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(data_safety_test granbox)
+
+# granbox installed into a temporary prefix runs check, run and report from elsewhere.
+add_test(NAME install_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_test PROPERTIES LABELS "unit" TIMEOUT 300)
