@@ -10,6 +10,9 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path, PurePosixPath
 
+from .table import case_row
+from .values import drag_samples, finite_number, is_count
+
 
 class Table:
     """The columns of a CSV file written by granbox (units in the column names)."""
@@ -87,18 +90,6 @@ def read_json_file(path: Path) -> tuple[object, str]:
         return None, f"not JSON ({e.msg} at line {e.lineno}, column {e.colno})"
 
 
-def finite_number(value) -> float:
-    """A finite number as a float; NaN for anything else (null, NaN, text, true, absent)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        return math.nan
-    return float(value) if math.isfinite(value) else math.nan
-
-
-def is_count(value) -> bool:
-    """Whether a JSON value is a whole number (not true or false)."""
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
 # The statuses a run writes in its summary.json (src/app/run_loop.cpp).
 SUMMARY_STATUSES = ("completed", "failed", "interrupted")
 
@@ -172,17 +163,6 @@ class Run:
     def frames(self) -> list[Path]:
         """The PNG movie frames the run wrote (output.frames_interval), in time order."""
         return sorted((self.path / "frames").glob("*.png"))
-
-
-def drag_samples(summary: dict | None) -> int | None:
-    """The drag sample intervals of a summary's time average (the fewest over its intruders):
-    0 when the run ended before any interval after run.drag_skip (its drag 0.0 is no value);
-    None where the summary does not say."""
-    entries = (summary or {}).get("intruder")
-    counts = [e.get("samples") for e in entries if isinstance(e, dict)] \
-        if isinstance(entries, list) else []
-    counts = [c for c in counts if is_count(c)]
-    return min(counts) if counts and len(counts) == len(entries) else None
 
 
 # The scene keys the report places a case by; a resolved scene.toml has every key.
@@ -378,7 +358,6 @@ class Sweep:
     def table(self) -> list[dict]:
         """One row per case: values, engine, run length, drag, Z, N, rho, separations,
         pattern, times (the columns are described in docs/sweep.md)."""
-        from .table import case_row  # noqa: PLC0415 (keeps load importable alone)
         return [case_row(c) for c in self.cases]
 
 

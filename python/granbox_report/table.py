@@ -5,10 +5,14 @@ from __future__ import annotations
 import csv
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from .load import Case, drag_samples, is_count
-from .load import finite_number as _number
 from .motion import MOTION_COLUMNS, motion
+from .values import drag_samples, is_count
+from .values import finite_number as _number
+
+if TYPE_CHECKING:  # the type only: load.py imports this module
+    from .load import Case
 
 # The pair of intruders whose transverse separation the study follows, per arrangement.
 TRANSVERSE_PAIR = {"type_I": "trailer_lower-trailer_upper", "type_II": "leader_lower-leader_upper",
