@@ -79,7 +79,7 @@ struct RunResult {
 };
 
 RunResult run_once(const granbox::Scene& scene, const granbox::Packing& packing, const Options& o) {
-  auto engine = granbox::make_box2d(scene, packing);
+  auto engine = granbox::make_box2d_with_diagnostics(scene, packing);
   for (int k = 0; k < o.warmup; ++k) engine->step();
   const granbox::Box2dProfile p0 = engine->profile();
   std::vector<granbox::BodyState> intruders;

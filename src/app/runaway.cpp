@@ -7,18 +7,6 @@
 namespace granbox {
 namespace {
 
-const char* kind_name(BodyKind k) {
-  switch (k) {
-    case BodyKind::small_grain:
-      return "small grain";
-    case BodyKind::large_grain:
-      return "large grain";
-    case BodyKind::intruder:
-      return "intruder";
-  }
-  return "body";
-}
-
 std::string where(const Snapshot& s, const BodyState& b) {
   std::ostringstream o;
   o << kind_name(b.kind) << " " << b.id << " at step " << s.step << " (t = " << s.time << " s)";

@@ -21,8 +21,8 @@
 #include "app/command_support.h"
 #include "app/sweep_dir.h"
 #include "app/sweep_lock.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
-#include "output/atomic_file.h"
 
 extern char** environ;
 

@@ -10,6 +10,32 @@ namespace granbox {
 
 enum class BodyKind : std::uint8_t { small_grain = 0, large_grain = 1, intruder = 2 };
 
+// The kind in words ("small grain", "large grain", "intruder"), for messages.
+inline const char* kind_name(BodyKind k) {
+  switch (k) {
+    case BodyKind::small_grain:
+      return "small grain";
+    case BodyKind::large_grain:
+      return "large grain";
+    case BodyKind::intruder:
+      return "intruder";
+  }
+  return "body";
+}
+
+// The kind as the packing file writes it ("small", "large", "intruder"; prep/packing_file.h).
+inline const char* kind_token(BodyKind k) {
+  switch (k) {
+    case BodyKind::small_grain:
+      return "small";
+    case BodyKind::large_grain:
+      return "large";
+    case BodyKind::intruder:
+      return "intruder";
+  }
+  return "small";
+}
+
 // Walls are identified by negative body ids in ContactRecord::j.
 enum WallId : int { wall_left = -1, wall_right = -2, wall_bottom = -3, wall_top = -4 };
 

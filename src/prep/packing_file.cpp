@@ -31,18 +31,6 @@ constexpr long long kMaxDisks = 100000000;  // of each kind; far beyond what mem
   throw InputError(path, line, std::string(), message);
 }
 
-const char* kind_name(BodyKind k) {
-  switch (k) {
-    case BodyKind::intruder:
-      return "intruder";
-    case BodyKind::large_grain:
-      return "large";
-    case BodyKind::small_grain:
-      return "small";
-  }
-  return "small";
-}
-
 std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
@@ -168,7 +156,7 @@ void save_packing(const Packing& p, const std::string& path) {
       << number(p.length_y) << ' ' << (p.periodic_x ? 1 : 0) << ' ' << p.seed << ' '
       << p.intruder_count << ' ' << small << ' ' << large << '\n';
   for (const Disk& d : p.disks)
-    out << kind_name(d.kind) << ' ' << number(d.position.x()) << ' ' << number(d.position.y())
+    out << kind_token(d.kind) << ' ' << number(d.position.x()) << ' ' << number(d.position.y())
         << ' ' << number(d.radius) << '\n';
   write_file_atomic(path, out.str());  // complete or absent, never half a packing
 }

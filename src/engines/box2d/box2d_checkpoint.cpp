@@ -6,9 +6,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "engines/box2d/body_ids.h"
-#include "engines/box2d/box2d_world_engine.h"
+#include "engines/box2d/box2d_engine_impl.h"
 #include "engines/box2d/checkpoint_io.h"
 
 namespace granbox {
@@ -43,35 +44,46 @@ struct BodyArrays {
   std::vector<Pair> external_forces;  // N
 };
 
-void write(b2checkpoint::Writer& w, const BodyArrays& b) {
-  w.vector(b.positions);
-  w.vector(b.angles);
-  w.vector(b.velocities);
-  w.vector(b.omegas);
-  w.vector(b.awake);
-  w.vector(b.start);
-  w.vector(b.start_positions);
-  w.vector(b.external_forces);
+// The one list of BodyArrays' fields, in the layout's order: writing (a Writer and a const
+// BodyArrays), reading (a Reader) and the size check (SizeCheck) walk the same list.
+template <class Archive, class Arrays>
+void body_fields(Archive& a, Arrays& b) {
+  a.vector(b.positions);
+  a.vector(b.angles);
+  a.vector(b.velocities);
+  a.vector(b.omegas);
+  a.vector(b.awake);
+  a.vector(b.start);
+  a.vector(b.start_positions);
+  a.vector(b.external_forces);
 }
 
-void read(b2checkpoint::Reader& r, BodyArrays& b) {
-  r.vector(b.positions);
-  r.vector(b.angles);
-  r.vector(b.velocities);
-  r.vector(b.omegas);
-  r.vector(b.awake);
-  r.vector(b.start);
-  r.vector(b.start_positions);
-  r.vector(b.external_forces);
+// An "archive" that only checks that every vector holds n elements.
+struct SizeCheck {
+  std::size_t n = 0;
+  bool ok = true;
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    ok = ok && v.size() == n;
+  }
+};
+
+// The readout's fields, in the layout's order (one list for save_readout and restore_state).
+template <class Archive, class Readout>
+void readout_fields(Archive& a, Readout& r) {
+  a.vector(r.contacts);
+  for (auto& list : r.intruders) a.vector(list);
+  a.vector(r.basal_impulse);
+  a.vector(r.basal_angular_impulse);
+  a.vector(r.impulses);
 }
 
 bool finite(const b2Vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 void check_bodies(const BodyArrays& b, std::size_t n) {
-  const bool sizes = b.positions.size() == n && b.angles.size() == n && b.velocities.size() == n &&
-                     b.omegas.size() == n && b.awake.size() == n && b.start.size() == n &&
-                     b.start_positions.size() == n && b.external_forces.size() == n;
-  if (!sizes) b2checkpoint::Reader::fail("body arrays do not match the packing");
+  SizeCheck sizes{n};
+  body_fields(sizes, b);
+  if (!sizes.ok) b2checkpoint::Reader::fail("body arrays do not match the packing");
   for (std::size_t i = 0; i < n; ++i)
     if (!finite(b.positions[i]) || !finite(b.velocities[i]) || !std::isfinite(b.angles[i]) ||
         !std::isfinite(b.omegas[i]) || b.awake[i] > 1)
@@ -86,7 +98,7 @@ void check_contacts(const std::vector<ContactReading>& contacts, int n) {
 
 }  // namespace
 
-void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
+void Box2dEngineImpl::save_readout(b2checkpoint::Writer& w) const {
   RestoredReadout now;
   if (readout_restored_) {
     now = restored_;
@@ -106,11 +118,7 @@ void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
       now.basal_angular_impulse.push_back(basal_angular_impulse(static_cast<int>(i)));
     }
   }
-  w.vector(now.contacts);
-  for (const auto& list : now.intruders) w.vector(list);
-  w.vector(now.basal_impulse);
-  w.vector(now.basal_angular_impulse);
-  w.vector(now.impulses);
+  readout_fields(w, std::as_const(now));
 }
 
 // Box2D scales the warm-start impulses by dt over the previous step's dt (dtRatio), and a
@@ -118,7 +126,7 @@ void Box2dWorldEngine::save_readout(b2checkpoint::Writer& w) const {
 // step would start the solver cold whatever the manifolds hold. One step with the basal
 // joints switched off gives the world its previous dt and leaves the joints' accumulated
 // impulses at zero; everything else it changes is overwritten by the restore.
-void Box2dWorldEngine::prime_solver(double previous_step) {
+void Box2dEngineImpl::prime_solver(double previous_step) {
   for (const DiskBody& d : disks_) {
     if (!d.basal) continue;  // frozen: no joint
     d.basal->SetMaxForce(0.0f);
@@ -128,7 +136,7 @@ void Box2dWorldEngine::prime_solver(double previous_step) {
                settings_.position_iterations);
 }
 
-std::string Box2dWorldEngine::save_state() const {
+std::string Box2dEngineImpl::save_state() const {
   b2checkpoint::Writer w;
   w.value(kMagic);
   w.value<std::uint64_t>(disks_.size());
@@ -149,7 +157,7 @@ std::string Box2dWorldEngine::save_state() const {
   b.start = start_transforms_;
   b.start_positions = to_pairs(start_positions_);
   b.external_forces = to_pairs(external_forces_);
-  write(w, b);
+  body_fields(w, std::as_const(b));
   w.vector(frozen_);
   w.vector(held_time_);
   w.value(freeze_counts_);
@@ -159,7 +167,7 @@ std::string Box2dWorldEngine::save_state() const {
 
 // Everything is read and checked before anything is changed: a bad state leaves the engine
 // as it was.
-void Box2dWorldEngine::restore_state(const std::string& bytes) {
+void Box2dEngineImpl::restore_state(const std::string& bytes) {
   b2checkpoint::Reader r(bytes);
   if (r.value<std::uint64_t>() != kMagic) r.fail("not a box2d engine state");
   if (r.value<std::uint64_t>() != disks_.size() || r.value<std::int32_t>() != intruder_count_)
@@ -172,7 +180,7 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
   const auto caps = r.value<Box2dCapCounters>();
   const auto warned = r.value<std::uint8_t>();
   BodyArrays b;
-  read(r, b);
+  body_fields(r, b);
   check_bodies(b, disks_.size());
   std::vector<std::uint8_t> frozen;
   std::vector<double> held_time;
@@ -186,12 +194,8 @@ void Box2dWorldEngine::restore_state(const std::string& bytes) {
         !(held_time[i] >= 0.0))
       r.fail("body " + std::to_string(i) + " has an invalid freezing state");
   RestoredReadout readout;
-  r.vector(readout.contacts);
   readout.intruders.resize(intruder_count_);
-  for (auto& list : readout.intruders) r.vector(list);
-  r.vector(readout.basal_impulse);
-  r.vector(readout.basal_angular_impulse);
-  r.vector(readout.impulses);
+  readout_fields(r, readout);
   r.expect_end();
   const int n = static_cast<int>(disks_.size());
   check_contacts(readout.contacts, n);

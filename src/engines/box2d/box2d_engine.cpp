@@ -9,8 +9,8 @@
 
 #include "core/basal.h"
 #include "core/error.h"
+#include "engines/box2d/box2d_engine_impl.h"
 #include "engines/box2d/box2d_units.h"
-#include "engines/box2d/box2d_world_engine.h"
 
 namespace granbox {
 namespace {
@@ -58,7 +58,7 @@ void validate(const Scene& scene, const Packing& packing) {
 
 }  // namespace
 
-Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
+Box2dEngineImpl::Box2dEngineImpl(const Scene& scene, const Packing& packing)
     : settings_(scene.run.box2d),
       driving_(scene.driving),
       gravity_(scene.basal.gravity),
@@ -91,7 +91,7 @@ Box2dWorldEngine::Box2dWorldEngine(const Scene& scene, const Packing& packing)
 // now) moves at most substep_motion small-grain radii per Box2D step, so that a contact
 // that forms is found at a penetration of about that much at most (a rigid contact exists only
 // once the disks overlap). Depends on the state only, so a restored run splits as the original.
-int Box2dWorldEngine::substeps_for_fastest_body() const {
+int Box2dEngineImpl::substeps_for_fastest_body() const {
   double fastest = 0.0;  // m/s
   for (const DiskBody& d : disks_)
     if (d.body->IsAwake())
@@ -103,7 +103,7 @@ int Box2dWorldEngine::substeps_for_fastest_body() const {
   return needed >= settings_.max_substeps ? settings_.max_substeps : static_cast<int>(needed);
 }
 
-void Box2dWorldEngine::step() {
+void Box2dEngineImpl::step() {
   const int n = substeps_for_fastest_body();
   if (n > 1) ++caps_.substepped_steps;
   caps_.max_substeps_used = std::max(caps_.max_substeps_used, n);
@@ -136,7 +136,7 @@ void Box2dWorldEngine::step() {
   }
 }
 
-void Box2dWorldEngine::apply_forces() {
+void Box2dEngineImpl::apply_forces() {
   if (driving_.mode == DrivingMode::thrust) {
     const b2Vec2 thrust(static_cast<float>(driving_.thrust * b2units::force), 0.0f);
     for (int i = 0; i < intruder_count_; ++i) disks_[i].body->ApplyForceToCenter(thrust, true);
@@ -148,7 +148,7 @@ void Box2dWorldEngine::apply_forces() {
 
 // An imposed velocity: each velocity-driven intruder is put back on its exact path
 // x0 + V t, y0 (double precision, so float rounding cannot accumulate) at velocity (V, 0).
-void Box2dWorldEngine::impose_driven_velocities(double t) {
+void Box2dEngineImpl::impose_driven_velocities(double t) {
   if (driving_.mode != DrivingMode::velocity) return;
   const b2Vec2 velocity(static_cast<float>(driving_.velocity * b2units::velocity), 0.0f);
   for (int i = 0; i < intruder_count_; ++i) {
@@ -160,7 +160,7 @@ void Box2dWorldEngine::impose_driven_velocities(double t) {
 }
 
 // basal_limits (src/core/basal.h) from the disk's current state, for the next step.
-void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
+void Box2dEngineImpl::update_basal_limits(const DiskBody& disk) {
   if (!disk.basal) return;  // frozen: the plate holds it without a joint
   const double slip = basal_slip_speed(disk);
   const BasalLimits limits = basal_limits(disk.basal_coefficients, disk.mass, disk.radius, gravity_,
@@ -171,7 +171,7 @@ void Box2dWorldEngine::update_basal_limits(const DiskBody& disk) {
   disk.basal->SetMaxTorque(static_cast<float>(limits.max_torque * b2units::torque));
 }
 
-void Box2dWorldEngine::check_caps(double step_length) {
+void Box2dEngineImpl::check_caps(double step_length) {
   const float h = static_cast<float>(step_length);
   double worst = 0.0;
   int worst_id = -1;
@@ -199,7 +199,7 @@ void Box2dWorldEngine::check_caps(double step_length) {
                time(), worst_id, 100.0 * worst, settings_.dt, step_length);
 }
 
-void Box2dWorldEngine::accumulate_profile() {
+void Box2dEngineImpl::accumulate_profile() {
   const b2Profile& p = world_->GetProfile();
   profile_.step += p.step;
   profile_.collide += p.collide;
@@ -210,7 +210,7 @@ void Box2dWorldEngine::accumulate_profile() {
   profile_.broadphase += p.broadphase;
 }
 
-std::vector<std::pair<std::string, double>> Box2dWorldEngine::diagnostics() const {
+std::vector<std::pair<std::string, double>> Box2dEngineImpl::diagnostics() const {
   const auto d = [](std::int64_t v) { return static_cast<double>(v); };
   return {{"box2d_steps", d(caps_.substeps)},
           {"substepped_steps", d(caps_.substepped_steps)},
@@ -226,7 +226,7 @@ std::vector<std::pair<std::string, double>> Box2dWorldEngine::diagnostics() cons
           {"frozen_at_end", world_stats().frozen_bodies}};
 }
 
-Box2dWorldStats Box2dWorldEngine::world_stats() const {
+Box2dWorldStats Box2dEngineImpl::world_stats() const {
   Box2dWorldStats stats;
   stats.contacts = world_->GetContactCount();
   for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
@@ -242,13 +242,13 @@ Box2dWorldStats Box2dWorldEngine::world_stats() const {
   return stats;
 }
 
-void Box2dWorldEngine::record_start_transforms() {
+void Box2dEngineImpl::record_start_transforms() {
   start_transforms_.resize(disks_.size());
   for (std::size_t i = 0; i < disks_.size(); ++i)
     if (frozen_.empty() || !frozen_[i]) start_transforms_[i] = disks_[i].body->GetTransform();
 }
 
-void Box2dWorldEngine::set_velocity(int body, const Vec2& velocity, double omega) {
+void Box2dEngineImpl::set_velocity(int body, const Vec2& velocity, double omega) {
   DiskBody& d = disks_.at(body);
   if (is_frozen(body)) {
     thaw(body);
@@ -260,18 +260,19 @@ void Box2dWorldEngine::set_velocity(int body, const Vec2& velocity, double omega
   update_basal_limits(d);
 }
 
-void Box2dWorldEngine::set_external_force(int body, const Vec2& force) {
+void Box2dEngineImpl::set_external_force(int body, const Vec2& force) {
   external_forces_.at(body) = force;
 }
 
-std::unique_ptr<Box2dEngine> make_box2d(const Scene& scene, const Packing& packing) {
+std::unique_ptr<Box2dEngine> make_box2d_with_diagnostics(const Scene& scene,
+                                                         const Packing& packing) {
   validate(scene, packing);
   keep_freed_memory();
-  return std::make_unique<Box2dWorldEngine>(scene, packing);
+  return std::make_unique<Box2dEngineImpl>(scene, packing);
 }
 
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Packing& packing) {
-  return make_box2d(scene, packing);
+  return make_box2d_with_diagnostics(scene, packing);
 }
 
 }  // namespace granbox

@@ -52,7 +52,8 @@ struct Box2dWorldStats {
   int awake_held = 0;         // of which at rest and far from the plate's hold (freezable)
 };
 
-// The box2d engine with its own diagnostics and two hooks used by tests and set-up code.
+// The box2d engine as its tests, benchmarks and set-up code see it: the Engine interface plus
+// Box2D's own diagnostics and two hooks. Box2dEngineImpl (box2d_engine_impl.h) implements it.
 class Box2dEngine : public Engine {
  public:
   virtual Box2dCapCounters cap_counters() const = 0;
@@ -66,7 +67,8 @@ class Box2dEngine : public Engine {
 
 // Throws InputError for a scene the engine cannot run (periodic cell) and
 // std::invalid_argument for a packing that does not match the scene.
-std::unique_ptr<Box2dEngine> make_box2d(const Scene& scene, const Packing& packing);
+std::unique_ptr<Box2dEngine> make_box2d_with_diagnostics(const Scene& scene,
+                                                         const Packing& packing);
 
 // The registry's entry point (same engine, as the generic interface).
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Packing& packing);

@@ -23,8 +23,8 @@
 
 #include "core/basal.h"
 #include "engines/box2d/body_ids.h"
+#include "engines/box2d/box2d_engine_impl.h"
 #include "engines/box2d/box2d_units.h"
-#include "engines/box2d/box2d_world_engine.h"
 
 namespace granbox {
 namespace {
@@ -55,7 +55,7 @@ bool moving_other(const b2Body* other) {
 
 }  // namespace
 
-void Box2dWorldEngine::set_up_freezing(const BasalSpec& basal) {
+void Box2dEngineImpl::set_up_freezing(const BasalSpec& basal) {
   frozen_.assign(disks_.size(), 0);
   held_time_.assign(disks_.size(), 0.0);
   capacity_force_.resize(disks_.size());
@@ -82,7 +82,7 @@ void Box2dWorldEngine::set_up_freezing(const BasalSpec& basal) {
 // - load (frozen grains): the impulse and angular impulse its touching contacts with moving
 //   bodies applied. Its frozen neighbours exert nothing (they are static to each other);
 //   that only makes the test stricter than the plate, never looser.
-void Box2dWorldEngine::survey_contacts(double h, bool with_loads) {
+void Box2dEngineImpl::survey_contacts(double h, bool with_loads) {
   const auto grain_id = [&](const b2Fixture* f) {
     const int id = b2ids::of(f);
     return id >= intruder_count_ ? id : -1;
@@ -118,7 +118,7 @@ void Box2dWorldEngine::survey_contacts(double h, bool with_loads) {
 
 // True if the surveyed load (and any external force) on the frozen grain exceeds thaw_load of
 // its hold.
-bool Box2dWorldEngine::overloaded(int id, double h_last) const {
+bool Box2dEngineImpl::overloaded(int id, double h_last) const {
   const Vec2 total = load_[id] + external_forces_[id] * (b2units::force * h_last);
   const double load = settings_.thaw_load;
   return total.norm() > load * capacity_force_[id] * h_last ||
@@ -126,7 +126,7 @@ bool Box2dWorldEngine::overloaded(int id, double h_last) const {
 }
 
 // True if the plate held the awake grain at rest in the last step, far from its capacity.
-bool Box2dWorldEngine::held_at_rest(int id, double h_last) const {
+bool Box2dEngineImpl::held_at_rest(int id, double h_last) const {
   const DiskBody& d = disks_[id];
   if (!(basal_slip_speed(d) < settings_.freeze_speed * threshold_speed_)) return false;
   if (external_forces_[id] != Vec2::Zero()) return false;
@@ -140,7 +140,7 @@ bool Box2dWorldEngine::held_at_rest(int id, double h_last) const {
 // Box2D destroys a body's contacts when it changes type and creates them anew, cold. The
 // contacts with moving neighbours carry a load (a frozen grain is held, not unloaded), so
 // their impulses are kept and handed to the re-created contacts as their warm start.
-void Box2dWorldEngine::carry_contacts(int id) {
+void Box2dEngineImpl::carry_contacts(int id) {
   if (carried_flags_.empty()) carried_flags_.assign(disks_.size(), 0);
   for (const b2ContactEdge* e = disks_[id].body->GetContactList(); e; e = e->next)
     save_contact_impulses(*e->contact, carried_);
@@ -148,7 +148,7 @@ void Box2dWorldEngine::carry_contacts(int id) {
   carried_flags_[id] = 1;
 }
 
-void Box2dWorldEngine::clear_carried() {
+void Box2dEngineImpl::clear_carried() {
   if (carried_ids_.empty()) return;
   for (int id : carried_ids_) carried_flags_[id] = 0;
   carried_ids_.clear();
@@ -156,7 +156,7 @@ void Box2dWorldEngine::clear_carried() {
   listener_.set_carried(nullptr, nullptr);
 }
 
-void Box2dWorldEngine::freeze(int id) {
+void Box2dEngineImpl::freeze(int id) {
   DiskBody& d = disks_[id];
   carry_contacts(id);
   d.body->SetType(b2_staticBody);  // zero velocity; its contacts are rebuilt
@@ -170,7 +170,7 @@ void Box2dWorldEngine::freeze(int id) {
   ++freeze_counts_.freezes;
 }
 
-void Box2dWorldEngine::thaw(int id) {
+void Box2dEngineImpl::thaw(int id) {
   DiskBody& d = disks_[id];
   carry_contacts(id);
   d.body->SetType(b2_dynamicBody);  // at rest, awake; mass and inertia from its fixture
@@ -182,7 +182,7 @@ void Box2dWorldEngine::thaw(int id) {
 }
 
 // Called before each Box2D step of length h.
-void Box2dWorldEngine::manage_freezing(double h) {
+void Box2dEngineImpl::manage_freezing(double h) {
   if (!(settings_.freeze_time > 0)) return;
   bool changed = false;
   const int n = static_cast<int>(disks_.size());
@@ -235,7 +235,7 @@ void Box2dWorldEngine::manage_freezing(double h) {
 // Contacts between two frozen grains, or a frozen grain and a wall, do not exist in Box2D
 // (static bodies do not collide). Geometry gives them back for snapshots, with zero force:
 // the plate, not the neighbour, holds a frozen grain.
-void Box2dWorldEngine::frozen_contacts(std::vector<ContactReading>& out) const {
+void Box2dEngineImpl::frozen_contacts(std::vector<ContactReading>& out) const {
   out.clear();
   if (!(settings_.freeze_time > 0)) return;
   const int n = static_cast<int>(disks_.size());

@@ -2,12 +2,12 @@
 #include <algorithm>
 
 #include "core/basal.h"
+#include "engines/box2d/box2d_engine_impl.h"
 #include "engines/box2d/box2d_units.h"
-#include "engines/box2d/box2d_world_engine.h"
 
 namespace granbox {
 
-BodyState Box2dWorldEngine::kinematic_state(int id) const {
+BodyState Box2dEngineImpl::kinematic_state(int id) const {
   const DiskBody& d = disks_[id];
   const b2Body& body = *d.body;
   BodyState s;
@@ -27,8 +27,8 @@ BodyState Box2dWorldEngine::kinematic_state(int id) const {
   return s;
 }
 
-void Box2dWorldEngine::add_contact_force(BodyState& body, const ContactReading& contact,
-                                         bool on_b) const {
+void Box2dEngineImpl::add_contact_force(BodyState& body, const ContactReading& contact,
+                                        bool on_b) const {
   const Vec2 force_on_b = b2units::from_b2(contact.force_on_b, b2units::force);
   const Vec2 force = on_b ? force_on_b : Vec2(-force_on_b);
   // Lever arm from the centre where the solver applied the impulse (start of the step).
@@ -38,17 +38,17 @@ void Box2dWorldEngine::add_contact_force(BodyState& body, const ContactReading& 
   body.contact_torque += arm.x() * force.y() - arm.y() * force.x();
 }
 
-b2Vec2 Box2dWorldEngine::basal_impulse(int id) const {
+b2Vec2 Box2dEngineImpl::basal_impulse(int id) const {
   if (readout_restored_) return restored_.basal_impulse[id];
   return disks_[id].basal ? disks_[id].basal->GetReactionForce(1.0f) : b2Vec2(0.0f, 0.0f);
 }
 
-float Box2dWorldEngine::basal_angular_impulse(int id) const {
+float Box2dEngineImpl::basal_angular_impulse(int id) const {
   if (readout_restored_) return restored_.basal_angular_impulse[id];
   return disks_[id].basal ? disks_[id].basal->GetReactionTorque(1.0f) : 0.0f;
 }
 
-void Box2dWorldEngine::finish_forces(BodyState& s) const {
+void Box2dEngineImpl::finish_forces(BodyState& s) const {
   const DiskBody& d = disks_[s.id];
   const float inv_dt = static_cast<float>(1.0 / substep_);
   s.basal_torque = inv_dt * basal_angular_impulse(s.id) / b2units::torque;
@@ -74,7 +74,7 @@ void Box2dWorldEngine::finish_forces(BodyState& s) const {
   s.drive_force += external_forces_[s.id];
 }
 
-ContactRecord Box2dWorldEngine::to_record(const ContactReading& c) const {
+ContactRecord Box2dEngineImpl::to_record(const ContactReading& c) const {
   const bool a_first = c.id_a >= 0 && (c.id_b < 0 || c.id_a < c.id_b);
   const Vec2 normal_ab = Vec2(c.normal.x, c.normal.y).normalized();  // unit in double
   const Vec2 force_on_b = b2units::from_b2(c.force_on_b, b2units::force);
@@ -91,7 +91,7 @@ ContactRecord Box2dWorldEngine::to_record(const ContactReading& c) const {
   return r;
 }
 
-void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
+void Box2dEngineImpl::snapshot(Snapshot& out, bool with_contacts) const {
   kinematics(out);  // bodies without forces, no contacts; the forces follow
   const float inv_dt = static_cast<float>(1.0 / substep_);
   const auto add = [&](const ContactReading& reading) {
@@ -118,7 +118,7 @@ void Box2dWorldEngine::snapshot(Snapshot& out, bool with_contacts) const {
             });
 }
 
-void Box2dWorldEngine::kinematics(Snapshot& out) const {
+void Box2dEngineImpl::kinematics(Snapshot& out) const {
   out.time = time();
   out.step = steps_;
   out.intruder_count = intruder_count_;
@@ -128,7 +128,7 @@ void Box2dWorldEngine::kinematics(Snapshot& out) const {
   out.contacts.clear();
 }
 
-void Box2dWorldEngine::intruders(std::vector<BodyState>& out) const {
+void Box2dEngineImpl::intruders(std::vector<BodyState>& out) const {
   out.resize(intruder_count_);
   const float inv_dt = static_cast<float>(1.0 / substep_);
   ContactReading reading;

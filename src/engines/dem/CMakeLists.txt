@@ -1,4 +1,4 @@
-# The engine by role (dem_engine_class.h lists them), its set-up, contact list and law registry.
+# The engine by role (dem_engine_impl.h lists them), its set-up, contact list and law registry.
 add_library(granbox_dem STATIC
   dem_engine.cpp
   dem_integrator.cpp

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/byte_codec.h"
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 
 namespace granbox::dem {
 namespace {

@@ -1,6 +1,6 @@
 // The dem engine: construction from a scene and a packing, the step, the
 // Verlet-list rebuild, its facts and the registry's factory. The other roles:
-// dem_engine_class.h.
+// dem_engine_impl.h.
 #include "engines/dem/dem_engine.h"
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "core/rayleigh.h"
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 #include "engines/dem/dem_setup.h"
 #include "engines/dem/work_split.h"
 

@@ -13,7 +13,7 @@
 #include <cmath>
 
 #include "engines/dem/basal_force.h"
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 
 namespace granbox::dem {
 namespace {
@@ -110,7 +110,7 @@ void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out, double &t
   return predict(i);
 }
 
-// update_body, and whether the disk came out still (dem_engine_class.h).
+// update_body, and whether the disk came out still (dem_engine_impl.h).
 [[gnu::always_inline]] inline double DemEngine::update_tracked(int i, double kick, double angle_dt,
                                                                std::vector<int> &moving) {
   const double vx = p_.vx[i], vy = p_.vy[i], w = p_.omega[i], angle = p_.angle[i];

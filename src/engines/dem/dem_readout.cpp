@@ -6,7 +6,7 @@
 #include <limits>
 #include <utility>
 
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 
 namespace granbox::dem {
 

@@ -3,7 +3,7 @@
 // torque, and the engine's facts.
 #include <stdexcept>
 
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 
 namespace granbox {
 namespace dem {

@@ -5,7 +5,7 @@
 // slot and every disk is written by one thread only).
 #include <algorithm>
 
-#include "engines/dem/dem_engine_class.h"
+#include "engines/dem/dem_engine_impl.h"
 #include "engines/dem/work_split.h"
 
 namespace granbox::dem {

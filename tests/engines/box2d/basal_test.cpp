@@ -14,7 +14,7 @@ struct LoneGrain {
   double mass = 0;
   double radius = 0.002;
   LoneGrain() {
-    engine = make_box2d(scene, packing_of(scene, {grain(0.1, 0.1)}));
+    engine = make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.1, 0.1)}));
     mass = grain_mass(scene, radius);
   }
   double g() const { return scene.basal.gravity; }

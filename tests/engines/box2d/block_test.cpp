@@ -23,7 +23,7 @@ Scene pushing_scene(DrivingMode mode) {
 TEST(Box2dBlock, PushingTheBlockGivesPositiveFiniteDrag) {
   const Scene scene = pushing_scene(DrivingMode::velocity);
   const Packing packing = intruder_and_block(scene);
-  auto engine = make_box2d(scene, packing);
+  auto engine = make_box2d_with_diagnostics(scene, packing);
   run_steps(*engine, 500);  // contact after 25 ms; let the front build up
   double sum = 0.0;
   const int n = 1000;
@@ -56,7 +56,7 @@ Vec2 wall_reactions(const Snapshot& s) {
 // bodies' contact forces; the sum over all bodies is minus the force on the walls.
 TEST(Box2dBlock, ContactRecordsObeyNewtonsThirdLaw) {
   const Scene scene = pushing_scene(DrivingMode::velocity);
-  auto engine = make_box2d(scene, intruder_and_block(scene));
+  auto engine = make_box2d_with_diagnostics(scene, intruder_and_block(scene));
   run_steps(*engine, 1200);
   Snapshot s;
   engine->snapshot(s, true);
@@ -90,7 +90,7 @@ TEST(Box2dBlock, ContactRecordsObeyNewtonsThirdLaw) {
 TEST(Box2dBlock, ReportedForcesBalanceMomentumChange) {
   Scene scene = pushing_scene(DrivingMode::thrust);
   scene.run.box2d.max_substeps = 1;
-  auto engine = make_box2d(scene, intruder_and_block(scene));
+  auto engine = make_box2d_with_diagnostics(scene, intruder_and_block(scene));
   run_steps(*engine, 300);
   Snapshot before, after;
   engine->snapshot(before, false);
@@ -117,7 +117,7 @@ TEST(Box2dBlock, SameInputGivesIdenticalSnapshots) {
   const Scene scene = pushing_scene(DrivingMode::thrust);
   Snapshot runs[2];
   for (Snapshot& s : runs) {
-    auto engine = make_box2d(scene, intruder_and_block(scene));
+    auto engine = make_box2d_with_diagnostics(scene, intruder_and_block(scene));
     run_steps(*engine, 400);
     engine->snapshot(s, true);
   }

@@ -64,7 +64,7 @@ struct Saved {
 const Saved& saved() {
   static const Saved s = [] {
     const Scene scene = checkpoint_scene();
-    auto engine = make_box2d(scene, checkpoint_packing(scene));
+    auto engine = make_box2d_with_diagnostics(scene, checkpoint_packing(scene));
     run_steps(*engine, kSaveStep);
     Saved out;
     out.bytes = engine->save_state();
@@ -77,7 +77,7 @@ const Saved& saved() {
 
 std::unique_ptr<Box2dEngine> restored() {
   const Scene scene = checkpoint_scene();
-  auto engine = make_box2d(scene, checkpoint_packing(scene));
+  auto engine = make_box2d_with_diagnostics(scene, checkpoint_packing(scene));
   engine->restore_state(saved().bytes);
   return engine;
 }
@@ -135,7 +135,7 @@ TEST(Box2dCheckpoint, TwoRestoresContinueIdentically) {
 // 0.2 s), only statistically: the intruder's mean drag over 0.2 s within 10 %.
 TEST(Box2dCheckpoint, ContinuationStaysCloseToUninterruptedRun) {
   const Scene scene = checkpoint_scene();
-  auto straight = make_box2d(scene, checkpoint_packing(scene));
+  auto straight = make_box2d_with_diagnostics(scene, checkpoint_packing(scene));
   run_steps(*straight, kSaveStep);
   auto engine = restored();
   std::vector<BodyState> out;
@@ -178,7 +178,7 @@ TEST(Box2dCheckpoint, BadStatesThrowAndLeaveTheEngineUntouched) {
                                      wrong_magic,
                                      bad_dt};
   const Scene scene = checkpoint_scene();
-  auto engine = make_box2d(scene, checkpoint_packing(scene));
+  auto engine = make_box2d_with_diagnostics(scene, checkpoint_packing(scene));
   run_steps(*engine, 3);
   const Snapshot before = snap(*engine);
   for (const std::string& bytes : bad) {
@@ -189,7 +189,7 @@ TEST(Box2dCheckpoint, BadStatesThrowAndLeaveTheEngineUntouched) {
   // A state saved for another packing.
   Packing fewer = checkpoint_packing(scene);
   fewer.disks.pop_back();
-  auto other = make_box2d(scene, fewer);
+  auto other = make_box2d_with_diagnostics(scene, fewer);
   EXPECT_THROW(other->restore_state(good), std::runtime_error);
 }
 

@@ -11,7 +11,7 @@ namespace {
 TEST(Box2dContact, MassAndInertiaAreFlatDisks) {
   Scene scene = open_plate_scene();
   scene.driving.mode = DrivingMode::thrust;  // a free intruder: its Box2D mass is its own
-  auto engine = make_box2d(
+  auto engine = make_box2d_with_diagnostics(
       scene, packing_of(scene, {intruder(0.05, 0.05), grain(0.1, 0.1), grain(0.15, 0.15, true)}));
   Snapshot s;
   engine->snapshot(s, false);
@@ -61,7 +61,8 @@ Scene frictionless_plate() {
 
 TEST(Box2dContact, GrainGrainRestitutionIsPairValue) {
   const Scene scene = frictionless_plate();
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.09, 0.1), grain(0.11, 0.1)}));
+  auto engine =
+      make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.09, 0.1), grain(0.11, 0.1)}));
   engine->set_velocity(0, Vec2(0.25, 0), 0);
   engine->set_velocity(1, Vec2(-0.25, 0), 0);
   const Collision c = collide(*engine);
@@ -70,7 +71,7 @@ TEST(Box2dContact, GrainGrainRestitutionIsPairValue) {
 
 TEST(Box2dContact, GrainWallRestitutionIsPairValue) {
   const Scene scene = frictionless_plate();
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.01, 0.1)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.01, 0.1)}));
   engine->set_velocity(0, Vec2(-0.3, 0), 0);
   const Collision c = collide(*engine);
   EXPECT_NEAR(-c.after / c.before, scene.pairs.grain_wall.restitution, 0.01);
@@ -80,7 +81,8 @@ TEST(Box2dContact, GrainIntruderRestitutionIsPairValue) {
   Scene scene = frictionless_plate();
   scene.driving.mode = DrivingMode::thrust;
   scene.driving.thrust = 0.0;  // a free intruder
-  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.1, 0.1), grain(0.12, 0.1)}));
+  auto engine =
+      make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.1, 0.1), grain(0.12, 0.1)}));
   engine->set_velocity(1, Vec2(-0.3, 0), 0);
   const Collision c = collide(*engine);
   EXPECT_NEAR(-c.after / c.before, scene.pairs.grain_intruder.restitution, 0.01);
@@ -90,7 +92,8 @@ TEST(Box2dContact, GrainIntruderRestitutionIsPairValue) {
 // the grain comes to rest on the wall instead of bouncing.
 TEST(Box2dContact, ImpactBelowRestitutionThresholdIsInelastic) {
   const Scene scene = frictionless_plate();
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.00201, 0.1)}));  // 10 um gap
+  auto engine =
+      make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.00201, 0.1)}));  // 10 um gap
   const double v0 = 0.5 * scene.run.box2d.restitution_threshold;
   engine->set_velocity(0, Vec2(-v0, 0), 0);
   run_steps(*engine, 200);  // 10 um at v0 = 0.5 mm/s: 20 ms = 100 steps
@@ -107,7 +110,7 @@ TEST(Box2dContact, PeriodicCellIsRefused) {
   Packing packing = packing_of(scene, {grain(0.1, 0.1)});
   packing.periodic_x = true;
   try {
-    make_box2d(scene, packing);
+    make_box2d_with_diagnostics(scene, packing);
     FAIL() << "periodic scene accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "cell.periodic_x");

@@ -22,7 +22,7 @@ void expect_imposed_motion(bool fix_rotation) {
   Scene scene = block_scene(DrivingMode::velocity);
   scene.driving.fix_rotation = fix_rotation;
   const Packing packing = intruder_and_block(scene);
-  auto engine = make_box2d(scene, packing);
+  auto engine = make_box2d_with_diagnostics(scene, packing);
   const Vec2 start = packing.disks[0].position;
   const double v = scene.driving.velocity;
   std::vector<BodyState> intruders;
@@ -53,7 +53,7 @@ TEST(Box2dDrive, VelocityDrivenFreeRotationKeepsVelocityAndY) { expect_imposed_m
 // Alone on the plate the velocity drive supplies exactly the dynamic basal friction.
 TEST(Box2dDrive, VelocityDriveForceOfLoneIntruderIsBasalFriction) {
   Scene scene = block_scene(DrivingMode::velocity);
-  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.05, 0.03)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.05, 0.03)}));
   run_steps(*engine, 10);
   std::vector<BodyState> out;
   engine->intruders(out);
@@ -68,7 +68,7 @@ TEST(Box2dDrive, VelocityDriveForceOfLoneIntruderIsBasalFriction) {
 TEST(Box2dDrive, ThrustAcceleratesLoneIntruder) {
   Scene scene = block_scene(DrivingMode::thrust);
   scene.basal.intruder = {0.7, 0.5};  // distinct static and dynamic values
-  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.03, 0.03)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.03, 0.03)}));
   const double m = intruder_mass(scene);
   run_steps(*engine, 20);
   std::vector<BodyState> a, b;
@@ -93,7 +93,7 @@ TEST(Box2dDrive, CountsStepsNearTheTranslationCap) {
     scene.driving.thrust = 0.8;
     scene.run.box2d.dt = dt;
     scene.run.box2d.max_substeps = 1;
-    auto engine = make_box2d(scene, packing_of(scene, {intruder(0.02, 0.03)}));
+    auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.02, 0.03)}));
     run_steps(*engine, static_cast<int>(std::lround(0.02 / dt)));
     const Box2dCapCounters caps = engine->cap_counters();
     if (dt == 1e-3) {
@@ -115,7 +115,7 @@ TEST(Box2dDrive, SubstepsFollowTheFastestBody) {
   Scene scene = block_scene(DrivingMode::thrust);
   scene.driving.thrust = 0.8;
   scene.run.box2d.dt = 1e-3;
-  auto engine = make_box2d(scene, packing_of(scene, {intruder(0.02, 0.03)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.02, 0.03)}));
   const double r_small = 0.5 * scene.grains.small_diameter;
   const double allowed = scene.run.box2d.substep_motion * r_small;  // m per Box2D step
   std::int64_t box2d_steps_before = 0;

@@ -29,7 +29,7 @@ int steps_for(double seconds, const Engine& e) {
 // true mass, zero velocity and no plate force.
 TEST(Box2dFreeze, GrainAtRestFreezesAfterFreezeTime) {
   const Scene scene = freezing(open_plate_scene());
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.1, 0.1)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.1, 0.1)}));
   run_steps(*engine, steps_for(0.9 * kFreezeTime, *engine));
   EXPECT_EQ(frozen(*engine), 0);
   run_steps(*engine, steps_for(0.2 * kFreezeTime, *engine));
@@ -43,7 +43,7 @@ TEST(Box2dFreeze, GrainAtRestFreezesAfterFreezeTime) {
 // Off by default: nothing freezes.
 TEST(Box2dFreeze, OffByDefault) {
   const Scene scene = open_plate_scene();
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.1, 0.1)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.1, 0.1)}));
   run_steps(*engine, steps_for(0.3, *engine));
   EXPECT_EQ(frozen(*engine), 0);
 }
@@ -53,7 +53,7 @@ TEST(Box2dFreeze, OffByDefault) {
 // that was never frozen (tests/engines/box2d/basal_test.cpp).
 TEST(Box2dFreeze, PushThawsOnlyAboveTheHold) {
   const Scene scene = freezing(open_plate_scene());
-  auto engine = make_box2d(scene, packing_of(scene, {grain(0.1, 0.1)}));
+  auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.1, 0.1)}));
   run_steps(*engine, steps_for(2 * kFreezeTime, *engine));
   ASSERT_EQ(frozen(*engine), 1);
   const double m = grain_mass(scene, 0.002), g = scene.basal.gravity;
@@ -92,7 +92,8 @@ TEST(Box2dFreeze, ImpactOnAFrozenGrainMatchesTheUnfrozenRun) {
   const auto run = [](bool freeze) {
     Scene scene = open_plate_scene();
     if (freeze) scene = freezing(scene);
-    auto engine = make_box2d(scene, packing_of(scene, {grain(0.05, 0.1), grain(0.085, 0.1)}));
+    auto engine = make_box2d_with_diagnostics(
+        scene, packing_of(scene, {grain(0.05, 0.1), grain(0.085, 0.1)}));
     engine->set_velocity(0, Vec2(0.6, 0.0), 0.0);
     run_steps(*engine, steps_for(0.06, *engine));  // still 0.35 m/s, 4 mm short of contact
     Result r;
@@ -119,7 +120,7 @@ TEST(Box2dFreeze, FrozenGrainsKeepTheirContactsInSnapshots) {
     // apart): two grains, and a grain on the left wall.
     const std::vector<Disk> disks{grain(0.1, 0.1), grain(0.1 + 0.004 - 1e-6, 0.1),
                                   grain(0.002 - 1e-6, 0.05)};
-    auto engine = make_box2d(scene, packing_of(scene, disks));
+    auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, disks));
     run_steps(*engine, steps_for(2 * kFreezeTime, *engine));
     Snapshot s;
     engine->snapshot(s, true);
@@ -156,7 +157,7 @@ TEST(Box2dFreeze, PushedRowHoldsAndSlidesAsWithoutFreezing) {
     if (freeze) scene = freezing(scene);
     std::vector<Disk> disks;
     for (int k = 0; k < 5; ++k) disks.push_back(grain(0.05 + k * (0.004 - 1e-6), 0.1));
-    auto engine = make_box2d(scene, packing_of(scene, disks));
+    auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, disks));
     run_steps(*engine, steps_for(2 * kFreezeTime, *engine));
     Row r;
     r.frozen_at_push = frozen(*engine);
@@ -201,12 +202,12 @@ TEST(Box2dFreeze, CheckpointKeepsFrozenGrains) {
   Packing packing = intruder_and_block(scene);
   for (const double x : {0.12, 0.13, 0.14, 0.15})  // at rest, out of the block's way: frozen
     packing.disks.push_back(grain(x, 0.03));
-  auto engine = make_box2d(scene, packing);
+  auto engine = make_box2d_with_diagnostics(scene, packing);
   run_steps(*engine, 300);
   ASSERT_GE(frozen(*engine), 4);
   const std::string saved = engine->save_state();
-  auto a = make_box2d(scene, packing);
-  auto b = make_box2d(scene, packing);
+  auto a = make_box2d_with_diagnostics(scene, packing);
+  auto b = make_box2d_with_diagnostics(scene, packing);
   a->restore_state(saved);
   b->restore_state(saved);
   const std::string again = a->save_state();
@@ -226,7 +227,7 @@ TEST(Box2dFreeze, KinematicsMatchSnapshot) {
   Scene scene = freezing(open_plate_scene(0.16, 0.06));
   scene.driving.mode = DrivingMode::velocity;
   scene.driving.velocity = 0.02;
-  auto engine = make_box2d(scene, intruder_and_block(scene));
+  auto engine = make_box2d_with_diagnostics(scene, intruder_and_block(scene));
   run_steps(*engine, 400);
   Snapshot full, quick;
   engine->snapshot(full, true);

@@ -15,9 +15,9 @@
 
 namespace granbox {
 
-class Box2dWorldEngine final : public Box2dEngine {
+class Box2dEngineImpl final : public Box2dEngine {
  public:
-  Box2dWorldEngine(const Scene& scene, const Packing& packing);
+  Box2dEngineImpl(const Scene& scene, const Packing& packing);
 
   std::string_view name() const override { return "box2d"; }
   double dt() const override { return settings_.dt; }
