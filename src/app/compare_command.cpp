@@ -18,23 +18,21 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "app/compare.h"
-#include "app/frames.h"
 #include "app/install_paths.h"
+#include "compare/compare.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
+#include "process/process.h"
+#include "run/frames.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<int> g_compare_signal{0};
-void on_compare_signal(int sig) { g_compare_signal.store(sig); }
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
@@ -63,24 +61,9 @@ Child start_run(const CompareArgs& args, const std::string& engine, const std::s
   if (one_thread && engine == "dem") argv.insert(argv.end(), {"--set", "run.threads=1"});
   argv.insert(argv.end(), {"--engine", engine, "-o", dir + "/" + engine, "--force", "--quiet"});
   const std::string log = dir + "/" + engine + ".log";
-  const char* exe = self_exec_file();  // before fork: the child only opens, dups and execs
   Child c;
   c.engine = engine;
-  c.pid = fork();
-  if (c.pid < 0) throw std::runtime_error("cannot start the " + engine + " run (fork failed)");
-  if (c.pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
-    }
-    std::vector<char*> cargv;
-    for (std::string& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    execv(exe, cargv.data());
-    _exit(127);
-  }
+  c.pid = spawn(self_exec_file(), argv, ChildOutput::to_file(log));
   return c;
 }
 
@@ -131,11 +114,7 @@ nlohmann::json read_summary(const std::string& dir) {
 // Runs the engines (both at once when jobs > 1), with a progress line; forwards SIGINT/SIGTERM.
 std::vector<Child> run_engines(const CompareArgs& args, const std::string& dir,
                                const std::string& packing, double duration) {
-  struct sigaction sa = {};
-  sa.sa_handler = on_compare_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  catch_stop_signals();
   const std::vector<std::string> engines = {"box2d", "dem"};
   std::vector<Child> children;
   const auto start = std::chrono::steady_clock::now();
@@ -145,9 +124,9 @@ std::vector<Child> run_engines(const CompareArgs& args, const std::string& dir,
   while (true) {
     std::size_t running = 0;
     for (Child& c : children) running += poll_child(c, false) ? 0 : 1;
-    if (g_compare_signal.load() != 0 && !forwarded) {
+    if (stop_signal().load() != 0 && !forwarded) {
       for (Child& c : children)
-        if (!c.done) kill(c.pid, g_compare_signal.load());
+        if (!c.done) kill(c.pid, stop_signal().load());
       forwarded = true;
     }
     while (!forwarded && next < engines.size() && running < (together ? 2u : 1u)) {
@@ -170,7 +149,7 @@ std::vector<Child> run_engines(const CompareArgs& args, const std::string& dir,
                    isatty(2) ? "\r" : "", line.c_str(), duration, elapsed,
                    isatty(2) ? "   " : "\n");
     }
-    for (int k = 0; k < (isatty(2) ? 10 : 100) && g_compare_signal.load() == 0; ++k) {
+    for (int k = 0; k < (isatty(2) ? 10 : 100) && stop_signal().load() == 0; ++k) {
       bool any_ended = false;
       for (Child& c : children) any_ended = any_ended || (!c.done && poll_child(c, false));
       if (any_ended) break;
@@ -237,9 +216,13 @@ std::string run_plot(const std::string& dir, const std::string& title) {
   }
   if (!fs::exists(python)) return "no plot: Debian's /usr/bin/python3 is missing";
   if (!fs::exists(script)) return "no plot: " + script + " is missing";
-  const std::string cmd =
-      python + " '" + script + "' '" + dir + "' '" + title + "' > '" + dir + "/plot.log' 2>&1";
-  const int rc = std::system(cmd.c_str());
+  int rc = 0;
+  try {
+    rc = wait_child(
+        spawn(python, {python, script, dir, title}, ChildOutput::to_file(dir + "/plot.log")));
+  } catch (const std::exception& e) {
+    return std::string("no plot: ") + e.what();
+  }
   if (rc != 0)
     return "no plot (" + dir +
            "/plot.log; is python3-matplotlib installed? "
@@ -278,10 +261,10 @@ int compare_command(const CompareArgs& args) {
     }
     packing_path = fs::absolute(packing_path).string();
     std::vector<Child> children = run_engines(args, dir, packing_path, scene.run.duration);
-    if (g_compare_signal.load() != 0) {
+    if (stop_signal().load() != 0) {
       std::cerr << "compare interrupted; the runs can be continued with granbox run --resume "
                 << dir << "/box2d (and /dem)\n";
-      return 128 + g_compare_signal.load();
+      return 128 + stop_signal().load();
     }
     EngineRun test, reference;
     for (const Child& c : children) {

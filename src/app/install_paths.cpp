@@ -4,11 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "app/command_support.h"
-
-#ifndef GRANBOX_VERSION
-#error "GRANBOX_VERSION comes from CMakeLists.txt (project VERSION)"
-#endif
+#include "process/process.h"
 
 namespace granbox {
 namespace {
@@ -45,7 +41,5 @@ std::string granbox_data_dir() {
       "granbox's data (python/, scripts/) is not where it is installed: " + installed.string() +
       " (reinstall granbox, or give GRANBOX_DATA_DIR=<prefix>/share/granbox)");
 }
-
-const char* granbox_version() { return GRANBOX_VERSION; }
 
 }  // namespace granbox

@@ -15,7 +15,4 @@ namespace granbox {
 // looked when there is none.
 std::string granbox_data_dir();
 
-// The version of this build (CMakeLists.txt's project version: the one place it is set).
-const char* granbox_version();
-
 }  // namespace granbox

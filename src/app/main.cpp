@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/install_paths.h"
-#include "app/sweep_dir.h"
+#include "core/version.h"
+#include "sweep/sweep_dir.h"
 
 namespace {
 

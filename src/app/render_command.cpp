@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/frames.h"
 #include "core/error.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
+#include "run/frames.h"
 #include "scene/scene_io.h"
 
 namespace granbox {

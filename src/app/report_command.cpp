@@ -15,8 +15,7 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/install_paths.h"
-
-extern char** environ;
+#include "process/process.h"
 
 namespace granbox {
 
@@ -59,19 +58,12 @@ int report_command(const ReportArgs& args) {
   if (args.cases_given) argv.insert(argv.end(), {"--cases", args.cases});
   argv.push_back("--");
   argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
-  std::vector<char*> c_args;
-  for (const std::string& a : argv) c_args.push_back(const_cast<char*>(a.c_str()));
-  c_args.push_back(nullptr);
-  pid_t pid = 0;
-  if (const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, c_args.data(), environ);
-      rc != 0) {
-    std::cerr << "error: cannot start " << python << ": " << std::strerror(rc) << "\n";
+  try {
+    return wait_child(spawn(python, argv));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace granbox

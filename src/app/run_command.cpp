@@ -14,8 +14,6 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "app/intruder_table.h"
-#include "app/run_loop.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/number_text.h"
@@ -24,22 +22,13 @@
 #include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
+#include "process/process.h"
+#include "run/intruder_table.h"
+#include "run/run_loop.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
 namespace {
-
-std::atomic<int> g_signal{0};
-
-void on_signal(int sig) { g_signal.store(sig); }
-
-void install_signal_handlers() {
-  struct sigaction sa = {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
 
 std::string default_out_dir(const Scene& scene) { return "runs/" + scene.name; }
 
@@ -169,9 +158,9 @@ int resume_command(const RunArgs& args) {
     write_file_atomic(dir + "/scene.toml", write_scene_toml(scene));
     std::filesystem::remove(std::filesystem::path(dir) / "DONE");
   }
-  install_signal_handlers();
+  catch_stop_signals();
   try {
-    RunLoop loop(scene, packing, dir, args.quiet, &g_signal);
+    RunLoop loop(scene, packing, dir, args.quiet, &stop_signal());
     loop.resume_from_checkpoint();
     const RunOutcome outcome = loop.run();
     // A failure is always reported; --quiet only drops the progress and completion lines.
@@ -220,11 +209,11 @@ int run_command(const RunArgs& args) {
   });
   if (refused != 0) return refused;
 
-  install_signal_handlers();
+  catch_stop_signals();
   try {
     write_file_atomic(out_dir + "/scene.toml", write_scene_toml(scene));
     save_packing(packing, out_dir + "/packing.txt");
-    RunLoop loop(scene, packing, out_dir, args.quiet, &g_signal);
+    RunLoop loop(scene, packing, out_dir, args.quiet, &stop_signal());
     const RunOutcome outcome = loop.run();
     // A failure is always reported; --quiet only drops the progress and completion lines.
     if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";

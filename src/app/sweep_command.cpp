@@ -17,12 +17,13 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "app/sweep_dir.h"
+#include "process/process.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 #include "scene/sweep.h"
+#include "sweep/sweep_dir.h"
 
 namespace granbox {
 namespace {

@@ -15,7 +15,7 @@
 
 namespace granbox {
 
-// What the frequent runaway check needs of every body (app/runaway.h), gathered by the engine
+// What the frequent runaway check needs of every body (run/runaway.h), gathered by the engine
 // from its own arrays without building a Snapshot: the same quantities find_runaway computes
 // from kinematics(), the kinetic energy summed in body-id order as kinetic_energy() does.
 struct KinematicCheck {

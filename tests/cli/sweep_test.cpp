@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/sweep_dir.h"
+#include "sweep/sweep_dir.h"
 #include "core/scene.h"
 #include "scene/scene_io.h"
 

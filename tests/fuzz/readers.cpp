@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "app/checkpoint.h"
+#include "run/checkpoint.h"
 #include "core/byte_codec.h"
 #include "core/error.h"
 #include "engines/engine.h"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/run_loop.h"
+#include "run/run_loop.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/run_loop.h"
+#include "run/run_loop.h"
 #include "engines/engine.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"

@@ -1,6 +1,7 @@
 // The layers of ARCHITECTURE.md, read from the sources: core depends on nothing of ours;
 // measure, output and render on core only (helpers they share live in core); prep on core;
-// the scene reader on core and the engine registry's small header only.
+// the scene reader on core and the engine registry's small header only; the roles under the
+// command line (run, sweep, compare, process) never on app.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,6 +55,16 @@ TEST(Layering, MeasureOutputAndRenderDependOnCoreOnly) {
 TEST(Layering, PrepAndSceneDependOnCoreAndTheRegistryHeaderOnly) {
   expect_none(foreign_includes("src/prep", {"core", "prep"}));
   expect_none(foreign_includes("src/scene", {"core", "scene"}, {"engines/registry.h"}));
+}
+
+// The roles under the command line (src/app) never reach up into it, nor into each other
+// except a sweep starting processes: one run, the sweep, the comparison, the processes.
+TEST(Layering, TheRolesUnderTheCommandLineDoNotReachUp) {
+  expect_none(foreign_includes("src/process", {"core", "process"}));
+  expect_none(foreign_includes("src/compare", {"core", "compare"}));
+  expect_none(foreign_includes("src/sweep", {"core", "scene", "process", "sweep"}));
+  expect_none(foreign_includes(
+      "src/run", {"core", "scene", "prep", "engines", "measure", "output", "render", "run"}));
 }
 
 TEST(Layering, TheCheckSeesAForeignInclude) {  // the scan itself works

@@ -1,4 +1,4 @@
-#include "app/runaway.h"
+#include "run/runaway.h"
 
 #include <gtest/gtest.h>
 

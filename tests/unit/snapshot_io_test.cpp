@@ -116,7 +116,7 @@ TEST(AtomicFile, UnwritableDirectoryThrowsNamingThePath) {
   }
 }
 
-#include "app/checkpoint.h"
+#include "run/checkpoint.h"
 #include "output/run_output.h"
 
 TEST(Checkpoint, RoundTripIsLossless) {

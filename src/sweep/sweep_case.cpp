@@ -18,11 +18,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "app/command_support.h"
-#include "app/sweep_dir.h"
-#include "app/sweep_lock.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "process/process.h"
+#include "sweep/sweep_dir.h"
+#include "sweep/sweep_lock.h"
 
 extern char** environ;
 
@@ -35,9 +35,6 @@ using json = nlohmann::json;
 constexpr int kMaxAttempts = 2;  // a failed case is retried once
 constexpr int kCaseBusy = 3;     // another process holds the case's lock
 
-std::atomic<int> g_case_signal{0};
-void on_case_signal(int sig) { g_case_signal.store(sig); }
-
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buffer[32];
@@ -49,28 +46,7 @@ std::string utc_now() {
 // log_fd, waits for it (forwarding SIGINT / SIGTERM received meanwhile); returns its exit
 // code, 128+signal when it was killed.
 int run_child(const std::vector<std::string>& argv, int log_fd) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, self_exec_file(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
-  bool forwarded = false;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    if (!forwarded && g_case_signal.load()) {
-      kill(pid, g_case_signal.load());
-      forwarded = true;
-    }
-  }
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return WEXITSTATUS(status);
+  return wait_child(spawn(self_exec_file(), argv, ChildOutput::to_fd(log_fd)));
 }
 
 // Empties the lock file (it no longer names a running process) and releases the lock.
@@ -113,11 +89,7 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     return 0;
   }
 
-  struct sigaction sa = {};
-  sa.sa_handler = on_case_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  catch_stop_signals();
 
   const fs::path logs = fs::path(sweep_dir) / "logs";
   std::error_code logs_ec;
@@ -215,7 +187,7 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
     }
     // Bad input will not improve, and an interruption asked by the user is not retried; a
     // refused resume (a damaged checkpoint or snapshot, one of another run) starts afresh.
-    if (code == 0 || (code == 2 && !resume) || g_case_signal.load()) break;
+    if (code == 0 || (code == 2 && !resume) || stop_signal().load()) break;
     resume_failed = resume;
   }
   ::close(log_fd);

@@ -1,4 +1,4 @@
-#include "app/run_loop.h"
+#include "run/run_loop.h"
 
 #include <unistd.h>
 
@@ -10,16 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/frames.h"
-#include "app/install_paths.h"
-#include "app/intruder_table.h"
 #include "core/atomic_file.h"
 #include "core/rayleigh.h"
+#include "core/version.h"
 #include "measure/drag_measure.h"
 #include "measure/measures.h"
 #include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
 #include "output/viewer_dumps.h"
+#include "run/frames.h"
+#include "run/intruder_table.h"
 #include "scene/scene_io.h"
 
 namespace granbox {

@@ -1,4 +1,4 @@
-#include "app/frames.h"
+#include "run/frames.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/compare.h"
+#include "compare/compare.h"
 
 #include <cmath>
 #include <cstdio>

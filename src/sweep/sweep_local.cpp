@@ -22,10 +22,10 @@
 #include <thread>
 #include <vector>
 
-#include "app/command_support.h"
-#include "app/sweep_dir.h"
-#include "app/sweep_lock.h"
+#include "process/process.h"
 #include "scene/sweep.h"
+#include "sweep/sweep_dir.h"
+#include "sweep/sweep_lock.h"
 
 extern char** environ;
 
@@ -104,9 +104,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::atomic<int> g_sweep_signal{0};
-void on_sweep_signal(int sig) { g_sweep_signal.store(sig); }
-
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
@@ -133,18 +130,14 @@ class LocalSweep {
     std::cerr << "sweep " << series_.name << ": " << series_.cases.size() << " cases, " << skipped_
               << " already complete, " << pending_.size() << " to run on " << jobs_
               << (jobs_ == 1 ? " worker" : " workers") << " -> " << dir_.string() << "\n";
-    struct sigaction sa = {};
-    sa.sa_handler = on_sweep_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    catch_stop_signals();
     start_ = std::chrono::steady_clock::now();
     bool forwarded = false;
     auto last_line = start_;
     auto last_look = start_;
     bool finished_one = false;
     while (next_ < pending_.size() || !running_.empty() || !waiting_.empty()) {
-      while (!g_sweep_signal.load() && next_ < pending_.size() &&
+      while (!stop_signal().load() && next_ < pending_.size() &&
              static_cast<int>(running_.size()) < jobs_)
         start_case(pending_[next_++]);
       if (finished_one) {  // after the freed workers took their next cases
@@ -152,11 +145,11 @@ class LocalSweep {
         last_line = std::chrono::steady_clock::now();
         finished_one = false;
       }
-      if (g_sweep_signal.load() && !forwarded) {
+      if (stop_signal().load() && !forwarded) {
         for (const auto& [pid, k] : running_) kill(pid, SIGTERM);
         forwarded = true;
       }
-      if (g_sweep_signal.load()) {
+      if (stop_signal().load()) {
         // Interrupted: the cases another process runs are its own; stop waiting for them.
         for (const auto& [k, w] : waiting_) busy_.push_back(series_.cases[k].name);
         waiting_.clear();
@@ -202,19 +195,9 @@ class LocalSweep {
     const std::string self = self_executable();
     const std::vector<std::string> argv = {self, "sweep-case", dir_.string(),
                                            series_.cases[k].name};
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    // sweep-case writes everything to DIR/logs/<case>.log; its one-line outcome is ours.
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    // The binary this sweep started with, even where a rebuild has replaced its file since.
-    const int rc = posix_spawn(&pid, self_exec_file(), &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) throw std::runtime_error("cannot start " + self + ": " + std::strerror(rc));
+    // sweep-case writes everything to DIR/logs/<case>.log; its one-line outcome is ours. The
+    // binary this sweep started with, even where a rebuild has replaced its file since.
+    const pid_t pid = spawn(self_exec_file(), argv, ChildOutput::discarded());
     running_[pid] = k;
     started_at_[k] = std::chrono::steady_clock::now();
     started_file_time_[k] = fs::file_time_type::clock::now();
@@ -406,7 +389,7 @@ class LocalSweep {
     if (!interrupted_.empty() || unstarted > 0)
       std::cerr << "; interrupted: " << interrupted_.size() << ", not started: " << unstarted;
     std::cerr << "\n";
-    if (const int sig = g_sweep_signal.load()) return 128 + sig;
+    if (const int sig = stop_signal().load()) return 128 + sig;
     return failed_.empty() && interrupted_.empty() && busy_.empty() && unstarted == 0 ? 0 : 1;
   }
 

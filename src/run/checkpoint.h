@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/runaway.h"
+#include "run/runaway.h"
 
 namespace granbox {
 

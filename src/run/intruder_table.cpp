@@ -1,4 +1,4 @@
-#include "app/intruder_table.h"
+#include "run/intruder_table.h"
 
 #include <algorithm>
 #include <fstream>

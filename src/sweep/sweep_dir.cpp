@@ -1,5 +1,5 @@
 // Sweep directory helpers (sweep_dir.h): the manifest's cases, this executable, shell quoting.
-#include "app/sweep_dir.h"
+#include "sweep/sweep_dir.h"
 
 #include <algorithm>
 #include <cctype>

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "app/checkpoint.h"
-#include "app/runaway.h"
 #include "core/packing.h"
 #include "core/run_observer.h"
 #include "core/scene.h"
 #include "engines/engine.h"
+#include "run/checkpoint.h"
+#include "run/runaway.h"
 
 namespace granbox {
 
