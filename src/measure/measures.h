@@ -39,9 +39,9 @@ struct MeasureOptions {
   std::string field_dir;             // fields are written there as they come; created if
                                      // missing ("": not written)
   PatternThresholds pattern;         // pattern classifier thresholds (measure.pattern.*)
-  bool summarise_drag = true;        // summary "drag" entry and text line from the samples'
-                                     // instantaneous drag; a run leaves it to DragMeasure
-                                     // (drag_measure.h), its one drag figure
+  bool summarise_drag = true;        // summary "drag_at_snapshots" entry and text line from
+                                     // the samples' instantaneous drag (analyze); a run leaves
+                                     // it to DragMeasure (drag_measure.h), its one drag figure
   // As a run observer: the tables are written into table_dir at the end ("": none); a
   // resume rebuilds the measures from the saved snapshots, in time order (next_saved fills
   // the next one, false after the last), and says resume_note in summary.json.

@@ -110,9 +110,11 @@ std::string MeasureObserver::summary_text() const {
   const nlohmann::json m = summary_json();
   std::ostringstream out;
   char line[200];
-  if (m.contains("drag")) {
-    const auto& drag = m["drag"]["mean_over_intruders"];
-    std::snprintf(line, sizeof(line), "drag (mean over intruders): %.4g +- %.2g N (%d samples)\n",
+  if (m.contains("drag_at_snapshots")) {
+    const auto& drag = m["drag_at_snapshots"]["mean_over_intruders"];
+    std::snprintf(line, sizeof(line),
+                  "drag at the %3$d snapshot instants (mean over intruders): %1$.4g +- %2$.2g N; "
+                  "the run's summary.json averages every step\n",
                   drag["mean"].get<double>(), drag["stderr"].get<double>(),
                   drag["samples"].get<int>());
     out << line;

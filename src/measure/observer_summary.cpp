@@ -89,7 +89,10 @@ json MeasureObserver::summary_json() const {
           average(records_, o, always, [k](auto& r) { return r.drag[k]; });
     drag["mean_over_intruders"] =
         average(records_, o, always, [](auto& r) { return mean_of(r.drag); });
-    m["drag"] = drag;
+    drag["about"] =
+        "the drag at the snapshot instants only; a run's own drag figure "
+        "(its summary.json, drag_mean_over_intruders_N) averages every step";
+    m["drag_at_snapshots"] = drag;
   }
   const char* regions[3] = {"cell", "roi", "moving_roi"};
   m["network"] = json::object();

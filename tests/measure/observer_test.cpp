@@ -63,10 +63,11 @@ TEST(Observer, AveragesDragOverTheWindowAndWritesTables) {
   const nlohmann::json& m = summary["measures"];
   // Window [0.5, 3.9] s: samples 5..39. Lower intruder 2 N always; upper alternates 2, 1
   // starting with k = 5 (2 N): 18 x 2 + 17 x 1 over 35 samples.
-  EXPECT_DOUBLE_EQ(m["drag"]["per_intruder"]["lower"]["mean"].get<double>(), 2.0);
-  EXPECT_DOUBLE_EQ(m["drag"]["per_intruder"]["lower"]["stderr"].get<double>(), 0.0);
-  EXPECT_NEAR(m["drag"]["per_intruder"]["upper"]["mean"].get<double>(), 53.0 / 35.0, 1e-12);
-  EXPECT_EQ(m["drag"]["mean_over_intruders"]["samples"].get<int>(), 35);
+  EXPECT_DOUBLE_EQ(m["drag_at_snapshots"]["per_intruder"]["lower"]["mean"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(m["drag_at_snapshots"]["per_intruder"]["lower"]["stderr"].get<double>(), 0.0);
+  EXPECT_NEAR(m["drag_at_snapshots"]["per_intruder"]["upper"]["mean"].get<double>(), 53.0 / 35.0,
+              1e-12);
+  EXPECT_EQ(m["drag_at_snapshots"]["mean_over_intruders"]["samples"].get<int>(), 35);
   EXPECT_DOUBLE_EQ(m["network"]["cell"]["Z"]["mean"].get<double>(), 400.0 / 102.0);
   EXPECT_EQ(m["trajectories"]["pattern"], "separation_kept");
   EXPECT_EQ(m["pattern"], "separation_kept");
