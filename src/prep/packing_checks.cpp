@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "prep/cell_grid.h"
+#include "core/cell_grid.h"
 #include "prep/grain_counts.h"
 #include "prep/packing_prep.h"
 
@@ -148,7 +148,7 @@ class Checker {
       r_max = std::max(r_max, packing_.disks[i].radius);
     }
     const double Lx = packing_.length_x, Ly = packing_.length_y;
-    prep::CellGrid grid;
+    CellGrid grid;
     grid.build(x, y, 0, Lx, Ly, 2 * r_max);
     const int nx = grid.columns(), ny = grid.rows();
     for (int i = 0; i < n; ++i) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "prep/cell_grid.h"
+#include "core/cell_grid.h"
 
 namespace granbox::prep {
 namespace {

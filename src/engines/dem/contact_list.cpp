@@ -3,41 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cell_grid.h"
 #include "core/snapshot.h"
 
 namespace granbox::dem {
 namespace {
-
-// Uniform grid over the box holding the grains (bodies >= first_body), by counting sort, so
-// that each cell lists its bodies in ascending id.
-struct CellGrid {
-  int nx = 1, ny = 1;
-  double width_x = 1.0, width_y = 1.0;  // cell sizes, m
-  std::vector<int> start;               // cell c: items[start[c] .. start[c+1])
-  std::vector<int> items;
-
-  int cell_x(double x) const { return std::clamp(static_cast<int>(x / width_x), 0, nx - 1); }
-  int cell_y(double y) const { return std::clamp(static_cast<int>(y / width_y), 0, ny - 1); }
-};
-
-CellGrid make_grid(const Particles& p, int first_body, const Box& box, double cell_size) {
-  CellGrid g;
-  g.nx = std::max(1, static_cast<int>(box.length_x / cell_size));
-  g.ny = std::max(1, static_cast<int>(box.length_y / cell_size));
-  g.width_x = box.length_x / g.nx;
-  g.width_y = box.length_y / g.ny;
-  std::vector<int> cell_of(p.count, 0);
-  g.start.assign(g.nx * g.ny + 1, 0);
-  for (int i = first_body; i < p.count; ++i) {
-    cell_of[i] = g.cell_y(p.y[i]) * g.nx + g.cell_x(p.x[i]);
-    ++g.start[cell_of[i] + 1];
-  }
-  for (int c = 0; c < g.nx * g.ny; ++c) g.start[c + 1] += g.start[c];
-  g.items.resize(g.start.back());
-  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
-  for (int i = first_body; i < p.count; ++i) g.items[fill[cell_of[i]]++] = i;
-  return g;
-}
 
 // Neighbouring columns of column c (itself included), each once.
 std::vector<int> neighbour_columns(int c, int n, bool periodic) {
@@ -71,12 +41,12 @@ void collect_candidates(const Particles& p, int i, int intruder_count, const Box
     for (int j = i + 1; j < p.count; ++j)
       if (within(p, box, i, j, skin)) out.push_back(j);
   } else {
-    const int cy = grid.cell_y(p.y[i]);
-    for (int ky : neighbour_columns(cy, grid.ny, false))
-      for (int kx : neighbour_columns(grid.cell_x(p.x[i]), grid.nx, box.periodic_x)) {
-        const int c = ky * grid.nx + kx;
-        for (int s = grid.start[c]; s < grid.start[c + 1]; ++s) {
-          const int j = grid.items[s];
+    const int cy = grid.row(p.y[i]);
+    for (int ky : neighbour_columns(cy, grid.rows(), false))
+      for (int kx : neighbour_columns(grid.column(p.x[i]), grid.columns(), box.periodic_x)) {
+        const int c = grid.index(kx, ky);
+        for (int s = grid.begin(c); s < grid.end(c); ++s) {
+          const int j = grid.items()[s];
           if (j > i && within(p, box, i, j, skin)) out.push_back(j);
         }
       }
@@ -150,10 +120,10 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
                           ContactList& list) {
   double grain_radius = 0.0;
   for (int i = intruder_count; i < p.count; ++i) grain_radius = std::max(grain_radius, p.radius[i]);
-  const CellGrid grid =
-      make_grid(p, intruder_count, box,
-                std::max(2.0 * grain_radius + skin,
-                         std::max(box.length_x, box.length_y) / 4096.0));  // bounded cell count
+  CellGrid grid;  // the grains only: an intruder looks at every body above it
+  grid.build(p.x, p.y, intruder_count, box.length_x, box.length_y,
+             std::max(2.0 * grain_radius + skin,
+                      std::max(box.length_x, box.length_y) / 4096.0));  // bounded cell count
   const std::vector<int> walls = box_walls(box);
 
   ContactList next;

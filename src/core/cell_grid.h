@@ -1,11 +1,13 @@
 #pragma once
-// Uniform grid of square-ish cells over the box, rebuilt by counting sort. Cells are at least
-// `range` wide, so every pair closer than range lies in the same or adjacent cells.
+// Uniform grid of square-ish cells over the box, rebuilt by counting sort (each cell lists its
+// points in ascending index). Cells are at least `range` wide, so every pair closer than range
+// lies in the same or adjacent cells. The one grid of the packing preparation (prep/) and of
+// dem's Verlet-list rebuild (engines/dem/contact_list.cpp).
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace granbox::prep {
+namespace granbox {
 
 class CellGrid {
  public:
@@ -50,4 +52,4 @@ class CellGrid {
   std::vector<int> items_;
 };
 
-}  // namespace granbox::prep
+}  // namespace granbox
