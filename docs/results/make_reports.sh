@@ -120,6 +120,20 @@ if have duo_dy_dem_20s_seed3; then
     -o "$OUT/velocity_duo_dem_20s_seed3_gaps_0-1.5"
 fi
 
+# The thrust regime map (scenes/paper/thrust_map.toml on dem, 20 s cap): seed 1 over all 48
+# cases, with seeds 2 and 3 over the transition thrusts (0.14-0.4 N) where they ran, and box2d
+# on four low-thrust cases of seed 1 (the thrust scenes' box2d settings, and dt = 1 ms with
+# freezing: thrust_map_box2d_fast).
+if have thrust_map; then
+  "$G" report "$R/thrust_map" $(some thrust_map_seed2 thrust_map_seed3) \
+    --frames "thrust_map/IV_dy3.0_thrust=0.3" -o "$OUT/thrust_map"
+fi
+if have thrust_map thrust_map_box2d; then
+  "$G" report "$R/thrust_map" $(some thrust_map_box2d thrust_map_box2d_fast) \
+    --cases single_thrust=0.1,IV_dy1.88_thrust=0.1,IV_dy3.0_thrust=0.1,single_thrust=0.16 \
+    -o "$OUT/thrust_map_engines"
+fi
+
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
 # ran on dem, gathered from the reports above (their tables; no run directory needed). Run after
 # them: the dem separations are spread over the reports of several sessions.

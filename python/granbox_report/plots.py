@@ -309,7 +309,7 @@ def thrust_map(sweep, rows, out, written):
     _save(fig, out / "thrust_map.png", written)
 
 
-def separation_time_series(sweep, rows, out, written, max_cases=24):
+def separation_time_series(sweep, rows, out, written, max_cases=48):
     """Dx(t) and Dy(t) of the pair each thrust case is about (trajectories.csv), per case."""
     by_name = {r["case"]: r for r in rows}
     cases = []
