@@ -75,7 +75,7 @@ bool poll_child(Child& c, bool block) {
   const pid_t r = wait4(c.pid, &status, block ? 0 : WNOHANG, &usage);
   if (r != c.pid) return false;
   c.done = true;
-  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  c.exit_code = exit_code(status);
   c.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
             1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   return true;

@@ -1,8 +1,6 @@
 // granbox report SWEEP_DIR: hands the sweep directory to the Python package
 // python/granbox_report (tables, plots; docs/sweep.md) run by Debian's /usr/bin/python3,
 // found beside the installed binary or in the source tree (install_paths.h).
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>

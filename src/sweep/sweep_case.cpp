@@ -1,9 +1,7 @@
 // granbox sweep-case SWEEP_DIR CASE: one case of an expanded sweep, the unit of work that
 // the local sweep, GNU parallel job lines and Slurm array tasks all run.
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/file.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -24,7 +22,6 @@
 #include "sweep/sweep_dir.h"
 #include "sweep/sweep_lock.h"
 
-extern char** environ;
 
 namespace granbox {
 namespace {

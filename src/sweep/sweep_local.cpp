@@ -1,7 +1,6 @@
 // The local pool of granbox sweep: N `granbox sweep-case` processes at a time, one line per
 // finished case, a progress line with an ETA, SIGINT/SIGTERM passed on to the running cases.
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,7 +26,6 @@
 #include "sweep/sweep_dir.h"
 #include "sweep/sweep_lock.h"
 
-extern char** environ;
 
 namespace granbox {
 namespace {
@@ -221,7 +219,7 @@ class LocalSweep {
   void finish_case(pid_t pid, int status) {
     const std::size_t k = running_.at(pid);
     running_.erase(pid);
-    const int code = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+    const int code = exit_code(status);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_[k]).count();
     const std::string& name = series_.cases[k].name;
