@@ -17,10 +17,10 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "process/process.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "prep/packing_prep.h"
+#include "process/process.h"
 #include "scene/scene_io.h"
 #include "scene/sweep.h"
 #include "sweep/sweep_dir.h"

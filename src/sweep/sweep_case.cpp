@@ -22,7 +22,6 @@
 #include "sweep/sweep_dir.h"
 #include "sweep/sweep_lock.h"
 
-
 namespace granbox {
 namespace {
 

@@ -26,7 +26,6 @@
 #include "sweep/sweep_dir.h"
 #include "sweep/sweep_lock.h"
 
-
 namespace granbox {
 namespace {
 

@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "sweep/sweep_dir.h"
 #include "core/scene.h"
 #include "scene/scene_io.h"
+#include "sweep/sweep_dir.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -2,13 +2,13 @@
 
 #include <stdexcept>
 
-#include "run/checkpoint.h"
 #include "core/byte_codec.h"
 #include "core/error.h"
 #include "engines/engine.h"
 #include "output/snapshot_io.h"
 #include "prep/grain_counts.h"
 #include "prep/packing_prep.h"
+#include "run/checkpoint.h"
 
 namespace granbox::fuzz {
 namespace {

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "run/run_loop.h"
 #include "prep/packing_prep.h"
+#include "run/run_loop.h"
 #include "scene/scene_io.h"
 
 namespace granbox {

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "run/run_loop.h"
 #include "engines/engine.h"
 #include "prep/packing_prep.h"
+#include "run/run_loop.h"
 #include "scene/scene_io.h"
 
 namespace granbox {

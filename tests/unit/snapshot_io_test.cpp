@@ -116,8 +116,8 @@ TEST(AtomicFile, UnwritableDirectoryThrowsNamingThePath) {
   }
 }
 
-#include "run/checkpoint.h"
 #include "output/run_output.h"
+#include "run/checkpoint.h"
 
 TEST(Checkpoint, RoundTripIsLossless) {
   RunLoopState s;
