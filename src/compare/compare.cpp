@@ -212,13 +212,9 @@ Comparison compare_runs(const EngineRun& test, const EngineRun& reference, const
       "can be counted by one engine and not the other (docs/compare.md).");
   if (t.contains("measures") && thrust_driven(t))
     c.notes.push_back(
-        "thrust: rigid contacts do not reproduce the dem reference's transit and contact "
-        "numbers. Measured on the compare suite's small cells (3 seeds, docs/compare.md): "
-        "box2d's Z and N 11-25 % below dem's (dem's seed spread 1-4 %), the crossing 14-60 % "
-        "slower (spread 5-6 %), the mean drag 3-13 % higher. Under thrust the intruder's speed "
-        "is set by thrust minus drag, so a few % more drag makes a much slower crossing; the "
-        "box2d step, sub-steps and iterations did not remove it (0.167-0.187 s against dem's "
-        "0.130 s on one packing). Judge transit times and Z under thrust on dem.");
+        "thrust: box2d's rigid contacts do not reproduce the dem reference's transit and "
+        "contact numbers (docs/compare.md, \"What rigid contacts cannot reproduce\", gives "
+        "what the compare suite measured); judge transit times and Z under thrust on dem.");
   if (!c.complete)
     c.verdict = "incomplete";
   else
