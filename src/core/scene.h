@@ -16,6 +16,8 @@ struct CellSpec {
   double length_x = 0.4;    // Lx, m
   double length_y = 0.4;    // Ly, m
   bool periodic_x = false;  // true: periodic along x (walls only at y = 0 and y = Ly)
+
+  bool operator==(const CellSpec&) const = default;  // every field
 };
 
 enum class SizeSplit { by_area, by_count };
@@ -30,6 +32,8 @@ struct GrainSpec {
   // Exactly one of the two sets the number of grains.
   std::optional<double> packing_fraction = 0.76;  // phi: disk area / cell area, intruders included
   std::optional<int> count;                       // total number of grains
+
+  bool operator==(const GrainSpec&) const = default;  // every field
 };
 
 enum class Arrangement { single, type_I, type_II, type_III, type_IV, list };
@@ -45,6 +49,8 @@ struct IntruderSpec {
   // to (Lx/4, Ly/2).
   Vec2 start{0.1, 0.2};
   std::vector<Vec2> positions;  // arrangement == list: explicit centres, m
+
+  bool operator==(const IntruderSpec&) const = default;  // every field
 };
 
 enum class DrivingMode { velocity, thrust };
@@ -54,6 +60,8 @@ struct DrivingSpec {
   double velocity = 2.7e-3;  // V, imposed x-velocity, m/s (mode velocity)
   double thrust = 0.8;       // F_T, force along +x on each intruder, N (mode thrust)
   bool fix_rotation = true;  // velocity mode: intruders do not rotate (true) or rotate freely
+
+  bool operator==(const DrivingSpec&) const = default;  // every field
 };
 
 // Pair coefficients, one per kind of contact.
@@ -66,6 +74,8 @@ struct PairTable {
   PairCoefficients intruder_wall{0.70, 0.40};
 
   const PairCoefficients& get(BodyClass a, BodyClass b) const;
+
+  bool operator==(const PairTable&) const = default;  // every field
 };
 
 struct BasalSpec {
@@ -73,6 +83,8 @@ struct BasalSpec {
   BasalFriction intruder{0.70, 0.70};
   double threshold_speed = 5e-4;  // v': static regime below, dynamic above, m/s
   double gravity = 9.81;          // g, only loads the basal friction, m/s^2
+
+  bool operator==(const BasalSpec&) const = default;  // every field
 };
 
 struct Box2dSettings {
@@ -99,6 +111,8 @@ struct Box2dSettings {
   double freeze_speed = 0.1;  // fraction of basal.threshold_speed, non-dimensional
   double freeze_load = 0.99;  // held: plate joint below this fraction of mu_s m g, non-dim.
   double thaw_load = 1.0;     // thaw: contacts above this fraction of mu_s m g, non-dim.
+
+  bool operator==(const Box2dSettings&) const = default;  // every field
 };
 
 struct DemSettings {
@@ -110,6 +124,8 @@ struct DemSettings {
   // Skip the disks the plate holds at rest and the contacts between them while nothing that
   // could change them moves (exact: on and off give the same bytes; docs/dem-engine.md).
   bool sleeping = true;
+
+  bool operator==(const DemSettings&) const = default;  // every field
 };
 
 struct RunSpec {
@@ -127,11 +143,15 @@ struct RunSpec {
   double drag_skip = 0.0;            // start-up time excluded from time averages, s
   Box2dSettings box2d;
   DemSettings dem;
+
+  bool operator==(const RunSpec&) const = default;  // every field
 };
 
 struct PrepSpec {
   double initial_spread = 1.3;  // grains first placed over a box this many times the cell side
   std::string packing_file;     // load a saved packing instead of generating (empty: generate)
+
+  bool operator==(const PrepSpec&) const = default;  // every field
 };
 
 // Thresholds of the trajectory pattern classifier (measure/trajectories.h), in units of the
@@ -141,6 +161,8 @@ struct PatternThresholds {
   double kept_tolerance = 0.25;    // kept: |final - initial distance| <= this d_int, 1
   double settle_tolerance = 0.10;  // settled: final window stays within this d_int of its mean, 1
   double final_fraction = 0.10;    // final window: this fraction of the samples (>= 1 sample), 1
+
+  bool operator==(const PatternThresholds&) const = default;  // every field
 };
 
 struct MeasureSpec {
@@ -148,6 +170,8 @@ struct MeasureSpec {
                               // resolves the default to the cell centre
   double roi_side = 0.16;     // side of the fixed region of interest, m (the paper's 160 mm)
   PatternThresholds pattern;  // trajectory pattern classifier (measure.pattern.*)
+
+  bool operator==(const MeasureSpec&) const = default;  // every field
 };
 
 struct OutputSpec {
@@ -169,6 +193,8 @@ struct OutputSpec {
   bool dump_vtk = false;           // write RUN_DIR/dumps/vtk/*.vtp + a .pvd collection
   double checkpoint_interval = 10.0;  // simulated time between checkpoints, s; 0: only on
                                       // SIGINT/SIGTERM
+
+  bool operator==(const OutputSpec&) const = default;  // every field
 };
 
 // Tolerances of `granbox compare` (box2d against dem on one packing). A quantity agrees when
@@ -187,6 +213,8 @@ struct CompareSpec {
   // A time average also agrees when the difference is within `noise` combined standard errors
   // sqrt(se_box2d^2 + se_dem^2) beyond the tolerance: not a significant difference.
   double noise = 2.0;  // standard errors, non-dimensional; 0: tolerance only
+
+  bool operator==(const CompareSpec&) const = default;  // every field
 };
 
 struct Scene {
@@ -204,6 +232,8 @@ struct Scene {
   MeasureSpec measure;
   OutputSpec output;
   CompareSpec compare;
+
+  bool operator==(const Scene&) const = default;  // every field
 };
 
 // Mass and moment of inertia of a flat disk (short cylinder) of radius r, height h.
