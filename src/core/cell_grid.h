@@ -33,9 +33,9 @@ class CellGrid {
   int columns() const { return nx_; }
   int rows() const { return ny_; }
   // Column of x without clamping (may be outside [0, columns())).
-  int raw_column(double x) const { return static_cast<int>(std::floor(x * inv_w_)); }
-  int column(double x) const { return std::clamp(static_cast<int>(x * inv_w_), 0, nx_ - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>(y * inv_h_), 0, ny_ - 1); }
+  int raw_column(double x) const { return to_int(std::floor(x * inv_w_)); }
+  int column(double x) const { return std::clamp(to_int(x * inv_w_), 0, nx_ - 1); }
+  int row(double y) const { return std::clamp(to_int(y * inv_h_), 0, ny_ - 1); }
   int index(int col, int row) const { return row * nx_ + col; }
   // Points of one cell: items()[begin(c) .. end(c)).
   int begin(int c) const { return start_[c]; }
@@ -43,6 +43,14 @@ class CellGrid {
   const std::vector<int>& items() const { return items_; }
 
  private:
+  // c as an int (truncated), for any c: a coordinate beyond int range (a damaged packing file)
+  // is held to +-2^30 and NaN taken as 0 first, so that the conversion is defined; within
+  // that range it is the plain conversion.
+  static int to_int(double c) {
+    if (!(c == c)) return 0;
+    return static_cast<int>(std::clamp(c, -1073741824.0, 1073741824.0));
+  }
+
   int nx_ = 1;
   int ny_ = 1;
   double inv_w_ = 1.0;
