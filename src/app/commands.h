@@ -73,6 +73,8 @@ struct ReportArgs {
 
 // check_case: with a series, print that case's resolved scene instead of the case list.
 int check_command(const SceneArgs& args, const std::string& check_case = "");
+// Prints every scene key (Markdown); with a file, regenerates that file's key tables in place.
+int keys_command(const std::string& update_file);
 int sweep_command(const SweepArgs& args);
 int report_command(const ReportArgs& args);
 int run_command(const RunArgs& args);

@@ -30,6 +30,13 @@ int main(int argc, char** argv) {
   add_scene_options(check, check_args);
   check->add_option("--case", check_case, "with a series: print this case's resolved scene");
 
+  std::string keys_update;
+  CLI::App* keys = app.add_subcommand(
+      "keys", "print every scene key with its unit, default and allowed values (Markdown)");
+  keys->add_option("--update", keys_update,
+                   "regenerate the key tables of this Markdown file in place (the blocks "
+                   "between <!-- keys: PATH --> and <!-- /keys -->, e.g. docs/scene-format.md)");
+
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
   add_scene_options(run, run_args.scene, false);
@@ -162,6 +169,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (*check) return granbox::check_command(check_args, check_case);
+  if (*keys) return granbox::keys_command(keys_update);
   if (*sweep) return granbox::sweep_command(sweep_args);
   if (*report) {
     report_args.cases_given = report_cases->count() > 0;

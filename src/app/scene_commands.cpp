@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/rayleigh.h"
 #include "prep/packing_prep.h"
+#include "scene/scene_format_doc.h"
 #include "scene/scene_io.h"
 #include "scene/sweep.h"
 
@@ -62,6 +64,29 @@ int check_command(const SceneArgs& args, const std::string& check_case) {
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int keys_command(const std::string& update_file) {
+  if (update_file.empty()) {
+    std::cout << scene_keys_reference();
+    return 0;
+  }
+  try {
+    const std::string text = read_scene_text(update_file, "Markdown");
+    const std::string updated = regenerate_key_blocks(text);
+    for (const std::string& path : tables_without_block(updated))
+      std::cerr << "warning: " << update_file << " has no key block for [" << path << "]\n";
+    if (updated != text) write_file_atomic(update_file, updated);
+    std::cerr << update_file << ": " << (updated == text ? "current" : "key tables regenerated")
+              << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << update_file << ": " << e.what() << "\n";
     return 2;
   }
 }

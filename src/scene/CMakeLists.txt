@@ -1,10 +1,13 @@
 add_library(granbox_scene STATIC
+  key_table.cpp
   nearest_name.cpp
   scene_document.cpp
+  scene_format_doc.cpp
   scene_io.cpp
   scene_keys.cpp
   scene_materials.cpp
   scene_reader.cpp
+  scene_tables.cpp
   scene_writer.cpp
   sweep.cpp
   toml_access.cpp)

@@ -2,64 +2,17 @@
 
 #include <algorithm>
 
+#include "scene/key_table.h"
 #include "scene/nearest_name.h"
 
 namespace granbox::scene_detail {
 
 const std::vector<TableSchema>& scene_schema() {
-  static const std::vector<TableSchema> schema = {
-      {"",
-       {"name"},
-       {"cell", "grains", "intruders", "driving", "materials", "pairs", "basal", "run", "prep",
-        "measure", "output", "compare"}},
-      {"cell", {"Lx", "Ly", "periodic_x", "wall_material"}, {}},
-      {"grains",
-       {"small_diameter", "large_diameter", "height", "material", "split", "large_fraction",
-        "packing_fraction", "count"},
-       {}},
-      {"intruders",
-       {"diameter", "height", "material", "arrangement", "dx", "dy", "dx_d", "dy_d", "start",
-        "positions"},
-       {}},
-      {"driving", {"mode", "velocity", "thrust", "fix_rotation"}, {}},
-      {"materials", {}, {"*"}},
-      {"materials.*", {"E", "nu", "rho"}, {}},
-      {"pairs",
-       {},
-       {"grain_grain", "grain_intruder", "grain_wall", "intruder_intruder", "intruder_wall"}},
-      {"pairs.grain_grain", {"restitution", "friction"}, {}},
-      {"pairs.grain_intruder", {"restitution", "friction"}, {}},
-      {"pairs.grain_wall", {"restitution", "friction"}, {}},
-      {"pairs.intruder_intruder", {"restitution", "friction"}, {}},
-      {"pairs.intruder_wall", {"restitution", "friction"}, {}},
-      {"basal", {"threshold_speed", "gravity"}, {"grain", "intruder"}},
-      {"basal.grain", {"static", "dynamic"}, {}},
-      {"basal.intruder", {"static", "dynamic"}, {}},
-      {"run",
-       {"engine", "duration", "sample_interval", "seed", "threads", "drag_skip", "stop_at_far_wall",
-        "far_wall_distance", "stop_when_stalled", "stall_speed", "stall_time"},
-       {"box2d", "dem"}},
-      {"run.box2d",
-       {"dt", "velocity_iterations", "position_iterations", "restitution_threshold",
-        "warm_starting", "allow_sleeping", "substep_motion", "max_substeps", "freeze_time",
-        "freeze_speed", "freeze_load", "thaw_load"},
-       {}},
-      {"run.dem", {"dt", "normal_law", "skin", "inertia_factor", "sleeping"}, {}},
-      {"prep", {"initial_spread", "packing_file"}, {}},
-      {"output",
-       {"contacts", "contacts_interval", "frames_interval", "frame_width", "frame_height",
-        "frame_follow", "frame_window", "frame_chains", "frame_velocity", "frame_packing_map",
-        "frame_roi", "movie", "dump_interval", "dump_lammps", "dump_vtk", "checkpoint_interval"},
-       {}},
-      {"measure", {"roi_centre", "roi_side"}, {"pattern"}},
-      {"measure.pattern",
-       {"contact_gap", "kept_tolerance", "settle_tolerance", "final_fraction"},
-       {}},
-      {"compare",
-       {"drag", "Z", "N", "rho", "load_bearing", "cavity_area", "separation", "end_time", "pattern",
-        "noise"},
-       {}},
-  };
+  static const std::vector<TableSchema> schema = [] {
+    std::vector<TableSchema> list;
+    for (const SceneTable& t : scene_tables()) list.push_back({t.path, t.keys, t.tables});
+    return list;
+  }();
   return schema;
 }
 

@@ -11,7 +11,7 @@
 namespace granbox::scene_detail {
 
 // One table of the scene format: its dotted path ("materials.*" matches any material
-// name), its value keys and its sub-tables.
+// name), its value keys and its sub-tables (made from the rows of scene_tables.cpp).
 struct TableSchema {
   std::string_view path;                 // dotted path, "" for the document root
   std::vector<std::string_view> keys;    // value keys

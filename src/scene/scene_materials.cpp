@@ -3,21 +3,12 @@
 #include <cmath>
 
 namespace granbox::scene_detail {
-namespace {
-
-const Range& poisson_range() {
-  static const Range r = interval(-1.0, false, 0.5, true);
-  return r;
-}
-
-}  // namespace
-
 MaterialTable::MaterialTable(const Scene& defaults)
     : list_{defaults.grains.material, defaults.intruders.material, defaults.wall_material} {}
 
-void MaterialTable::read(const Section& materials) {
+void MaterialTable::read(const Section& materials, const ReadContext& context) {
   if (!materials.table()) return;
-  for (auto&& [key, node] : *materials.table()) read_one(materials.sub(key.str()));
+  for (auto&& [key, node] : *materials.table()) read_one(materials.sub(key.str()), context);
 }
 
 Material MaterialTable::resolve(const Section& s, std::string_view key,
@@ -33,19 +24,17 @@ Material MaterialTable::resolve(const Section& s, std::string_view key,
                   "] table with E, nu and rho)");
 }
 
-void MaterialTable::read_one(const Section& s) {
+void MaterialTable::read_one(const Section& s, const ReadContext& context) {
   const std::string name = s.path().substr(std::string("materials.").size());
   Material* m = find(name);
   const bool is_new = m == nullptr;
   Material fresh{name, NAN, NAN, NAN};
   Material& target = is_new ? fresh : *m;
-  s.number("E", target.youngs_modulus, positive());
-  s.number("nu", target.poisson_ratio, poisson_range());
-  s.number("rho", target.density, positive());
-  for (std::string_view key : {"E", "nu", "rho"}) {
-    if (is_new && !s.has(key)) {
-      s.fail(key, "new material \"" + name + "\" needs E, nu and rho; " + std::string(key) +
-                      " is missing");
+  for (const Key<Material>& k : material_keys().keys) k.read(s, target, context);
+  for (const Key<Material>& k : material_keys().keys) {
+    if (is_new && !s.has(k.name)) {
+      s.fail(k.name, "new material \"" + name + "\" needs E, nu and rho; " + std::string(k.name) +
+                         " is missing");
     }
   }
   if (is_new) list_.push_back(fresh);

@@ -7,6 +7,7 @@
 
 #include "core/material.h"
 #include "core/scene.h"
+#include "scene/key_table.h"
 #include "scene/toml_access.h"
 
 namespace granbox::scene_detail {
@@ -17,13 +18,13 @@ class MaterialTable {
 
   // Reads every [materials.<name>] table: a built-in name overrides the keys it gives, a
   // new name must give E, nu and rho.
-  void read(const Section& materials);
+  void read(const Section& materials, const ReadContext& context);
 
   // The material named by `key` in section s (current.name when the key is absent).
   Material resolve(const Section& s, std::string_view key, const Material& current) const;
 
  private:
-  void read_one(const Section& s);
+  void read_one(const Section& s, const ReadContext& context);
   Material* find(const std::string& name);
 
   std::vector<Material> list_;
