@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .motion import MOTION_COLUMNS, motion
+from .quantities import summary_path
 from .values import drag_samples, is_count
 from .values import finite_number as _number
 
@@ -139,7 +140,7 @@ def _measured(case: Case, d: float) -> dict:
                                            _number(intruder.get("drag_stderr_N")))
     for region in ("cell", "moving_roi"):
         for q in ("Z", "N", "rho"):
-            values[f"{q}_{region}"] = _stat(s, "measures", "network", region, q)
+            values[f"{q}_{region}"] = _stat(s, *summary_path("network", q, region))
     pair = transverse_pair(case)
     dx, dy = (_number(pair.get("final_dx_m")), _number(pair.get("final_dy_m"))) if pair else \
         (math.nan, math.nan)

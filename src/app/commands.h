@@ -75,6 +75,9 @@ struct ReportArgs {
 int check_command(const SceneArgs& args, const std::string& check_case = "");
 // Prints every scene key (Markdown); with a file, regenerates that file's key tables in place.
 int keys_command(const std::string& update_file);
+// Prints every measured quantity (Markdown, or with json the JSON the Python report reads);
+// with a file, regenerates that file's quantity tables in place.
+int quantities_command(bool json, const std::string& update_file);
 int sweep_command(const SweepArgs& args);
 int report_command(const ReportArgs& args);
 int run_command(const RunArgs& args);

@@ -37,6 +37,17 @@ int main(int argc, char** argv) {
                    "regenerate the key tables of this Markdown file in place (the blocks "
                    "between <!-- keys: PATH --> and <!-- /keys -->, e.g. docs/scene-format.md)");
 
+  bool quantities_json = false;
+  std::string quantities_update;
+  CLI::App* quantities = app.add_subcommand(
+      "quantities", "print every measured quantity with its CSV column, summary entry and unit");
+  quantities->add_flag("--json", quantities_json,
+                       "as JSON (python/granbox_report/quantities.json, which the report reads)");
+  quantities->add_option("--update", quantities_update,
+                         "regenerate the quantity tables of this Markdown file in place (blocks "
+                         "<!-- quantities: GROUP --> ... <!-- /quantities -->, e.g. "
+                         "docs/measurements.md)");
+
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
   add_scene_options(run, run_args.scene, false);
@@ -170,6 +181,7 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args, check_case);
   if (*keys) return granbox::keys_command(keys_update);
+  if (*quantities) return granbox::quantities_command(quantities_json, quantities_update);
   if (*sweep) return granbox::sweep_command(sweep_args);
   if (*report) {
     report_args.cases_given = report_cases->count() > 0;

@@ -5,8 +5,10 @@
 
 #include "app/commands.h"
 #include "core/atomic_file.h"
+#include "core/doc_blocks.h"
 #include "core/error.h"
 #include "core/rayleigh.h"
+#include "measure/quantities.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_format_doc.h"
 #include "scene/scene_io.h"
@@ -81,6 +83,33 @@ int keys_command(const std::string& update_file) {
     if (updated != text) write_file_atomic(update_file, updated);
     std::cerr << update_file << ": " << (updated == text ? "current" : "key tables regenerated")
               << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << update_file << ": " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int quantities_command(bool json, const std::string& update_file) {
+  if (update_file.empty()) {
+    if (json) {
+      std::cout << quantities_json().dump(2) << "\n";
+    } else {
+      std::vector<std::string> groups;
+      for (const QuantityGroup& g : quantity_groups()) groups.emplace_back(g.name);
+      std::cout << quantities_markdown(groups);
+    }
+    return 0;
+  }
+  try {
+    const std::string text = read_scene_text(update_file, "Markdown");
+    const std::string updated = regenerate_doc_blocks(text, "quantities", quantities_markdown);
+    if (updated != text) write_file_atomic(update_file, updated);
+    std::cerr << update_file << ": "
+              << (updated == text ? "current" : "quantity tables regenerated") << "\n";
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "measure/quantities.h"
+
 namespace granbox {
 namespace {
 
@@ -16,16 +18,16 @@ struct Stat {
   double stderr_ = -1.0;
 };
 
-const json* at_path(const json& j, std::initializer_list<const char*> path) {
+const json* at_path(const json& j, const std::vector<std::string>& path) {
   const json* node = &j;
-  for (const char* key : path) {
+  for (const std::string& key : path) {
     if (!node->is_object() || !node->contains(key)) return nullptr;
     node = &(*node)[key];
   }
   return node;
 }
 
-Stat stat_at(const json& j, std::initializer_list<const char*> path) {
+Stat stat_at(const json& j, const std::vector<std::string>& path) {
   Stat s;
   const json* node = at_path(j, path);
   if (!node || !node->is_object() || !node->contains("mean") || !(*node)["mean"].is_number())
@@ -37,7 +39,20 @@ Stat stat_at(const json& j, std::initializer_list<const char*> path) {
   return s;
 }
 
-double number_at(const json& j, std::initializer_list<const char*> path, double fallback) {
+// The time average of a measured quantity (measure/quantities.h) in a summary; `where` is its
+// region or intruder role.
+Stat measured(const json& j, std::string_view group, std::string_view key,
+              const std::string& where = "") {
+  return stat_at(j, summary_path(summary_quantity(group, key), where));
+}
+
+// A measured quantity's unit as the comparison prints it ("" for a pure number).
+std::string unit_of(std::string_view group, std::string_view key) {
+  const std::string_view unit = summary_quantity(group, key).unit;
+  return unit == "1" ? "" : std::string(unit);
+}
+
+double number_at(const json& j, const std::vector<std::string>& path, double fallback) {
   const json* node = at_path(j, path);
   return node && node->is_number() ? node->get<double>() : fallback;
 }
@@ -94,8 +109,8 @@ class Builder {
 
 // Load-bearing contacts / all contacts, from the chain counts' time averages.
 Stat load_bearing_share(const json& s) {
-  const Stat lb = stat_at(s, {"measures", "chains", "load_bearing"});
-  const Stat dis = stat_at(s, {"measures", "chains", "dissipative"});
+  const Stat lb = measured(s, "chains", "load_bearing");
+  const Stat dis = measured(s, "chains", "dissipative");
   Stat out;
   if (!lb.found || !dis.found || lb.mean + dis.mean <= 0) return out;
   out.found = true;
@@ -149,23 +164,22 @@ Comparison compare_runs(const EngineRun& test, const EngineRun& reference, const
           number_at(t, {"drag_mean_over_intruders_stderr_N"}, -1),
           number_at(r, {"drag_mean_over_intruders_stderr_N"}, -1));
 
-  for (const char* region : {"cell", "moving_roi"}) {
-    const std::string where = std::string(", ") + (region[0] == 'c' ? "cell" : "moving ROI");
-    b.add_stat("Z" + where, "", stat_at(t, {"measures", "network", region, "Z"}),
-               stat_at(r, {"measures", "network", region, "Z"}), tol.coordination, false);
-    b.add_stat("N" + where, "", stat_at(t, {"measures", "network", region, "N"}),
-               stat_at(r, {"measures", "network", region, "N"}), tol.non_rattlers, false);
-    b.add_stat("rho" + where, "", stat_at(t, {"measures", "network", region, "rho"}),
-               stat_at(r, {"measures", "network", region, "rho"}), tol.anisotropy, true);
+  for (const std::string region : {"cell", "moving_roi"}) {
+    const std::string where = region == "cell" ? ", cell" : ", moving ROI";
+    b.add_stat("Z" + where, unit_of("network", "Z"), measured(t, "network", "Z", region),
+               measured(r, "network", "Z", region), tol.coordination, false);
+    b.add_stat("N" + where, unit_of("network", "N"), measured(t, "network", "N", region),
+               measured(r, "network", "N", region), tol.non_rattlers, false);
+    b.add_stat("rho" + where, unit_of("network", "rho"), measured(t, "network", "rho", region),
+               measured(r, "network", "rho", region), tol.anisotropy, true);
   }
   b.add_stat("load-bearing share of contacts", "", load_bearing_share(t), load_bearing_share(r),
              tol.load_bearing, false);
-  if (t.contains("measures") && t["measures"].contains("cavity"))
-    for (const auto& [role, value] : t["measures"]["cavity"].items())
-      b.add_stat("cavity area, " + role, "m^2",
-                 stat_at(t, {"measures", "cavity", role.c_str(), "cavity_area_m2"}),
-                 stat_at(r, {"measures", "cavity", role.c_str(), "cavity_area_m2"}),
-                 tol.cavity_area, false);
+  if (const json* cavities = at_path(t, {"measures", "cavity"}); cavities && cavities->is_object())
+    for (const auto& [role, value] : cavities->items())
+      b.add_stat("cavity area, " + role, unit_of("cavity", "cavity_area_m2"),
+                 measured(t, "cavity", "cavity_area_m2", role),
+                 measured(r, "cavity", "cavity_area_m2", role), tol.cavity_area, false);
 
   // Final state: positions (reported), separations and pattern (judged).
   for (std::size_t k = 0; k < ti.size() && k < ri.size(); ++k) {

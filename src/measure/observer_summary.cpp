@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "measure/measures.h"
+#include "measure/quantities.h"
 
 namespace granbox {
 namespace {
@@ -25,36 +26,15 @@ json average(const std::vector<SampleRecord>& records, const MeasureOptions& o,
 }
 
 bool always(const SampleRecord&) { return true; }
-bool with_contacts(const SampleRecord& r) { return r.has_contacts; }
-bool with_cavity(const SampleRecord& r) { return r.has_cavity; }
 
-json network_json(const std::vector<SampleRecord>& rec, const MeasureOptions& o, int region) {
-  auto net = [region](const SampleRecord& r) -> const NetworkStats& { return r.network[region]; };
-  return {
-      {"particles",
-       average(rec, o, with_contacts, [&](auto& r) { return double(net(r).particles); })},
-      {"Z", average(rec, o, with_contacts, [&](auto& r) { return net(r).coordination; })},
-      {"N", average(rec, o, with_contacts, [&](auto& r) { return double(net(r).non_rattlers); })},
-      {"Z_nr", average(rec, o, with_contacts, [&](auto& r) { return net(r).coordination_nr; })},
-      {"rho", average(rec, o, with_contacts, [&](auto& r) { return net(r).anisotropy; })}};
-}
-
-json chains_json(const std::vector<SampleRecord>& rec, const MeasureOptions& o) {
-  auto ch = [](const SampleRecord& r) -> const ChainStats& { return r.chains; };
-  json j = {
-      {"load_bearing",
-       average(rec, o, with_contacts, [&](auto& r) { return double(ch(r).load_bearing); })},
-      {"dissipative",
-       average(rec, o, with_contacts, [&](auto& r) { return double(ch(r).dissipative); })},
-      {"mean_force_N", average(rec, o, with_contacts, [&](auto& r) { return ch(r).mean_force; })},
-      {"load_bearing_force_fraction",
-       average(rec, o, with_contacts, [&](auto& r) { return ch(r).load_bearing_force_fraction; })},
-      {"intruders_connected_fraction",
-       average(rec, o, with_contacts, [&](auto& r) { return double(ch(r).intruders_connected); })}};
-  const char* walls[4] = {"left", "right", "bottom", "top"};
-  for (int w = 0; w < 4; ++w)
-    j[std::string("lb_to_") + walls[w] + "_fraction"] = average(
-        rec, o, with_contacts, [w](auto& r) { return double(r.chains.intruder_to_wall[w]); });
+// The time averages of one quantity group (quantities.h) at index k (region or intruder).
+json group_averages(const QuantityGroup& g, const std::vector<SampleRecord>& rec,
+                    const MeasureOptions& o, std::size_t k) {
+  json j = json::object();
+  for (const Quantity& q : sample_quantities())
+    if (q.group == g.name && !q.summary.empty())
+      j[std::string(q.summary)] =
+          average(rec, o, g.valid, [&](const SampleRecord& r) { return q.value(r, k); });
   return j;
 }
 
@@ -94,22 +74,29 @@ json MeasureObserver::summary_json() const {
         "(its summary.json, drag_mean_over_intruders_N) averages every step";
     m["drag_at_snapshots"] = drag;
   }
-  const char* regions[3] = {"cell", "roi", "moving_roi"};
-  m["network"] = json::object();
+  // network: an object, empty without contacts; chains: only with contacts; cavity: per role.
   bool any_contacts = false;
   for (const SampleRecord& r : records_) any_contacts = any_contacts || r.has_contacts;
-  if (any_contacts) {
-    for (int k = 0; k < 3; ++k) m["network"][regions[k]] = network_json(records_, o, k);
-    m["chains"] = chains_json(records_, o);
+  for (const QuantityGroup& g : quantity_groups()) {
+    json& entry = m[std::string(g.name)];
+    switch (g.scope) {
+      case QuantityGroup::Scope::cell:
+        if (any_contacts) entry = group_averages(g, records_, o, 0);
+        break;
+      case QuantityGroup::Scope::per_region:
+        entry = json::object();
+        if (any_contacts)
+          for (std::size_t k = 0; k < 3; ++k)
+            entry[std::string(kRegionNames[k])] = group_averages(g, records_, o, k);
+        break;
+      case QuantityGroup::Scope::per_intruder:
+        entry = json::object();
+        for (std::size_t k = 0; k < roles_.size(); ++k)
+          entry[roles_[k]] = group_averages(g, records_, o, k);
+        break;
+    }
+    if (entry.is_null()) m.erase(std::string(g.name));
   }
-  json cavity = json::object();
-  for (std::size_t k = 0; k < roles_.size(); ++k)
-    cavity[roles_[k]] = {
-        {"cavity_area_m2",
-         average(records_, o, with_cavity, [k](auto& r) { return r.cavities[k].cavity_area; })},
-        {"front_phi", average(records_, o, with_cavity,
-                              [k](auto& r) { return r.cavities[k].front_packing_fraction; })}};
-  m["cavity"] = cavity;
   json traj = pattern_json(pattern());
   traj["roles"] = roles_;
   m["pattern"] = traj["pattern"];  // the group pattern, also under trajectories

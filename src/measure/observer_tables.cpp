@@ -1,10 +1,9 @@
 // The time-series tables of MeasureObserver (columns documented in docs/measurements.md).
 #include "measure/measures.h"
+#include "measure/quantities.h"
 
 namespace granbox {
 namespace {
-
-const char* kRegionPrefix[3] = {"cell", "roi", "mroi"};
 
 CsvTable drag_table(const std::vector<SampleRecord>& records,
                     const std::vector<std::string>& roles) {
@@ -21,54 +20,28 @@ CsvTable drag_table(const std::vector<SampleRecord>& records,
   return t;
 }
 
-CsvTable network_table(const std::vector<SampleRecord>& records) {
+// The table of one quantity group (quantities.h): t_s, then each region's or role's columns.
+CsvTable group_table(const QuantityGroup& g, const std::vector<SampleRecord>& records,
+                     const std::vector<std::string>& roles) {
+  std::vector<std::string> prefixes;
+  if (g.scope == QuantityGroup::Scope::cell) prefixes = {""};
+  if (g.scope == QuantityGroup::Scope::per_region)
+    prefixes.assign(std::begin(kRegionPrefixes), std::end(kRegionPrefixes));
+  if (g.scope == QuantityGroup::Scope::per_intruder) prefixes = roles;
+  std::vector<const Quantity*> columns;
+  for (const Quantity& q : sample_quantities())
+    if (q.group == g.name) columns.push_back(&q);
   CsvTable t;
   t.header = {"t_s"};
-  for (const char* p : kRegionPrefix)
-    for (const char* q : {"particles", "Z", "N", "rattlers", "Z_nr", "R11", "R12", "R22", "rho"})
-      t.header.push_back(std::string(p) + "_" + q);
+  for (const std::string& p : prefixes)
+    for (const Quantity* q : columns)
+      t.header.push_back(p.empty() ? std::string(q->column) : p + "_" + std::string(q->column));
   for (const SampleRecord& s : records) {
-    if (!s.has_contacts) continue;
+    if (!g.valid(s)) continue;
     std::vector<double> row = {s.time};
-    for (const NetworkStats& n : s.network) {
-      const double v[] = {static_cast<double>(n.particles),
-                          n.coordination,
-                          static_cast<double>(n.non_rattlers),
-                          static_cast<double>(n.rattlers),
-                          n.coordination_nr,
-                          n.r11,
-                          n.r12,
-                          n.r22,
-                          n.anisotropy};
-      row.insert(row.end(), std::begin(v), std::end(v));
-    }
+    for (std::size_t k = 0; k < prefixes.size(); ++k)
+      for (const Quantity* q : columns) row.push_back(q->value(s, k));
     t.rows.push_back(std::move(row));
-  }
-  return t;
-}
-
-CsvTable chains_table(const std::vector<SampleRecord>& records) {
-  CsvTable t;
-  t.header = {"t_s",
-              "contacts",
-              "load_bearing",
-              "dissipative",
-              "mean_force_N",
-              "load_bearing_force_fraction",
-              "dissipative_force_fraction",
-              "intruders_connected",
-              "lb_to_left",
-              "lb_to_right",
-              "lb_to_bottom",
-              "lb_to_top"};
-  for (const SampleRecord& s : records) {
-    if (!s.has_contacts) continue;
-    const ChainStats& c = s.chains;
-    t.rows.push_back({s.time, double(c.contacts), double(c.load_bearing), double(c.dissipative),
-                      c.mean_force, c.load_bearing_force_fraction, c.dissipative_force_fraction,
-                      double(c.intruders_connected), double(c.intruder_to_wall[0]),
-                      double(c.intruder_to_wall[1]), double(c.intruder_to_wall[2]),
-                      double(c.intruder_to_wall[3])});
   }
   return t;
 }
@@ -93,24 +66,6 @@ CsvTable trajectory_table(const std::vector<SampleRecord>& records,
   return t;
 }
 
-CsvTable cavity_table(const std::vector<SampleRecord>& records,
-                      const std::vector<std::string>& roles) {
-  CsvTable t;
-  t.header = {"t_s"};
-  for (const std::string& r : roles) {
-    t.header.push_back(r + "_cavity_area_m2");
-    t.header.push_back(r + "_front_phi");
-  }
-  for (const SampleRecord& s : records) {
-    if (!s.has_cavity) continue;
-    std::vector<double> row = {s.time};
-    for (const IntruderCavity& c : s.cavities)
-      row.insert(row.end(), {c.cavity_area, c.front_packing_fraction});
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
-
 }  // namespace
 
 std::vector<std::string> MeasureObserver::table_names() {
@@ -118,8 +73,10 @@ std::vector<std::string> MeasureObserver::table_names() {
 }
 
 std::vector<CsvTable> MeasureObserver::tables() const {
-  return {drag_table(records_, roles_), network_table(records_), chains_table(records_),
-          trajectory_table(records_, roles_, pairs_), cavity_table(records_, roles_)};
+  return {drag_table(records_, roles_), group_table(quantity_group("network"), records_, roles_),
+          group_table(quantity_group("chains"), records_, roles_),
+          trajectory_table(records_, roles_, pairs_),
+          group_table(quantity_group("cavity"), records_, roles_)};
 }
 
 }  // namespace granbox

@@ -5,8 +5,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/doc_blocks.h"
 #include "lattices.h"
 #include "measure/measures.h"
+#include "measure/quantities.h"
 #include "output/snapshot_io.h"
 
 namespace granbox {
@@ -143,6 +145,76 @@ TEST(Observer, AnalyzeRunReproducesTheRunsTables) {
   EXPECT_TRUE(fs::exists(dir / "out" / "fields" / field_file_name(0)));
   EXPECT_TRUE(fs::exists(dir / "out" / "fields" / field_file_name(1000)));
   EXPECT_FALSE(fs::exists(dir / "out" / "fields" / field_file_name(100)));
+}
+
+}  // namespace
+}  // namespace granbox
+
+namespace granbox {
+namespace {
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The rows of measure/quantities.h are what the tables and the summary hold: every summary
+// row's path leads to a time average, every column is in its file's header in row order, and
+// nothing else is (a hand-added column or entry fails here).
+TEST(Quantities, TablesAndSummaryAreTheRows) {
+  const fs::path dir = fs::path(GRANBOX_BINARY_DIR) / "measure_quantities_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  MeasureObserver observer(duo_scene());
+  for (int k = 0; k < 10; ++k) observer.on_sample(sample(k));
+  nlohmann::json summary;
+  observer.finish(summary, dir.string());
+  const nlohmann::json& m = summary["measures"];
+  for (const QuantityGroup& g : quantity_groups()) {
+    SCOPED_TRACE(std::string(g.name));
+    std::vector<std::string> where = {""};
+    if (g.scope == QuantityGroup::Scope::per_region)
+      where.assign(std::begin(kRegionNames), std::end(kRegionNames));
+    if (g.scope == QuantityGroup::Scope::per_intruder) where = observer.roles();
+    std::vector<std::string> prefixes = where;
+    if (g.scope == QuantityGroup::Scope::per_region)
+      prefixes.assign(std::begin(kRegionPrefixes), std::end(kRegionPrefixes));
+    std::string header = "t_s";
+    std::size_t summarised = 0;
+    for (std::size_t k = 0; k < where.size(); ++k)
+      for (const Quantity& q : sample_quantities()) {
+        if (q.group != g.name) continue;
+        header += "," + (prefixes[k].empty() ? "" : prefixes[k] + "_") + std::string(q.column);
+        if (q.summary.empty()) continue;
+        ++summarised;
+        const nlohmann::json* node = &summary;
+        for (const std::string& key : summary_path(q, where[k])) {
+          ASSERT_TRUE(node->contains(key)) << key;
+          node = &(*node)[key];
+        }
+        EXPECT_TRUE((*node)["mean"].is_number());
+      }
+    EXPECT_EQ(first_line(read_text((dir / (std::string(g.name) + ".csv")).string())), header);
+    std::size_t entries = 0;
+    const nlohmann::json& group = m[std::string(g.name)];
+    if (g.scope == QuantityGroup::Scope::cell)
+      entries = group.size();
+    else
+      for (const auto& [name, value] : group.items()) entries += value.size();
+    EXPECT_EQ(entries, summarised);
+  }
+  EXPECT_THROW(summary_quantity("network", "rattlers"), std::out_of_range);  // CSV only
+  EXPECT_EQ(summary_path(summary_quantity("chains", "load_bearing")),
+            (std::vector<std::string>{"measures", "chains", "load_bearing"}));
+}
+
+// docs/measurements.md's quantity table and the report's quantities.json are the rows.
+TEST(Quantities, DocsAndReportDataAreCurrent) {
+  const std::string source = GRANBOX_SOURCE_DIR;
+  const std::string doc = read_text(source + "/docs/measurements.md");
+  ASSERT_FALSE(doc.empty());
+  EXPECT_EQ(regenerate_doc_blocks(doc, "quantities", quantities_markdown), doc)
+      << "run 'granbox quantities --update docs/measurements.md'";
+  EXPECT_EQ(read_text(source + "/python/granbox_report/quantities.json"),
+            quantities_json().dump(2) + "\n")
+      << "run 'granbox quantities --json > python/granbox_report/quantities.json'";
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ TEST(Layering, PrepAndSceneDependOnCoreAndTheRegistryHeaderOnly) {
 // except a sweep starting processes: one run, the sweep, the comparison, the processes.
 TEST(Layering, TheRolesUnderTheCommandLineDoNotReachUp) {
   expect_none(foreign_includes("src/process", {"core", "process"}));
-  expect_none(foreign_includes("src/compare", {"core", "compare"}));
+  expect_none(foreign_includes("src/compare", {"core", "measure", "compare"}));
   expect_none(foreign_includes("src/sweep", {"core", "scene", "process", "sweep"}));
   expect_none(foreign_includes(
       "src/run", {"core", "scene", "prep", "engines", "measure", "output", "render", "run"}));
