@@ -22,7 +22,7 @@
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
 #include "process/process.h"
-#include "run/intruder_table.h"
+#include "run/resumable_csv.h"
 #include "run/run_loop.h"
 #include "scene/scene_io.h"
 
@@ -72,8 +72,8 @@ void verify_checkpoint(const std::string& dir, const Scene& scene, const Packing
   // The files the checkpoint continues must be as it left them.
   for (const ObserverState& o : saved.observers) {
     std::string why;
-    if (o.name == "intruders_csv")
-      why = IntruderTable::check_saved(dir + "/intruders.csv", o.bytes);
+    if (o.name == "intruders_csv") why = ResumableCsv::check_saved(dir + "/intruders.csv", o.bytes);
+    if (o.name == "engine_csv") why = ResumableCsv::check_saved(dir + "/engine.csv", o.bytes);
     if (o.name == "snapshot_files") why = SnapshotFiles::check_saved(dir, o.bytes);
     if (!why.empty()) throw InputError(dir, 0, "", why + "; the run cannot be resumed");
   }

@@ -56,6 +56,10 @@ class Engine {
   // Engine-specific counters for summary.json["engine_diagnostics"] (name, value), e.g. how
   // often box2d split a step. Default: none.
   virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }
+  // What the engine's own bookkeeping counts at this instant (name with its unit, value), one
+  // row of RUN_DIR/engine.csv per sample, e.g. how many grains dem skips as held at rest. The
+  // names are the same at every call. Default: none (no engine.csv).
+  virtual std::vector<std::pair<std::string, double>> census() const { return {}; }
 };
 
 // Builds the engine named scene.run.engine on the given packing (its registry row's factory).

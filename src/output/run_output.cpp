@@ -59,7 +59,8 @@ bool matches(const std::string& pattern, const std::string& name) {
 
 // Every name below is grepped from its writer: run_loop.cpp (summary.json, DONE,
 // checkpoint.bin, failed_state.gbs, NOTE.txt: what a run that could not end says),
-// run_command.cpp (scene.toml, packing.txt), intruder_table (intruders.csv),
+// run_command.cpp (scene.toml, packing.txt), intruder_table (intruders.csv), engine_table
+// (engine.csv),
 // MeasureObserver::table_names() and fields.cpp (field_<step>.gbf), snapshot_io.cpp
 // (snap_<step>.gbs), frames.cpp and render/frame_sink.cpp (frames/frame_<6 digits>.png,
 // frames.mp4, the write probe), lammps_dump.h and vtk_dump.cpp (dumps/), analyze_command.cpp
@@ -83,6 +84,7 @@ const std::vector<Owned> kRenderFrames = {file("frame_#.png"), file(".granbox_wr
 const std::vector<Owned> kRun = {file("scene.toml", kResolvedSceneHeader),
                                  file("packing.txt"),
                                  file("intruders.csv"),
+                                 file("engine.csv"),
                                  file("summary.json"),
                                  file("DONE"),
                                  file("checkpoint.bin"),

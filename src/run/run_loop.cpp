@@ -18,6 +18,7 @@
 #include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
 #include "output/viewer_dumps.h"
+#include "run/engine_table.h"
 #include "run/frames.h"
 #include "run/intruder_table.h"
 #include "scene/scene_io.h"
@@ -95,6 +96,7 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   observers_.push_back(std::move(drag));
   observers_.push_back(std::make_unique<SnapshotFiles>(out_dir_));
   observers_.push_back(std::make_unique<IntruderTable>(out_dir_ + "/intruders.csv", drag_measure));
+  observers_.push_back(std::make_unique<EngineTable>(out_dir_ + "/engine.csv", *engine_));
   MeasureOptions measure_options = default_measure_options(scene_);
   measure_options.field_dir = out_dir_ + "/fields";
   measure_options.table_dir = out_dir_;
@@ -136,18 +138,29 @@ void RunLoop::resume_from_checkpoint() {
   engine_->restore_state(engine_state);
   if (engine_->steps() != state_.step)
     throw std::runtime_error("checkpoint '" + path + "' is inconsistent (step count)");
-  if (state_.observers.size() != observers_.size())
-    throw std::runtime_error("checkpoint '" + path + "' is inconsistent (outputs of the run)");
   max_overlap_ratio_ = state_.max_overlap_ratio;
   max_energy_ratio_ = state_.max_energy_ratio;
   std::filesystem::remove(out_dir_ + "/summary.json");
-  for (std::size_t k = 0; k < observers_.size(); ++k) {
-    if (state_.observers[k].name != observers_[k]->name())
+  // The observers' states in order; engine.csv's may be missing (a checkpoint written before
+  // it existed), and then it starts afresh at the resume.
+  std::size_t saved = 0;
+  for (const auto& observer : observers_) {
+    const bool has =
+        saved < state_.observers.size() && state_.observers[saved].name == observer->name();
+    if (!has) {
+      if (auto* table = dynamic_cast<EngineTable*>(observer.get())) {
+        table->restore_missing(state_.time);
+        continue;
+      }
       throw std::runtime_error("checkpoint '" + path + "' is inconsistent (" +
-                               state_.observers[k].name + " where " + observers_[k]->name() +
-                               " was expected)");
-    observers_[k]->restore_state(state_.observers[k].bytes);
+                               (saved < state_.observers.size() ? state_.observers[saved].name
+                                                                : std::string("nothing")) +
+                               " where " + observer->name() + " was expected)");
+    }
+    observer->restore_state(state_.observers[saved++].bytes);
   }
+  if (saved != state_.observers.size())
+    throw std::runtime_error("checkpoint '" + path + "' is inconsistent (outputs of the run)");
   state_.observers.clear();
   last_checkpoint_time_ = state_.time;
   resumed_ = true;

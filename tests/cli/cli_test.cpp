@@ -4,11 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -242,6 +245,47 @@ TEST(Cli, DemSleepingOnAndOffWriteTheSameBytes) {
     a.erase("wall_time_s"), b.erase("wall_time_s");
     EXPECT_EQ(a.dump(), b.dump()) << mode;
     EXPECT_GT(a["engine_diagnostics"]["disks_at_rest_mean"].get<double>(), 100.0) << mode;
+  }
+  fs::remove_all(dir);
+}
+
+// engine.csv: one row per sample of the engine's census, the columns each engine names, the
+// same sample times as intruders.csv; dem counts grains at rest, box2d its awake ones.
+TEST(Cli, EngineCsvHoldsTheCensusOfEverySample) {
+  const fs::path dir = temp_dir("engine_csv");
+  const std::string common =
+      kScenes +
+      "/small.toml --set run.duration=0.1 --set run.drag_skip=0 "
+      "--set run.sample_interval=0.02 --set output.frames_interval=0 --quiet";
+  const std::map<std::string, std::string> columns = {
+      {"dem", "t_s,step,disks_at_rest,disks,contact_slots,list_rebuilds"},
+      {"box2d", "t_s,step,awake_bodies,frozen_bodies,disks,touching_contacts,awake_held"}};
+  for (const auto& [engine, header] : columns) {
+    const fs::path out = dir / engine;
+    ASSERT_EQ(granbox("run " + common + " --engine " + engine + " -o " + out.string()).exit_code,
+              0);
+    std::istringstream rows(slurp(out / "engine.csv"));
+    std::string line;
+    std::getline(rows, line);
+    EXPECT_EQ(line, header) << engine;
+    std::set<std::string> times;
+    double most = 0.0;
+    while (std::getline(rows, line)) {
+      times.insert(line.substr(0, line.find(',')));
+      std::istringstream cells(line);
+      std::vector<double> v;
+      for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+      ASSERT_EQ(v.size(),
+                static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1));
+      EXPECT_EQ(v[engine == "dem" ? 3 : 4], 484.0) << engine << ": disks";  // small.toml's cell
+      most = std::max(most, v[2]);
+    }
+    std::set<std::string> sampled;
+    std::istringstream intruders(slurp(out / "intruders.csv"));
+    std::getline(intruders, line);
+    while (std::getline(intruders, line)) sampled.insert(line.substr(0, line.find(',')));
+    EXPECT_EQ(times, sampled) << engine;
+    EXPECT_GT(most, 100.0) << engine;  // dem: grains at rest; box2d: awake grains
   }
   fs::remove_all(dir);
 }

@@ -226,6 +226,15 @@ std::vector<std::pair<std::string, double>> Box2dEngineImpl::diagnostics() const
           {"frozen_at_end", world_stats().frozen_bodies}};
 }
 
+std::vector<std::pair<std::string, double>> Box2dEngineImpl::census() const {
+  const Box2dWorldStats s = world_stats();
+  return {{"awake_bodies", double(s.awake_bodies)},
+          {"frozen_bodies", double(s.frozen_bodies)},
+          {"disks", double(disks_.size())},
+          {"touching_contacts", double(s.touching_contacts)},
+          {"awake_held", double(s.awake_held)}};
+}
+
 Box2dWorldStats Box2dEngineImpl::world_stats() const {
   Box2dWorldStats stats;
   stats.contacts = world_->GetContactCount();

@@ -30,6 +30,7 @@ class Box2dEngineImpl final : public Box2dEngine {
 
   Box2dCapCounters cap_counters() const override { return caps_; }
   std::vector<std::pair<std::string, double>> diagnostics() const override;
+  std::vector<std::pair<std::string, double>> census() const override;
   Box2dProfile profile() const override { return profile_; }
   Box2dWorldStats world_stats() const override;
   void set_velocity(int body, const Vec2& velocity, double omega) override;

@@ -117,6 +117,14 @@ std::vector<std::pair<std::string, double>> DemEngine::diagnostics() const {
           {"disks_at_rest_at_end", d(at_rest_last_)}};
 }
 
+std::vector<std::pair<std::string, double>> DemEngine::census() const {
+  const auto d = [](std::int64_t v) { return static_cast<double>(v); };
+  return {{"disks_at_rest", d(at_rest_last_)},
+          {"disks", d(p_.count)},
+          {"contact_slots", d(list_.size())},
+          {"list_rebuilds", d(rebuilds_)}};
+}
+
 }  // namespace dem
 
 std::unique_ptr<Engine> make_dem_engine(const Scene &scene, const Packing &packing) {

@@ -45,6 +45,7 @@ class DemEngine final : public Engine {
   DemEngineInfo info() const;
   void set_basal_torque(bool enabled) { basal_torque_ = enabled, full_pass_ = true; }
   std::vector<std::pair<std::string, double>> diagnostics() const override;
+  std::vector<std::pair<std::string, double>> census() const override;
   // Sets v_n; stored is v_{n+1/2} = v_n + (dt/2) F_n / m.
   void set_velocity(int body_id, const Vec2 &velocity, double omega);
 
