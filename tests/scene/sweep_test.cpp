@@ -294,7 +294,8 @@ TEST(Series, PaperSeriesHaveThePapersCases) {
                                                        {"sensitivity.toml", 4},
                                                        {"thrust_map.toml", 48},
                                                        {"velocity_decisive.toml", 48},
-                                                       {"velocity_decisive_long.toml", 48}};
+                                                       {"velocity_decisive_long.toml", 48},
+                                                       {"dt_study.toml", 12}};
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
