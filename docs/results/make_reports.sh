@@ -129,9 +129,9 @@ if have thrust_map; then
 fi
 trans=$(for g in single IV_dy1.88 IV_dy3.0 III; do for f in 0.14 0.16 0.18 0.2 0.25 0.3 0.4; do
   printf "%s," "${g}_thrust=$f"; done; done)
-if have thrust_map thrust_map_seed2; then
+if have thrust_map thrust_map_seed2 thrust_map_seed3; then
   "$G" report "$R/thrust_map" $(some thrust_map_seed2 thrust_map_seed3) --cases "${trans%,}" \
-    -o "$OUT/thrust_map_seeds_1-2"
+    -o "$OUT/thrust_map_seeds_1-3"
 fi
 if have thrust_map thrust_map_box2d; then
   "$G" report "$R/thrust_map" $(some thrust_map_box2d thrust_map_box2d_fast) \
