@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -50,10 +51,26 @@ TEST(ComparePaper, TrioThrustReachesTheFarWallOnBothEngines) {
   expect_completed(j, "far_wall");
 }
 
+// The drag and the moving region's network agree; the whole cell's Z and the load-bearing
+// share are the documented engine differences (docs/results/README.md, the single intruder on
+// both engines: box2d counts touching pairs, dem overlaps, over a cell mostly at rest), which
+// compare reports as disagreements: the test holds that they are the only ones.
 TEST(ComparePaper, SingleIntruderDragAgreesOverTheFirst20s) {
   const nlohmann::json j = compare("single_velocity", "--set run.duration=20.0");
   expect_completed(j, "duration");
-  EXPECT_EQ(j.value("verdict", ""), "agree");
+  std::map<std::string, bool> agrees;
+  for (const nlohmann::json& q : j["quantities"])
+    if (q.value("judged", false)) agrees[q.value("name", "")] = q.value("agrees", false);
+  for (const char* name : {"drag, intruder 0", "Z, moving ROI", "N, moving ROI", "rho, moving ROI",
+                           "rho, cell", "cavity area, intruder"}) {
+    ASSERT_TRUE(agrees.count(name)) << name;
+    EXPECT_TRUE(agrees[name]) << name;
+  }
+  for (const auto& [name, ok] : agrees) {
+    if (!ok) {
+      EXPECT_TRUE(name == "Z, cell" || name == "load-bearing share of contacts") << name;
+    }
+  }
 }
 
 }  // namespace
