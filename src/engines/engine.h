@@ -4,6 +4,7 @@
 // registry (engines/registry.h).
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -50,8 +51,12 @@ class Engine {
   // and packing. What a restored run guarantees is the engine's to state (docs). Engines
   // without support keep these defaults, which throw std::runtime_error.
   virtual bool supports_checkpoints() const { return false; }
-  virtual std::string save_state() const;
-  virtual void restore_state(const std::string& bytes);
+  virtual std::string save_state() const {
+    throw std::runtime_error("the " + std::string(name()) + " engine cannot write checkpoints");
+  }
+  virtual void restore_state(const std::string& /*bytes*/) {
+    throw std::runtime_error("the " + std::string(name()) + " engine cannot resume checkpoints");
+  }
 
   // Engine-specific counters for summary.json["engine_diagnostics"] (name, value), e.g. how
   // often box2d split a step. Default: none.

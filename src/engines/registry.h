@@ -1,6 +1,6 @@
 #pragma once
 // The engine registry as the rest of granbox sees it: one row per engine (kEngines in
-// engine.cpp) with its name, factory, the names of its laws and its scene checks. This header
+// registry.cpp) with its name, factory, the names of its laws and its scene checks. This header
 // names no engine type (only core's Scene and Packing), so the scene reader uses it to accept
 // engine and law names and to refuse a scene the chosen engine cannot run, with the file's
 // line, before anything is prepared or written.

@@ -1,4 +1,4 @@
-#include "engines/engine.h"
+#include "engines/registry.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include "core/number_text.h"
 #include "engines/box2d/box2d_engine.h"
 #include "engines/dem/dem_engine.h"
-#include "engines/registry.h"
+#include "engines/engine.h"
 
 namespace granbox {
 namespace {
@@ -103,14 +103,6 @@ void check_steps_and_speed(const EngineRow& row, const Scene& s, SceneFindings& 
 }
 
 }  // namespace
-
-std::string Engine::save_state() const {
-  throw std::runtime_error("the " + std::string(name()) + " engine cannot write checkpoints");
-}
-
-void Engine::restore_state(const std::string&) {
-  throw std::runtime_error("the " + std::string(name()) + " engine cannot resume checkpoints");
-}
 
 std::span<const EngineRow> engine_rows() { return kEngines; }
 
