@@ -1,6 +1,7 @@
 // check and prepare: read a scene, validate it, print or save what it resolves to.
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "app/commands.h"
@@ -70,27 +71,40 @@ int check_command(const SceneArgs& args, const std::string& check_case) {
   }
 }
 
-int keys_command(const std::string& update_file) {
-  if (update_file.empty()) {
-    std::cout << scene_keys_reference();
-    return 0;
-  }
+namespace {
+
+// Regenerates the generated tables of a Markdown file in place (`regenerate` throws
+// std::invalid_argument for a bad block); exit 2 with the file and line when it cannot.
+int update_doc_file(const std::string& file, const std::string& what,
+                    const std::function<std::string(const std::string&)>& regenerate) {
   try {
-    const std::string text = read_scene_text(update_file, "Markdown");
-    const std::string updated = regenerate_key_blocks(text);
-    for (const std::string& path : tables_without_block(updated))
-      std::cerr << "warning: " << update_file << " has no key block for [" << path << "]\n";
-    if (updated != text) write_file_atomic(update_file, updated);
-    std::cerr << update_file << ": " << (updated == text ? "current" : "key tables regenerated")
-              << "\n";
+    const std::string text = read_scene_text(file, "Markdown");
+    const std::string updated = regenerate(text);
+    if (updated != text) write_file_atomic(file, updated);
+    std::cerr << file << ": " << (updated == text ? "current" : what + " regenerated") << "\n";
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << update_file << ": " << e.what() << "\n";
+    std::cerr << "error: " << file << ": " << e.what() << "\n";
     return 2;
   }
+}
+
+}  // namespace
+
+int keys_command(const std::string& update_file) {
+  if (update_file.empty()) {
+    std::cout << scene_keys_reference();
+    return 0;
+  }
+  return update_doc_file(update_file, "key tables", [&](const std::string& text) {
+    const std::string updated = regenerate_key_blocks(text);
+    for (const std::string& path : tables_without_block(updated))
+      std::cerr << "warning: " << update_file << " has no key block for [" << path << "]\n";
+    return updated;
+  });
 }
 
 int quantities_command(bool json, const std::string& update_file) {
@@ -104,20 +118,9 @@ int quantities_command(bool json, const std::string& update_file) {
     }
     return 0;
   }
-  try {
-    const std::string text = read_scene_text(update_file, "Markdown");
-    const std::string updated = regenerate_doc_blocks(text, "quantities", quantities_markdown);
-    if (updated != text) write_file_atomic(update_file, updated);
-    std::cerr << update_file << ": "
-              << (updated == text ? "current" : "quantity tables regenerated") << "\n";
-    return 0;
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << update_file << ": " << e.what() << "\n";
-    return 2;
-  }
+  return update_doc_file(update_file, "quantity tables", [](const std::string& text) {
+    return regenerate_doc_blocks(text, "quantities", quantities_markdown);
+  });
 }
 
 int prepare_command(const SceneArgs& args, const std::string& packing_path, bool force) {

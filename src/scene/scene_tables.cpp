@@ -593,18 +593,14 @@ std::vector<SceneTable> make_scene_tables() {
   t.push_back(
       bind("pairs", Table<Scene>{}, [](auto& s) -> auto& { return s; },
            {"grain_grain", "grain_intruder", "grain_wall", "intruder_intruder", "intruder_wall"}));
-  t.push_back(bind(
-      "pairs.grain_grain", pair_table(), [](auto& s) -> auto& { return s.pairs.grain_grain; }));
-  t.push_back(bind(
-      "pairs.grain_intruder", pair_table(),
-      [](auto& s) -> auto& { return s.pairs.grain_intruder; }));
-  t.push_back(bind(
-      "pairs.grain_wall", pair_table(), [](auto& s) -> auto& { return s.pairs.grain_wall; }));
-  t.push_back(bind(
-      "pairs.intruder_intruder", pair_table(),
-      [](auto& s) -> auto& { return s.pairs.intruder_intruder; }));
-  t.push_back(bind(
-      "pairs.intruder_wall", pair_table(), [](auto& s) -> auto& { return s.pairs.intruder_wall; }));
+  for (const auto& [name, pair] : {std::pair{"grain_grain", &PairTable::grain_grain},
+                                   std::pair{"grain_intruder", &PairTable::grain_intruder},
+                                   std::pair{"grain_wall", &PairTable::grain_wall},
+                                   std::pair{"intruder_intruder", &PairTable::intruder_intruder},
+                                   std::pair{"intruder_wall", &PairTable::intruder_wall}})
+    t.push_back(bind(
+        std::string("pairs.") + name,
+        pair_table(), [pair](auto& s) -> auto& { return s.pairs.*pair; }));
   t.push_back(bind("basal", basal_table(), [](auto& s) -> auto& { return s.basal; },
                    {"grain", "intruder"}));
   t.push_back(bind(
