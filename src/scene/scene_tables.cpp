@@ -593,14 +593,19 @@ std::vector<SceneTable> make_scene_tables() {
   t.push_back(
       bind("pairs", Table<Scene>{}, [](auto& s) -> auto& { return s; },
            {"grain_grain", "grain_intruder", "grain_wall", "intruder_intruder", "intruder_wall"}));
-  for (const auto& [name, pair] : {std::pair{"grain_grain", &PairTable::grain_grain},
-                                   std::pair{"grain_intruder", &PairTable::grain_intruder},
-                                   std::pair{"grain_wall", &PairTable::grain_wall},
-                                   std::pair{"intruder_intruder", &PairTable::intruder_intruder},
-                                   std::pair{"intruder_wall", &PairTable::intruder_wall}})
+  // (Not a structured binding: clang 15 cannot capture one in the lambda.)
+  const std::pair<const char*, PairCoefficients PairTable::*> pairs[] = {
+      {"grain_grain", &PairTable::grain_grain},
+      {"grain_intruder", &PairTable::grain_intruder},
+      {"grain_wall", &PairTable::grain_wall},
+      {"intruder_intruder", &PairTable::intruder_intruder},
+      {"intruder_wall", &PairTable::intruder_wall}};
+  for (const auto& entry : pairs) {
+    PairCoefficients PairTable::*member = entry.second;
     t.push_back(bind(
-        std::string("pairs.") + name,
-        pair_table(), [pair](auto& s) -> auto& { return s.pairs.*pair; }));
+        std::string("pairs.") + entry.first,
+        pair_table(), [member](auto& s) -> auto& { return s.pairs.*member; }));
+  }
   t.push_back(bind("basal", basal_table(), [](auto& s) -> auto& { return s.basal; },
                    {"grain", "intruder"}));
   t.push_back(bind(
