@@ -2,7 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_package(ZLIB REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_library(granbox_render STATIC
   palette.cpp
@@ -18,8 +18,8 @@ add_library(granbox_render STATIC
   frame_schedule.cpp)
 target_include_directories(granbox_render PUBLIC ${PROJECT_SOURCE_DIR})
 # stb_easy_font is header-only (static functions), so only stb's include directory is taken
-# from pkg-config, not libstb.so. PNG files are written with zlib directly (render/png.cpp).
+# from pkg-config, not libstb.so. PNG files are written with libdeflate directly (render/png.cpp).
 target_include_directories(granbox_render PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(granbox_render
   PUBLIC granbox_core Threads::Threads
-  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBDEFLATE)

@@ -1,6 +1,6 @@
 #include "render/png.h"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -26,8 +26,7 @@ void end_chunk(std::vector<std::uint8_t>& out, std::size_t start) {
   const std::size_t data_length = out.size() - start - 8;
   for (int k = 0; k < 4; ++k)
     out[start + k] = static_cast<std::uint8_t>(data_length >> (24 - 8 * k));
-  const uLong crc = crc32(0L, out.data() + start + 4, static_cast<uInt>(data_length + 4));
-  put_u32(out, static_cast<std::uint32_t>(crc));
+  put_u32(out, libdeflate_crc32(0, out.data() + start + 4, data_length + 4));
 }
 
 std::size_t begin_chunk(std::vector<std::uint8_t>& out, const char type[4]) {
@@ -37,32 +36,38 @@ std::size_t begin_chunk(std::vector<std::uint8_t>& out, const char type[4]) {
   return start;
 }
 
-// Appends the zlib stream of the image rows, each preceded by filter type 0 (none). Rendered
-// frames are mostly flat colour, so LZ77 finds the repeats without a row filter; this measured
-// both faster and smaller than per-row filter selection (bench/RESULTS.md, "renderer").
+// Appends the zlib stream of the image rows, each preceded by filter type 0 (none), made by
+// libdeflate in one call. Rendered frames are mostly flat colour, so LZ77 finds the repeats
+// without a row filter; this measured both faster and smaller than per-row filter selection,
+// and libdeflate at level 1 takes about half zlib's time at level 1 for a file 5 % larger
+// (bench/RESULTS.md, "renderer").
 void append_image_data(std::vector<std::uint8_t>& out, const Image& image, int level) {
-  z_stream z{};
-  if (deflateInit2(&z, level, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("encode_png: zlib initialisation failed");
+  // The rows with their filter bytes, and one compressor per level, kept per thread: a
+  // FrameSink worker encodes frame after frame of one size without allocating again.
+  thread_local std::vector<std::uint8_t> rows;
+  thread_local std::vector<libdeflate_compressor*> compressors(10, nullptr);
+  thread_local struct Release {
+    ~Release() {
+      for (libdeflate_compressor*& c : compressors)
+        if (c) libdeflate_free_compressor(c);
+    }
+  } release;
+  (void)release;
+  libdeflate_compressor*& compressor = compressors[static_cast<std::size_t>(level)];
+  if (!compressor) compressor = libdeflate_alloc_compressor(level);
+  if (!compressor) throw std::runtime_error("encode_png: cannot allocate a compressor");
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
-  const std::size_t start = out.size();
-  out.resize(start + deflateBound(&z, static_cast<uLong>((row_bytes + 1) * image.height)));
-  z.next_out = out.data() + start;
-  z.avail_out = static_cast<uInt>(out.size() - start);
-  std::uint8_t filter_none = 0;
-  int status = Z_OK;
-  for (int y = 0; y < image.height && status == Z_OK; ++y) {
-    z.next_in = &filter_none;
-    z.avail_in = 1;
-    status = deflate(&z, Z_NO_FLUSH);
-    z.next_in = const_cast<std::uint8_t*>(image.rgb.data() + y * row_bytes);
-    z.avail_in = static_cast<uInt>(row_bytes);
-    if (status == Z_OK) status = deflate(&z, Z_NO_FLUSH);
+  rows.resize((row_bytes + 1) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* row = rows.data() + static_cast<std::size_t>(y) * (row_bytes + 1);
+    row[0] = 0;
+    std::memcpy(row + 1, image.rgb.data() + static_cast<std::size_t>(y) * row_bytes, row_bytes);
   }
-  if (status == Z_OK) status = deflate(&z, Z_FINISH);
-  const std::size_t produced = z.total_out;
-  deflateEnd(&z);
-  if (status != Z_STREAM_END) throw std::runtime_error("encode_png: zlib compression failed");
+  const std::size_t start = out.size();
+  out.resize(start + libdeflate_zlib_compress_bound(compressor, rows.size()));
+  const std::size_t produced = libdeflate_zlib_compress(compressor, rows.data(), rows.size(),
+                                                        out.data() + start, out.size() - start);
+  if (produced == 0) throw std::runtime_error("encode_png: compression failed");
   out.resize(start + produced);
 }
 

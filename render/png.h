@@ -1,5 +1,5 @@
 #pragma once
-// PNG encoding (8-bit RGB, unfiltered rows, one zlib stream at a fast level).
+// PNG encoding (8-bit RGB, unfiltered rows, one zlib stream made by libdeflate at a fast level).
 #include <cstdint>
 #include <filesystem>
 #include <vector>

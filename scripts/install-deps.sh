@@ -10,7 +10,7 @@ pkgs=(
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev libstb-dev zlib1g-dev
+  libosmesa6-dev libstb-dev libdeflate-dev
   python3 python3-matplotlib
 )
 missing=()
