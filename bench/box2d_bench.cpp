@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engines/box2d/box2d_engine.h"
+#include "engines/box2d/box2d_settings.h"
 #include "prep/packing_prep.h"
 #include "scene/scene_io.h"
 
@@ -143,9 +144,9 @@ RunResult run_once(const granbox::Scene& scene, const granbox::Packing& packing,
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   granbox::Scene scene = granbox::read_scene_file(o.scene, o.overrides);
-  if (o.sleep >= 0) scene.run.box2d.allow_sleeping = o.sleep != 0;
+  if (o.sleep >= 0) box2d_settings(scene.run).allow_sleeping = o.sleep != 0;
   const granbox::Packing packing = packing_for(scene, o.packing);
-  const granbox::Box2dSettings& b = scene.run.box2d;
+  const granbox::Box2dSettings& b = box2d_settings(scene.run);
   std::printf(
       "%s: %zu disks, dt %.3g s, %d velocity / %d position iterations, sleeping %s, "
       "%d warm-up + %d timed steps\n",

@@ -22,6 +22,7 @@
 #include "core/scene.h"
 #include "core/snapshot.h"
 #include "engines/dem/dem_engine.h"
+#include "engines/dem/dem_settings.h"
 #include "peers/lattice_packing.h"
 #include "prep/packing_prep.h"
 
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
   const std::string source = argc > 6 ? argv[6] : "lattice";
   scene.grains.packing_fraction = 0.76;
   scene.run.seed = 1;
-  scene.run.dem.sleeping = argc > 7 && std::atoi(argv[7]) != 0;
+  dem_settings(scene.run).sleeping = argc > 7 && std::atoi(argv[7]) != 0;
   const Packing packing =
       source == "lattice"
           ? dem_bench::relaxed(scene, dem_bench::lattice_at_fraction(scene, 0.76, 1), 3000,
@@ -86,8 +87,8 @@ int main(int argc, char** argv) {
   std::printf(
       "dem_bench: %s packing, %.0f disks, phi = %.3f, dt = %g s, %d timed steps after %d "
       "warm-up, sleeping %s\n",
-      source.c_str(), n, packing.packing_fraction(), scene.run.dem.dt, steps, warmup,
-      scene.run.dem.sleeping ? "on" : "off");
+      source.c_str(), n, packing.packing_fraction(), dem_settings(scene.run).dt, steps, warmup,
+      dem_settings(scene.run).sleeping ? "on" : "off");
   std::printf(
       "| threads | wall s | CPU s | particle-steps / wall s | particle-steps / CPU s | "
       "rebuilds | memory B/particle |\n|---|---|---|---|---|---|---|\n");

@@ -11,6 +11,7 @@
 
 #include "core/scene.h"
 #include "engines/dem/dem_engine.h"
+#include "engines/dem/dem_settings.h"
 #include "peers/lattice_packing.h"
 
 namespace {
@@ -23,7 +24,7 @@ Scene peer_scene(double cell) {
   s.cell = {cell, cell, false};
   s.intruders.start = Vec2(cell / 4, cell / 2);
   s.driving = {DrivingMode::velocity, 2.7e-3, 0.8, true};
-  s.run.dem.inertia_factor = 0.4;  // LIGGGHTS integrates spheres
+  dem_settings(s.run).inertia_factor = 0.4;  // LIGGGHTS integrates spheres
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "core/rayleigh.h"
 #include "measure/quantities.h"
 #include "prep/packing_prep.h"
+#include "scene/engine_catalogue.h"
 #include "scene/scene_format_doc.h"
 #include "scene/scene_io.h"
 #include "scene/sweep.h"
@@ -60,10 +61,16 @@ int check_command(const SceneArgs& args, const std::string& check_case) {
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     std::cout << write_scene_toml(scene);
     const double rayleigh = scene_rayleigh_time(scene);
-    std::fprintf(
-        stderr, "%s: ok; Rayleigh time %.4g s, dem dt = %.3g s (%.1f%% of it), box2d dt = %.3g s\n",
-        args.scene_path.c_str(), rayleigh, scene.run.dem.dt, 100.0 * scene.run.dem.dt / rayleigh,
-        scene.run.box2d.dt);
+    std::string steps;  // each engine's step on this scene, against the Rayleigh time
+    for (const EngineRow& e : engine_rows()) {
+      char text[128];
+      const double dt = e.time_step(scene);
+      std::snprintf(text, sizeof text, ", %.*s dt = %.3g s (%.1f%% of it)",
+                    static_cast<int>(e.name.size()), e.name.data(), dt, 100.0 * dt / rayleigh);
+      steps += text;
+    }
+    std::fprintf(stderr, "%s: ok; Rayleigh time %.4g s%s\n", args.scene_path.c_str(), rayleigh,
+                 steps.c_str());
     return 0;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/engine_settings.h"
 #include "core/material.h"
 #include "core/vec2.h"
 
@@ -87,47 +88,6 @@ struct BasalSpec {
   bool operator==(const BasalSpec&) const = default;  // every field
 };
 
-struct Box2dSettings {
-  double dt = 2.0e-4;                   // Box2D step (one b2World::Step), s
-  int velocity_iterations = 30;         // velocity-solver iterations per step
-  int position_iterations = 10;         // position-correction iterations per step
-  double restitution_threshold = 1e-3;  // normal approach speed below which contacts are
-                                        // inelastic (Box2D restitution threshold), m/s
-  bool warm_starting = true;            // reuse last step's impulses as the solver's start
-  bool allow_sleeping = true;           // clusters at rest for 0.5 s sleep until touched
-                                        // (Box2D islands; exact for bodies held at rest)
-  // Sub-steps: a step is split into n equal Box2D steps so that the fastest body moves at
-  // most substep_motion small-grain radii per Box2D step (a rigid contact is found only once
-  // the disks overlap, so this bounds the penetration of an impact). n <= max_substeps.
-  double substep_motion = 0.1;  // small-grain radii per Box2D step, non-dimensional
-  int max_substeps = 64;        // upper bound of n per step
-  // Freezing (docs/box2d-engine.md, Freezing): a grain that the plate has held at rest for
-  // freeze_time (slip speed below freeze_speed v', basal joint below freeze_load of its static
-  // capacity) becomes a static body and leaves the solve; it thaws as soon as its contacts
-  // load it above freeze_load of that capacity, or a body whose momentum could exceed it
-  // comes near. Box2D's own sleeping needs a whole island at rest, which the region connected
-  // to a moving intruder never is. freeze_time = 0 turns freezing off.
-  double freeze_time = 0.0;   // s
-  double freeze_speed = 0.1;  // fraction of basal.threshold_speed, non-dimensional
-  double freeze_load = 0.99;  // held: plate joint below this fraction of mu_s m g, non-dim.
-  double thaw_load = 1.0;     // thaw: contacts above this fraction of mu_s m g, non-dim.
-
-  bool operator==(const Box2dSettings&) const = default;  // every field
-};
-
-struct DemSettings {
-  double dt = 3.2e-6;                // time step, s
-  std::string normal_law = "hertz";  // registered normal law ("hertz", "hertz_disk")
-  double skin = 0.0005;              // Verlet-list skin, m
-  double inertia_factor = 0.5;       // I = factor m r^2: 0.5 flat disk; 0.4 matches LIGGGHTS
-                                     // spheres, non-dimensional
-  // Skip the disks the plate holds at rest and the contacts between them while nothing that
-  // could change them moves (exact: on and off give the same bytes; docs/dem-engine.md).
-  bool sleeping = true;
-
-  bool operator==(const DemSettings&) const = default;  // every field
-};
-
 struct RunSpec {
   std::string engine = "box2d";  // "box2d" or "dem"
   double duration = 10.0;        // simulated time, s (maximum, whatever end condition)
@@ -141,8 +101,9 @@ struct RunSpec {
   std::uint64_t seed = 1;            // seed of the packing generator
   int threads = 1;                   // worker threads (dem engine)
   double drag_skip = 0.0;            // start-up time excluded from time averages, s
-  Box2dSettings box2d;
-  DemSettings dem;
+  // run.<engine>.*: each engine's settings, its struct and key table in its own folder
+  // (engines/box2d/box2d_settings.h, engines/dem/dem_settings.h).
+  EngineSettings engines;
 
   bool operator==(const RunSpec&) const = default;  // every field
 };

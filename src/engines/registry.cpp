@@ -1,139 +1,43 @@
 #include "engines/registry.h"
 
-#include <cmath>
 #include <stdexcept>
 
-#include "core/number_text.h"
 #include "engines/box2d/box2d_engine.h"
+#include "engines/box2d/box2d_settings.h"
 #include "engines/dem/dem_engine.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/engine.h"
+#include "scene/key_table.h"
 
 namespace granbox {
 namespace {
 
-// The registry: adding an engine is its folder and one row here; the scene reader, the
-// checks that run before a run directory is touched and make_engine all read these rows.
+// The registry: adding an engine is its folder and one row here; the scene reader (through
+// scene/engine_catalogue.h), the checks that run before a run directory is touched and
+// make_engine all read these rows.
 constexpr EngineRow kEngines[] = {
     {.name = "box2d",
      .make = &make_box2d_engine,
      .normal_laws = nullptr,
      .no_periodic_reason = "has no periodic boundaries (Box2D cannot connect contacts across the "
                            "seam)",
-     .time_step = [](const Scene& s) { return s.run.box2d.dt; },
-     .check = nullptr},
+     .time_step = [](const Scene& s) { return box2d_settings(s.run).dt; },
+     .check = nullptr,
+     .settings_table = &box2d_settings_table},
     {.name = "dem",
      .make = &make_dem_engine,
      .normal_laws = &dem_normal_law_names,
      .no_periodic_reason = "",
-     .time_step = [](const Scene& s) { return s.run.dem.dt; },
-     .check = &check_dem_scene},
+     .time_step = [](const Scene& s) { return dem_settings(s.run).dt; },
+     .check = &check_dem_scene,
+     .settings_table = &dem_settings_table},
 };
 
-std::string periodic_engines() {
-  std::string names;
-  for (const EngineRow& e : kEngines)
-    if (e.no_periodic_reason.empty())
-      names += (names.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
-  return names;
-}
-
-// A run takes whole steps of the engine's time step and counts them in a double-precision
-// clock; beyond 2^52 steps t + dt no longer advances by dt.
-constexpr double kMaxSteps = 4503599627370496.0;  // 2^52
-
-// What every engine needs of a scene's times and speeds: at least one step, a step count a
-// clock can follow, and an imposed speed below the grains' elastic wave speed (no contact can
-// follow a faster body; the runaway check stops any body above it) that moves the intruders by
-// less than a small grain's radius per step.
-void check_steps_and_speed(const EngineRow& row, const Scene& s, SceneFindings& findings) {
-  const double dt = row.time_step(s);
-  const std::string dt_key = "run." + std::string(row.name) + ".dt";
-  if (dt > s.run.duration) {
-    findings.refusals.push_back(
-        {dt_key,
-         dt_key + " = " + format_plain(dt) + " s is longer than run.duration = " +
-             format_plain(s.run.duration) + " s: the run would take no step",
-         "run.duration"});
-    return;
-  }
-  if (s.run.duration / dt > kMaxSteps) {
-    findings.refusals.push_back(
-        {"run.duration",
-         "run.duration / " + dt_key + " = " + format_short(s.run.duration / dt) +
-             " steps: more than 2^52 (" + format_short(kMaxSteps) +
-             "), which a double-precision clock cannot count; shorten run.duration or "
-             "lengthen the step",
-         dt_key});
-    return;
-  }
-  const Material& m = s.grains.material;
-  const double wave = std::sqrt(m.youngs_modulus / m.density);
-  if (s.driving.mode == DrivingMode::thrust) {
-    // One step of the thrust alone must not take an intruder past the wave speed.
-    const double r = 0.5 * s.intruders.diameter;
-    const double mass = s.intruders.material.density * M_PI * r * r * s.intruders.height;
-    const double gain = std::abs(s.driving.thrust) * dt / mass;
-    if (gain >= wave)
-      findings.refusals.push_back({"driving.thrust",
-                                   "driving.thrust = " + format_plain(s.driving.thrust) +
-                                       " N accelerates an intruder (" + format_short(mass) +
-                                       " kg) by " + format_short(gain) + " m/s in one step of " +
-                                       dt_key + ", beyond the elastic wave speed of the grains (" +
-                                       format_short(wave) + " m/s): no step can follow it",
-                                   dt_key});
-    return;
-  }
-  const double v = std::abs(s.driving.velocity);
-  if (v >= wave) {
-    findings.refusals.push_back(
-        {"driving.velocity", "driving.velocity = " + format_plain(s.driving.velocity) +
-                                 " m/s is not below the elastic wave speed of the grains (" +
-                                 format_short(wave) + " m/s): no contact can follow it"});
-    return;
-  }
-  const double radius = 0.5 * std::min(s.grains.small_diameter, s.grains.large_diameter);
-  if (v * dt > radius)
-    findings.refusals.push_back({"driving.velocity",
-                                 "driving.velocity = " + format_plain(s.driving.velocity) +
-                                     " m/s moves the intruders " + format_short(v * dt) +
-                                     " m per step of " + dt_key + " = " + format_plain(dt) +
-                                     " s, more than a small grain's radius (" +
-                                     format_short(radius) + " m): they would pass through grains",
-                                 dt_key});
-}
+// The rows reach the scene format before main runs (granbox_engines is linked whole, so this
+// initialiser is in every program that links it).
+const bool registered = (register_engine_rows(kEngines), true);
 
 }  // namespace
-
-std::span<const EngineRow> engine_rows() { return kEngines; }
-
-const EngineRow* find_engine(std::string_view name) {
-  for (const EngineRow& e : kEngines)
-    if (name == e.name) return &e;
-  return nullptr;
-}
-
-std::vector<std::string_view> engine_names() {
-  std::vector<std::string_view> names;
-  for (const EngineRow& e : kEngines) names.push_back(e.name);
-  return names;
-}
-
-SceneFindings check_scene_for_engine(const Scene& scene) {
-  SceneFindings findings;
-  const EngineRow* row = find_engine(scene.run.engine);
-  if (!row) {
-    findings.refusals.push_back({"run.engine", "unknown engine \"" + scene.run.engine + "\""});
-    return findings;
-  }
-  if (scene.cell.periodic_x && !row->no_periodic_reason.empty())
-    findings.refusals.push_back(
-        {"cell.periodic_x",
-         "the " + std::string(row->name) + " engine " + std::string(row->no_periodic_reason) +
-             "; use walls (cell.periodic_x = false) or run.engine = " + periodic_engines()});
-  check_steps_and_speed(*row, scene, findings);
-  if (row->check && findings.refusals.empty()) row->check(scene, findings);
-  return findings;
-}
 
 std::unique_ptr<Engine> make_engine(const Scene& scene, const Packing& packing) {
   if (const EngineRow* row = find_engine(scene.run.engine)) return row->make(scene, packing);

@@ -1,4 +1,5 @@
 add_library(granbox_scene STATIC
+  engine_catalogue.cpp
   key_table.cpp
   nearest_name.cpp
   scene_document.cpp
@@ -11,7 +12,6 @@ add_library(granbox_scene STATIC
   scene_writer.cpp
   sweep.cpp
   toml_access.cpp)
-# The reader takes engine and law names and the engines' scene checks from the engine registry
-# (engines/registry.h names no engine type; the rows link the engines in).
-target_link_libraries(granbox_scene PUBLIC granbox_core PRIVATE granbox_engines
-  tomlplusplus::tomlplusplus)
+# The reader takes the engines' names, key tables and scene checks from the rows the engine
+# registry registers (engine_catalogue.h); the scene library names and links no engine.
+target_link_libraries(granbox_scene PUBLIC granbox_core PRIVATE tomlplusplus::tomlplusplus)

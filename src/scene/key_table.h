@@ -53,7 +53,7 @@ std::string quoted(const std::string& s);
 std::string names_text(const std::vector<std::string_view>& names);  // "\"a\", \"b\" or \"c\""
 std::string toml_key(const std::string& key);  // bare when it can be, else quoted
 
-// Row builders. `at` is a pointer to a data member (&DemSettings::dt) or a callable that
+// Row builders. `at` is a pointer to a data member (&RunSpec::duration) or a callable that
 // returns a reference to the field ([](auto& s) -> auto& { return s.cell.length_x; }).
 namespace row {
 
@@ -173,7 +173,7 @@ struct SceneTable {
 };
 
 // Binds `table` to `path`; `project` returns the struct inside a Scene (const or not), e.g.
-// [](auto& s) -> auto& { return s.run.dem; }.
+// [](auto& s) -> auto& { return s.run; }.
 template <class S, class Project>
 SceneTable bind(std::string path, Table<S> table, Project project,
                 std::vector<std::string_view> tables = {}) {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engines/registry.h"
+#include "scene/engine_catalogue.h"
 #include "scene/scene_document.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The names of the scene format's enumerated values, in the order of the enums of
 // core/scene.h (index = enum value). Engine and law names are not here: the scene reader
-// takes them from the registries (engines/registry.h).
+// takes them from the engine rows (engine_catalogue.h) and the engines.
 #include <string_view>
 #include <vector>
 

@@ -1,13 +1,13 @@
 #include "scene/scene_reader.h"
 
-#include "engines/registry.h"
+#include "scene/engine_catalogue.h"
 #include "scene/key_table.h"
 #include "scene/scene_materials.h"
 
 namespace granbox::scene_detail {
 namespace {
 
-// The chosen engine's checks (engines/registry.h: periodic support, its own rules such as the
+// The chosen engine's checks (engine_catalogue.h: periodic support, its own rules such as the
 // dem time step), refused at the line of the key at fault; a key the file does not give is
 // refused at run.engine, since the engine choice makes its default wrong.
 void check_engine(const Section& doc, const Scene& scene) {

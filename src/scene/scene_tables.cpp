@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "engines/registry.h"
+#include "scene/engine_catalogue.h"
 #include "scene/key_table.h"
 #include "scene/scene_materials.h"
 #include "scene/scene_names.h"
@@ -14,16 +14,7 @@ namespace granbox::scene_detail {
 namespace {
 
 constexpr int kMaxThreads = 4096;
-constexpr int kMaxIterations = 100000;
 constexpr int kMaxFrameSide = 16384;  // px
-
-// The values of run.dem.normal_law: the names of dem's law registry.
-std::vector<std::string_view> dem_law_names() {
-  const EngineRow* row = find_engine("dem");
-  if (!row || !row->normal_laws) return {};
-  const std::span<const std::string_view> names = row->normal_laws();
-  return {names.begin(), names.end()};
-}
 
 // A material picked by name ([materials.<name>] or a built-in one).
 template <class S, class At>
@@ -319,68 +310,6 @@ Table<RunSpec> run_table() {
   return t;
 }
 
-Table<Box2dSettings> box2d_table() {
-  using S = Box2dSettings;
-  const Range fraction = interval(0.0, false, 1.0, true);
-  Table<S> t;
-  t.keys = {
-      row::number<S>("dt", &S::dt, positive(), "s", "s", "one b2World::Step"),
-      row::integer<S>("velocity_iterations", &S::velocity_iterations, 1, kMaxIterations, "-",
-                      "per step"),
-      row::integer<S>("position_iterations", &S::position_iterations, 0, kMaxIterations, "-",
-                      "per step"),
-      row::number<S>("restitution_threshold", &S::restitution_threshold, non_negative(), "m/s",
-                     "m/s", "approach speed below which contacts are inelastic"),
-      row::boolean<S>("warm_starting", &S::warm_starting, "", "reuse the last step's impulses"),
-      row::boolean<S>("allow_sleeping", &S::allow_sleeping, "resting clusters sleep until touched",
-                      "clusters at rest for 0.5 s sleep until touched (Box2D islands)"),
-      row::number<S>("substep_motion", &S::substep_motion, positive(), "small-grain radii",
-                     "small-grain radii the fastest body may move per Box2D step",
-                     "a step is split into n Box2D steps of dt/n so that the fastest body moves "
-                     "at most this far per Box2D step (bounds impact penetration; "
-                     "docs/box2d-engine.md)"),
-      row::integer<S>("max_substeps", &S::max_substeps, 1, 4096, "-",
-                      "Box2D steps per step at most",
-                      "n at most (the cap counter reports steps where it binds)"),
-      row::number<S>("freeze_time", &S::freeze_time, non_negative(), "s",
-                     "s a grain is held at rest before it freezes; 0 off",
-                     "0: off; a grain the plate has held at rest this long becomes a static body "
-                     "until a load or an approaching body could move it (docs/box2d-engine.md, "
-                     "Freezing). The shipped 0.4 m constant-velocity scenes set 0.01"),
-      row::number<S>("freeze_speed", &S::freeze_speed, fraction,
-                     "fraction of `basal.threshold_speed`", "fraction of basal.threshold_speed",
-                     "\"at rest\": slip speed \\|v\\| + \\|omega\\| r below this"),
-      row::number<S>("freeze_load", &S::freeze_load, fraction, "fraction of mu_s m g",
-                     "held below this fraction of the plate's hold",
-                     "\"held\": the plate joint's force (and torque) below this share of its "
-                     "static capacity"),
-      row::number<S>("thaw_load", &S::thaw_load, fraction, "fraction of mu_s m g",
-                     "thaws above this fraction of the plate's hold",
-                     "a frozen grain thaws when its contacts load it above this share (or a body "
-                     "whose momentum exceeds it per step comes near)"),
-  };
-  return t;
-}
-
-Table<DemSettings> dem_table() {
-  using S = DemSettings;
-  Table<S> t;
-  t.keys = {
-      row::number<S>("dt", &S::dt, positive(), "s", "s",
-                     "with `engine = \"dem\"`, at most 20% of the Rayleigh time"),
-      row::named<S>("normal_law", &S::normal_law, dem_law_names, "\"hertz\" or \"hertz_disk\""),
-      row::number<S>("skin", &S::skin, non_negative(), "m", "Verlet-list skin, m",
-                     "Verlet-list skin"),
-      row::number<S>("inertia_factor", &S::inertia_factor, interval(0.0, false, 1.0, true), "-",
-                     "I = factor m r^2", "I = factor m r^2 (0.5 flat disk, 0.4 LIGGGHTS spheres)"),
-      row::boolean<S>("sleeping", &S::sleeping, "skip disks held at rest (exact)",
-                      "skip the disks the plate holds at rest, and the contacts among them, "
-                      "while nothing near them moves. Exact: a run gives the same bytes with it "
-                      "on or off (docs/dem-engine.md)"),
-  };
-  return t;
-}
-
 Table<MeasureSpec> measure_table() {
   using S = MeasureSpec;
   Table<S> t;
@@ -612,11 +541,12 @@ std::vector<SceneTable> make_scene_tables() {
       "basal.grain", basal_friction_table(), [](auto& s) -> auto& { return s.basal.grain; }));
   t.push_back(bind(
       "basal.intruder", basal_friction_table(), [](auto& s) -> auto& { return s.basal.intruder; }));
-  t.push_back(bind("run", run_table(), [](auto& s) -> auto& { return s.run; }, {"box2d", "dem"}));
-  t.push_back(bind(
-      "run.box2d", box2d_table(), [](auto& s) -> auto& { return s.run.box2d; }));
-  t.push_back(bind(
-      "run.dem", dem_table(), [](auto& s) -> auto& { return s.run.dem; }));
+  // [run] and under it each registered engine's own table (engine_catalogue.h).
+  std::vector<std::string_view> engine_tables;
+  for (const EngineRow& e : engine_rows()) engine_tables.push_back(e.name);
+  t.push_back(scene_detail::bind(
+      "run", run_table(), [](auto& s) -> auto& { return s.run; }, engine_tables));
+  for (const EngineRow& e : engine_rows()) t.push_back(e.settings_table());
   t.push_back(
       bind("measure", measure_table(), [](auto& s) -> auto& { return s.measure; }, {"pattern"}));
   t.push_back(bind(

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/number_text.h"
 #include "core/rayleigh.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/dem/law_registry.h"
 #include "engines/engine.h"
 #include "scene/scene_io.h"
@@ -45,7 +46,7 @@ Packing tiny_packing(const Scene& s) {
 // The scene field that holds run.<engine>.normal_law. A new engine with laws adds its field
 // here (the test fails until it does).
 std::string normal_law_of(const Scene& s, std::string_view engine) {
-  if (engine == "dem") return s.run.dem.normal_law;
+  if (engine == "dem") return dem_settings(s.run).normal_law;
   ADD_FAILURE() << "engine " << engine << " has laws: add its normal_law field to this test";
   return "";
 }
@@ -175,9 +176,9 @@ TEST(EngineChecks, DemStepRuleRefusesAbove20AndWarnsAbove10Percent) {
 
   // The engine's own guard (a scene built in code) applies the same rule.
   Scene in_code = base;
-  in_code.run.dem.dt = 0.19 * rayleigh;
+  dem_settings(in_code.run).dt = 0.19 * rayleigh;
   EXPECT_NO_THROW(make_engine(in_code, tiny_packing(in_code)));
-  in_code.run.dem.dt = 0.21 * rayleigh;
+  dem_settings(in_code.run).dt = 0.21 * rayleigh;
   try {
     make_engine(in_code, tiny_packing(in_code));
     ADD_FAILURE() << "the dem engine accepted dt = 21% of the Rayleigh time";

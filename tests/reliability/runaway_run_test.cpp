@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "engines/box2d/box2d_settings.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/engine.h"
 #include "prep/packing_prep.h"
 #include "run/run_loop.h"
@@ -78,7 +80,7 @@ TEST(RunawayRun, DemAbsurdThrustIsStoppedBeforeItsStateIsNaN) {
   scene.run.engine = "dem";
   scene.driving.mode = DrivingMode::thrust;
   scene.driving.thrust = 1e4;
-  scene.run.duration = 3000 * scene.run.dem.dt;
+  scene.run.duration = 3000 * dem_settings(scene.run).dt;
   const Packing packing = prepare_packing(scene);
   const std::int64_t nan_step = first_non_finite_step(scene, packing, 3000);
   const std::string dir = temp_dir("dem_thrust");
@@ -104,7 +106,7 @@ TEST(RunawayRun, Box2dAbsurdThrustIsStopped) {
   Scene scene = small_scene();
   scene.driving.mode = DrivingMode::thrust;
   scene.driving.thrust = 1e4;
-  scene.run.box2d.dt = 2e-4;
+  box2d_settings(scene.run).dt = 2e-4;
   scene.run.duration = 0.2;
   const Packing packing = prepare_packing(scene);
   const std::string dir = temp_dir("box2d_thrust");
@@ -135,7 +137,7 @@ TEST(RunawayRun, SmallThrustRunsReachTheFarWallOnBothEngines) {
     scene.run.engine = engine;
     scene.driving.mode = DrivingMode::thrust;
     scene.driving.thrust = 0.8;
-    scene.run.box2d.dt = 2e-4;
+    box2d_settings(scene.run).dt = 2e-4;
     scene.run.duration = 1.0;
     scene.run.sample_interval = 0.005;
     scene.run.stop_at_far_wall = true;
@@ -145,8 +147,8 @@ TEST(RunawayRun, SmallThrustRunsReachTheFarWallOnBothEngines) {
 
 TEST(RunawayRun, SmallVelocityRunReachesTheFarWallOnBox2d) {
   Scene scene = small_scene();
-  scene.run.duration = 10.0;  // 7.5 mm/s: the far wall at ~5.7 s
-  scene.run.box2d.dt = 1e-3;  // the constant-velocity scenes' step
+  scene.run.duration = 10.0;            // 7.5 mm/s: the far wall at ~5.7 s
+  box2d_settings(scene.run).dt = 1e-3;  // the constant-velocity scenes' step
   scene.run.sample_interval = 0.1;
   scene.run.stop_at_far_wall = true;
   expect_sound_run(scene, "velocity_box2d", "far_wall");

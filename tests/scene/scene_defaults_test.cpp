@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rayleigh.h"
+#include "engines/dem/dem_settings.h"
 #include "scene/scene_io.h"
 #include "scene_compare.h"
 
@@ -89,7 +90,7 @@ TEST(SceneDefaults, DrivingAndStepAreThePapers) {
   EXPECT_EQ(s.driving.mode, DrivingMode::velocity);
   EXPECT_EQ(s.driving.velocity, 2.7e-3);
   EXPECT_EQ(s.driving.thrust, 0.8);
-  EXPECT_EQ(s.run.dem.dt, 3.2e-6);
+  EXPECT_EQ(dem_settings(s.run).dt, 3.2e-6);
 }
 
 TEST(SceneDefaults, StartFollowsTheCell) {
@@ -114,7 +115,7 @@ TEST(Rayleigh, MatchesHandComputedValues) {
 
 TEST(Rayleigh, PaperStepIsUnderTenPercent) {
   const Scene s = read_scene_string("[run]\nengine = \"dem\"\n", "dem.toml");
-  EXPECT_LT(s.run.dem.dt, 0.1 * scene_rayleigh_time(s));
+  EXPECT_LT(dem_settings(s.run).dt, 0.1 * scene_rayleigh_time(s));
   EXPECT_TRUE(scene_warnings(s).empty());
 }
 

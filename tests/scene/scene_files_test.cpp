@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engines/box2d/box2d_settings.h"
+#include "engines/dem/dem_settings.h"
 #include "scene/scene_io.h"
 #include "scene/scene_keys.h"
 #include "scene_compare.h"
@@ -122,13 +124,13 @@ Scene everything_changed() {
   s.run.seed = 987654321012345ULL;
   s.run.threads = 2;
   s.run.drag_skip = 0.1;
-  s.run.box2d.dt = 1e-4;
-  s.run.box2d.velocity_iterations = 12;
-  s.run.box2d.position_iterations = 4;
-  s.run.box2d.restitution_threshold = 0.5;
-  s.run.box2d.warm_starting = false;
-  s.run.box2d.allow_sleeping = false;
-  s.run.dem = {1e-7, "hertz_disk", 1e-4, 0.4};
+  box2d_settings(s.run).dt = 1e-4;
+  box2d_settings(s.run).velocity_iterations = 12;
+  box2d_settings(s.run).position_iterations = 4;
+  box2d_settings(s.run).restitution_threshold = 0.5;
+  box2d_settings(s.run).warm_starting = false;
+  box2d_settings(s.run).allow_sleeping = false;
+  dem_settings(s.run) = {1e-7, "hertz_disk", 1e-4, 0.4};
   s.prep = {1.5, ""};
   s.output.contacts = false;
   s.output.contacts_interval = 0.02;

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "engines/box2d/box2d_settings.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -41,7 +42,7 @@ TEST(SceneOverride, CreatesTablesAndNewMaterials) {
                                      "grains.material=\"wood\"", "run.box2d.dt=5e-4"});
   EXPECT_EQ(s.grains.material.name, "wood");
   EXPECT_EQ(s.grains.material.density, 700.0);
-  EXPECT_EQ(s.run.box2d.dt, 5e-4);
+  EXPECT_EQ(box2d_settings(s.run).dt, 5e-4);
 }
 
 TEST(SceneOverride, CountOverrideMeetsFilePackingFraction) {

@@ -1,7 +1,7 @@
 // The layers of ARCHITECTURE.md, read from the sources: core depends on nothing of ours;
-// measure, output and render on core only (helpers they share live in core); prep on core;
-// the scene reader on core and the engine registry's small header only; the roles under the
-// command line (run, sweep, compare, process) never on app.
+// measure, output and render on core only (helpers they share live in core); prep and the
+// scene format on core; the engines on core and the scene format (their key tables); the roles
+// under the command line (run, sweep, compare, process) never on app.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,9 +52,15 @@ TEST(Layering, MeasureOutputAndRenderDependOnCoreOnly) {
   expect_none(foreign_includes("render", {"core", "render"}));
 }
 
-TEST(Layering, PrepAndSceneDependOnCoreAndTheRegistryHeaderOnly) {
+// The scene format names no engine: the engines register their rows and key tables with it
+// (scene/engine_catalogue.h) and so sit above it.
+TEST(Layering, PrepAndSceneDependOnCoreOnly) {
   expect_none(foreign_includes("src/prep", {"core", "prep"}));
-  expect_none(foreign_includes("src/scene", {"core", "scene"}, {"engines/registry.h"}));
+  expect_none(foreign_includes("src/scene", {"core", "scene"}));
+}
+
+TEST(Layering, EnginesDependOnCoreAndTheSceneFormatOnly) {
+  expect_none(foreign_includes("src/engines", {"core", "scene", "engines"}));
 }
 
 // The roles under the command line (src/app) never reach up into it, nor into each other

@@ -10,6 +10,7 @@
 #include "core/basal.h"
 #include "core/error.h"
 #include "engines/box2d/box2d_engine_impl.h"
+#include "engines/box2d/box2d_settings.h"
 #include "engines/box2d/box2d_units.h"
 
 namespace granbox {
@@ -35,7 +36,7 @@ void validate(const Scene& scene, const Packing& packing) {
     throw InputError(file, 0, "cell.periodic_x",
                      "the box2d engine has no periodic boundaries (Box2D cannot connect "
                      "contacts across the seam); use walls or engine = \"dem\"");
-  const Box2dSettings& s = scene.run.box2d;
+  const Box2dSettings& s = box2d_settings(scene.run);
   if (!(s.dt > 0)) throw InputError(file, 0, "run.box2d.dt", "must be > 0");
   if (s.velocity_iterations < 1)
     throw InputError(file, 0, "run.box2d.velocity_iterations", "must be >= 1");
@@ -59,15 +60,16 @@ void validate(const Scene& scene, const Packing& packing) {
 }  // namespace
 
 Box2dEngineImpl::Box2dEngineImpl(const Scene& scene, const Packing& packing)
-    : settings_(scene.run.box2d),
+    : settings_(box2d_settings(scene.run)),
       driving_(scene.driving),
       gravity_(scene.basal.gravity),
       threshold_speed_(scene.basal.threshold_speed),
       intruder_count_(packing.intruder_count),
       centre_(0.5 * packing.length_x, 0.5 * packing.length_y),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
-      listener_(scene.pairs, packing.intruder_count,
-                static_cast<float>(scene.run.box2d.restitution_threshold * b2units::velocity)) {
+      listener_(
+          scene.pairs, packing.intruder_count,
+          static_cast<float>(box2d_settings(scene.run).restitution_threshold * b2units::velocity)) {
   world_->SetAllowSleeping(settings_.allow_sleeping);
   world_->SetContinuousPhysics(false);  // steps move bodies far less than a radius
   world_->SetSubStepping(false);

@@ -8,6 +8,7 @@
 
 #include "core/snapshot.h"
 #include "engines/box2d/box2d_engine.h"
+#include "engines/box2d/box2d_settings.h"
 #include "engines/box2d/checkpoint_io.h"
 #include "engines/box2d/contact_readout.h"
 #include "engines/box2d/pair_listener.h"

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/rayleigh.h"
 #include "engines/dem/dem_engine_impl.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/dem/dem_setup.h"
 #include "engines/dem/work_split.h"
 
@@ -25,14 +26,14 @@ std::size_t bytes(const std::vector<T> &v) {
 
 DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   check_dem_settings(scene);
-  law_ = find_normal_law(scene.run.dem.normal_law);
+  law_ = find_normal_law(dem_settings(scene.run).normal_law);
   if (!law_)
     throw InputError(scene.source_path, 0, "run.dem.normal_law",
-                     "unknown normal law '" + scene.run.dem.normal_law + "'");
-  dt_ = scene.run.dem.dt;
+                     "unknown normal law '" + dem_settings(scene.run).normal_law + "'");
+  dt_ = dem_settings(scene.run).dt;
   inverse_dt_ = 1.0 / dt_;
-  skin_ = scene.run.dem.skin;
-  sleeping_ = scene.run.dem.sleeping;
+  skin_ = dem_settings(scene.run).skin;
+  sleeping_ = dem_settings(scene.run).sleeping;
   threads_ = scene.run.threads;
   intruder_count_ = packing.intruder_count;
   velocity_mode_ = scene.driving.mode == DrivingMode::velocity;

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "engines/engine.h"
-#include "engines/registry.h"
+#include "scene/engine_catalogue.h"
 
 namespace granbox {
 

@@ -13,6 +13,7 @@
 #include "core/rayleigh.h"
 #include "engines/dem/contact_laws.h"
 #include "engines/dem/dem_engine.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/dem/law_registry.h"
 
 namespace granbox::dem {
@@ -36,7 +37,7 @@ const Material& class_material(const Scene& scene, int c) {
 }  // namespace
 
 void check_dem_settings(const Scene& scene) {
-  const DemSettings& s = scene.run.dem;
+  const DemSettings& s = dem_settings(scene.run);
   if (!(s.dt > 0.0)) throw dem_error(scene, "run.dem.dt", "time step must be positive");
   SceneFindings findings;
   check_dem_scene(scene, findings);
@@ -60,7 +61,7 @@ Particles make_particles(const Scene& scene, const Packing& packing) {
     p.radius[i] = d.radius;
     p.height[i] = intruder ? scene.intruders.height : scene.grains.height;
     p.mass[i] = disk_mass(m.density, d.radius, p.height[i]);
-    p.inertia[i] = scene.run.dem.inertia_factor * p.mass[i] * d.radius * d.radius;
+    p.inertia[i] = dem_settings(scene.run).inertia_factor * p.mass[i] * d.radius * d.radius;
     p.inv_mass[i] = 1.0 / p.mass[i];
     p.inv_inertia[i] = 1.0 / p.inertia[i];
     p.partner_class[i] = intruder ? intruder_class : grain_class;
@@ -105,7 +106,7 @@ void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {
 namespace granbox {
 
 void check_dem_scene(const Scene& scene, SceneFindings& findings) {
-  const double dt = scene.run.dem.dt;
+  const double dt = dem_settings(scene.run).dt;
   const double rayleigh = scene_rayleigh_time(scene);
   const auto share = [&](double fraction) {
     return format_short(100.0 * fraction) + "% of the Rayleigh time " + format_short(rayleigh) +

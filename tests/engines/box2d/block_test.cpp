@@ -6,6 +6,7 @@
 #include <map>
 
 #include "box2d_test_scenes.h"
+#include "engines/box2d/box2d_settings.h"
 
 namespace granbox::box2d_test {
 namespace {
@@ -89,7 +90,7 @@ TEST(Box2dBlock, ContactRecordsObeyNewtonsThirdLaw) {
 // holds for a step of one Box2D step: sub-steps off here.
 TEST(Box2dBlock, ReportedForcesBalanceMomentumChange) {
   Scene scene = pushing_scene(DrivingMode::thrust);
-  scene.run.box2d.max_substeps = 1;
+  box2d_settings(scene.run).max_substeps = 1;
   auto engine = make_box2d_with_diagnostics(scene, intruder_and_block(scene));
   run_steps(*engine, 300);
   Snapshot before, after;

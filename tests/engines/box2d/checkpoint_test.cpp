@@ -9,6 +9,7 @@
 #include <string>
 
 #include "box2d_test_scenes.h"
+#include "engines/box2d/box2d_settings.h"
 
 namespace granbox::box2d_test {
 namespace {
@@ -19,8 +20,8 @@ constexpr int kContinue = 200;  // steps after the restore
 Scene checkpoint_scene() {
   Scene scene = open_plate_scene(0.16, 0.06);
   scene.driving.mode = DrivingMode::velocity;
-  scene.driving.velocity = 0.02;  // m/s
-  scene.run.box2d.dt = 1e-3;      // s; sleeping (after 0.5 s) within a short test
+  scene.driving.velocity = 0.02;        // m/s
+  box2d_settings(scene.run).dt = 1e-3;  // s; sleeping (after 0.5 s) within a short test
   return scene;
 }
 
@@ -109,10 +110,10 @@ TEST(Box2dCheckpoint, StepsTimeAndImposedPathContinue) {
   const Scene scene = checkpoint_scene();
   auto engine = restored();
   EXPECT_EQ(engine->steps(), kSaveStep);
-  EXPECT_EQ(engine->time(), kSaveStep * scene.run.box2d.dt);
+  EXPECT_EQ(engine->time(), kSaveStep * box2d_settings(scene.run).dt);
   engine->step();
   EXPECT_EQ(engine->steps(), kSaveStep + 1);
-  const double t = (kSaveStep + 1) * scene.run.box2d.dt;
+  const double t = (kSaveStep + 1) * box2d_settings(scene.run).dt;
   EXPECT_EQ(engine->time(), t);
   // The intruder sits on x0 + V t, rounded once to float in Box2D's millimetres.
   const double cx = 0.5 * scene.cell.length_x;

@@ -3,6 +3,7 @@
 
 #include "box2d_test_scenes.h"
 #include "core/error.h"
+#include "engines/box2d/box2d_settings.h"
 
 namespace granbox::box2d_test {
 namespace {
@@ -94,7 +95,7 @@ TEST(Box2dContact, ImpactBelowRestitutionThresholdIsInelastic) {
   const Scene scene = frictionless_plate();
   auto engine =
       make_box2d_with_diagnostics(scene, packing_of(scene, {grain(0.00201, 0.1)}));  // 10 um gap
-  const double v0 = 0.5 * scene.run.box2d.restitution_threshold;
+  const double v0 = 0.5 * box2d_settings(scene.run).restitution_threshold;
   engine->set_velocity(0, Vec2(-v0, 0), 0);
   run_steps(*engine, 200);  // 10 um at v0 = 0.5 mm/s: 20 ms = 100 steps
   Snapshot s;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "box2d_test_scenes.h"
+#include "engines/box2d/box2d_settings.h"
 
 namespace granbox::box2d_test {
 namespace {
@@ -91,8 +92,8 @@ TEST(Box2dDrive, CountsStepsNearTheTranslationCap) {
   for (const double dt : {1e-3, 2e-4}) {
     Scene scene = block_scene(DrivingMode::thrust);
     scene.driving.thrust = 0.8;
-    scene.run.box2d.dt = dt;
-    scene.run.box2d.max_substeps = 1;
+    box2d_settings(scene.run).dt = dt;
+    box2d_settings(scene.run).max_substeps = 1;
     auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.02, 0.03)}));
     run_steps(*engine, static_cast<int>(std::lround(0.02 / dt)));
     const Box2dCapCounters caps = engine->cap_counters();
@@ -114,10 +115,10 @@ TEST(Box2dDrive, CountsStepsNearTheTranslationCap) {
 TEST(Box2dDrive, SubstepsFollowTheFastestBody) {
   Scene scene = block_scene(DrivingMode::thrust);
   scene.driving.thrust = 0.8;
-  scene.run.box2d.dt = 1e-3;
+  box2d_settings(scene.run).dt = 1e-3;
   auto engine = make_box2d_with_diagnostics(scene, packing_of(scene, {intruder(0.02, 0.03)}));
   const double r_small = 0.5 * scene.grains.small_diameter;
-  const double allowed = scene.run.box2d.substep_motion * r_small;  // m per Box2D step
+  const double allowed = box2d_settings(scene.run).substep_motion * r_small;  // m per Box2D step
   std::int64_t box2d_steps_before = 0;
   Snapshot s;
   for (int k = 0; k < 20; ++k) {

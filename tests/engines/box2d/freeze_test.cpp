@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "box2d_test_scenes.h"
+#include "engines/box2d/box2d_settings.h"
 
 namespace granbox::box2d_test {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 constexpr double kFreezeTime = 0.05;  // s
 
 Scene freezing(Scene scene, double freeze_time = kFreezeTime) {
-  scene.run.box2d.freeze_time = freeze_time;
+  box2d_settings(scene.run).freeze_time = freeze_time;
   return scene;
 }
 
@@ -197,7 +198,7 @@ TEST(Box2dFreeze, CheckpointKeepsFrozenGrains) {
   Scene scene = open_plate_scene(0.16, 0.06);
   scene.driving.mode = DrivingMode::velocity;
   scene.driving.velocity = 0.02;
-  scene.run.box2d.dt = 1e-3;
+  box2d_settings(scene.run).dt = 1e-3;
   scene = freezing(scene);
   Packing packing = intruder_and_block(scene);
   for (const double x : {0.12, 0.13, 0.14, 0.15})  // at rest, out of the block's way: frozen

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dem_test_util.h"
+#include "engines/dem/dem_settings.h"
 
 namespace granbox {
 namespace {
@@ -131,7 +132,8 @@ TEST_P(ObliqueSliding, FollowsCoulombImpulse) {
   const double psi = 4.0;
   const Impact run = oblique(psi, scene, GetParam().restitution);
   const double mu = scene.pairs.grain_wall.friction, e = GetParam().restitution;
-  const double vn = 0.1, r = 0.002, k = scene.run.dem.inertia_factor, tol = GetParam().tolerance;
+  const double vn = 0.1, r = 0.002, k = dem_settings(scene.run).inertia_factor,
+               tol = GetParam().tolerance;
   const BodyState& b = run.after.bodies[0];
   EXPECT_NEAR(run.outcome.restitution, e, 0.01 * e);
   const double dv = mu * (1 + e) * vn;

@@ -10,6 +10,7 @@
 #include "core/packing.h"
 #include "core/scene.h"
 #include "engines/dem/dem_engine.h"
+#include "engines/dem/dem_settings.h"
 
 namespace granbox::dem_test {
 
@@ -19,7 +20,7 @@ inline Scene free_scene(double lx, double ly, double dt) {
   s.cell = {lx, ly, false};
   s.basal.gravity = 0.0;
   s.run.engine = "dem";
-  s.run.dem.dt = dt;
+  dem_settings(s.run).dt = dt;
   s.driving.mode = DrivingMode::thrust;
   s.driving.thrust = 0.0;
   return s;

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "dem_test_util.h"
+#include "engines/dem/dem_settings.h"
 
 namespace granbox {
 namespace {
@@ -30,7 +31,7 @@ std::uint64_t run_hash(int threads, bool periodic) {
   scene.cell.periodic_x = periodic;
   scene.driving = {DrivingMode::velocity, 0.2, 0.8, true};
   scene.run.threads = threads;
-  scene.run.dem.skin = 0.0002;  // several rebuilds in the run
+  dem_settings(scene.run).skin = 0.0002;  // several rebuilds in the run
   const Packing packing = dem_test::lattice_packing(scene, 0.0046, 9, {Vec2(0.025, 0.05)});
   auto engine = make_dem_engine(scene, packing);
   for (int n = 0; n < 600; ++n) engine->step();
@@ -67,7 +68,7 @@ TEST(Checkpoint, RestoredEngineContinuesBitForBit) {
   Scene scene = dem_test::free_scene(0.05, 0.05, 3.2e-6);
   scene.basal.gravity = 9.81;
   scene.driving = {DrivingMode::velocity, 0.2, 0.8, true};
-  scene.run.dem.skin = 0.0002;
+  dem_settings(scene.run).skin = 0.0002;
   const Packing packing = dem_test::lattice_packing(scene, 0.0046, 4, {Vec2(0.012, 0.025)});
   auto engine = make_dem_engine(scene, packing);
   ASSERT_TRUE(engine->supports_checkpoints());

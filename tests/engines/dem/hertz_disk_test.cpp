@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "dem_test_util.h"
+#include "engines/dem/dem_settings.h"
 
 namespace granbox {
 namespace {
@@ -60,7 +61,7 @@ Measured collide(Engine& engine, double approach, NormalSpeed normal_speed) {
 
 Scene disk_law_scene() {
   Scene scene = dem_test::free_scene(0.2, 0.2, 2e-8);
-  scene.run.dem.normal_law = "hertz_disk";
+  dem_settings(scene.run).normal_law = "hertz_disk";
   return scene;
 }
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "dem_test_util.h"
 #include "engines/dem/contact_laws.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/dem/law_registry.h"
 
 namespace granbox {
@@ -16,7 +17,7 @@ namespace {
 // Two grains at rest overlapping by delta: the record holds the law's elastic force.
 double static_force(const std::string& law, double delta) {
   Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
-  scene.run.dem.normal_law = law;
+  dem_settings(scene.run).normal_law = law;
   const double r = 0.002;
   const Packing p = dem_test::packing_of(
       scene, {dem_test::grain(0.05, 0.05, r), dem_test::grain(0.05 + 2 * r - delta, 0.05, r)});
@@ -94,7 +95,7 @@ TEST(ContactLaw, DampingBetaMatchesRestitution) {
 
 TEST(DemEngine, UnknownLawIsInputError) {
   Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
-  scene.run.dem.normal_law = "hooke";
+  dem_settings(scene.run).normal_law = "hooke";
   try {
     make_dem_engine(scene, dem_test::packing_of(scene, {dem_test::grain(0.05, 0.05)}));
     FAIL() << "no error";
@@ -114,17 +115,17 @@ TEST(DemEngine, RefusesTimeStepAboveFifthOfRayleighTime) {
       std::min(rayleigh(scene.grains.material, 0.002), rayleigh(scene.intruders.material, 0.008));
   EXPECT_NEAR(tr, 8.72e-5, 0.01e-5);
   const Packing p = dem_test::packing_of(scene, {dem_test::grain(0.05, 0.05)});
-  scene.run.dem.dt = 0.19 * tr;
+  dem_settings(scene.run).dt = 0.19 * tr;
   auto ok = make_dem_engine(scene, p);
   EXPECT_NEAR(dem_engine_info(*ok).rayleigh_time, tr, 1e-12 * tr);
-  scene.run.dem.dt = 0.21 * tr;
+  dem_settings(scene.run).dt = 0.21 * tr;
   try {
     make_dem_engine(scene, p);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "run.dem.dt");
   }
-  scene.run.dem.dt = Scene().run.dem.dt;  // the paper's 3.2e-6 s is accepted
+  dem_settings(scene.run).dt = dem_settings(Scene().run).dt;  // the paper's 3.2e-6 s is accepted
   EXPECT_NO_THROW(make_dem_engine(scene, p));
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "dem_test_util.h"
+#include "engines/dem/dem_settings.h"
 #include "engines/dem/dem_setup.h"
 
 namespace granbox {
@@ -18,7 +19,7 @@ Scene locality_scene(int threads) {
   Scene scene = dem_test::free_scene(0.06, 0.04, 3.2e-6);  // no plate friction: smooth motion
   scene.driving = {DrivingMode::velocity, 0.3, 0.8, true};
   scene.run.threads = threads;
-  scene.run.dem.skin = 0.0002;  // rebuilds during the run
+  dem_settings(scene.run).skin = 0.0002;  // rebuilds during the run
   return scene;
 }
 

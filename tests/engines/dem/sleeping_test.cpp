@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem_test_util.h"
+#include "engines/dem/dem_settings.h"
 #include "prep/packing_prep.h"
 
 namespace granbox {
@@ -60,8 +61,8 @@ Scene case_scene(const Case& c, bool sleeping) {
   scene.intruders.start = Vec2(0.02, 0.025);
   scene.driving = {c.mode, 0.0075, 0.05, true};  // V: the paper's faster run
   scene.run.threads = c.threads;
-  scene.run.dem.skin = 0.00005;  // several rebuilds in the run
-  scene.run.dem.sleeping = sleeping;
+  dem_settings(scene.run).skin = 0.00005;  // several rebuilds in the run
+  dem_settings(scene.run).sleeping = sleeping;
   return scene;
 }
 
