@@ -23,14 +23,14 @@ constexpr EngineRow kEngines[] = {
                            "seam)",
      .time_step = [](const Scene& s) { return box2d_settings(s.run).dt; },
      .check = nullptr,
-     .settings_table = &box2d_settings_table},
+     .settings_tables = &box2d_settings_tables},
     {.name = "dem",
      .make = &make_dem_engine,
      .normal_laws = &dem_normal_law_names,
      .no_periodic_reason = "",
      .time_step = [](const Scene& s) { return dem_settings(s.run).dt; },
      .check = &check_dem_scene,
-     .settings_table = &dem_settings_table},
+     .settings_tables = &dem_settings_tables},
 };
 
 // The rows reach the scene format before main runs (granbox_engines is linked whole, so this

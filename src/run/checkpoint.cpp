@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/byte_codec.h"
+#include "scene/scene_io.h"
 
 namespace granbox {
 namespace {
@@ -23,7 +24,8 @@ void put_string(ByteWriter& out, const std::string& s) {
 
 std::string get_string(ByteReader& r) { return std::string(r.raw(r.value<std::uint64_t>())); }
 
-// A resolved scene's "table.key" -> its line ("key = value  # comment"), in file order.
+// A resolved scene's "table.key" -> its line without the comment ("key = value"): a comment
+// that a later version words otherwise does not make another scene.
 std::map<std::string, std::string> scene_keys(const std::string& text) {
   std::map<std::string, std::string> keys;
   std::istringstream in(text);
@@ -36,7 +38,7 @@ std::map<std::string, std::string> scene_keys(const std::string& text) {
     }
     const std::size_t eq = line.find(" = ");
     const std::string key = line.substr(0, eq);
-    keys[table.empty() ? key : table + "." + key] = line;
+    keys[table.empty() ? key : table + "." + key] = without_trailing_comment(line);
   }
   return keys;
 }

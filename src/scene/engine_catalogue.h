@@ -44,8 +44,9 @@ struct EngineRow {
   double (*time_step)(const Scene&);  // the step the engine takes on this scene, s
   // The engine's own checks of a scene (e.g. its time step rule); nullptr: none.
   void (*check)(const Scene&, SceneFindings&);
-  // Its settings' key table bound to [run.<name>] (the struct lives in RunSpec::engines).
-  scene_detail::SceneTable (*settings_table)();
+  // Its settings' key tables: [run.<name>] first, then any under it (the struct lives in
+  // RunSpec::engines).
+  std::vector<scene_detail::SceneTable> (*settings_tables)();
 };
 
 // Called once by the engine registry (engines/registry.cpp) as the program starts.

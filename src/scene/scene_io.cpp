@@ -79,11 +79,30 @@ InputError locate_refusal(const InputError& e, const std::string& path,
                     e.message() + " (the file does not set " + e.key() + ": its default applies)");
 }
 
+std::string without_trailing_comment(const std::string& line) {
+  bool in_string = false;
+  std::size_t end = line.size();
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (in_string && c == '\\') {
+      ++k;  // an escaped character, \" included
+    } else if (c == '"') {
+      in_string = !in_string;
+    } else if (c == '#' && !in_string) {
+      end = k;
+      break;
+    }
+  }
+  while (end > 0 && (line[end - 1] == ' ' || line[end - 1] == '\t')) --end;
+  return line.substr(0, end);
+}
+
 std::string without_comments(const std::string& text) {
   std::istringstream in(text);
   std::string line, out;
   while (std::getline(in, line))
-    if (line.empty() || line.front() != '#') out.append(line).append("\n");
+    if (line.empty() || line.front() != '#')
+      out.append(without_trailing_comment(line)).append("\n");
   return out;
 }
 

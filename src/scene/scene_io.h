@@ -32,9 +32,14 @@ Scene read_scene_string(const std::string& text, const std::string& source_name,
 // different materials share a name (a file cannot express that).
 std::string write_scene_toml(const Scene& scene);
 
-// A resolved scene's text without its comment lines (they name the file it was read from):
-// two scenes are the same run when these agree.
+// A resolved scene's text without its comments, whole lines (they name the file it was read
+// from) and the explanations after the values: two scenes are the same run when these agree,
+// whatever a later version's comments say.
 std::string without_comments(const std::string& scene_text);
+
+// One line of TOML without its trailing comment (a '#' outside a "..." string) and the blanks
+// before it.
+std::string without_trailing_comment(const std::string& line);
 
 // Conditions that are allowed but suspicious (e.g. run.dem.dt above 10% of the Rayleigh
 // time), one sentence each, for the CLI to print; empty when there are none.

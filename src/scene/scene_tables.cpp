@@ -546,7 +546,8 @@ std::vector<SceneTable> make_scene_tables() {
   for (const EngineRow& e : engine_rows()) engine_tables.push_back(e.name);
   t.push_back(scene_detail::bind(
       "run", run_table(), [](auto& s) -> auto& { return s.run; }, engine_tables));
-  for (const EngineRow& e : engine_rows()) t.push_back(e.settings_table());
+  for (const EngineRow& e : engine_rows())
+    for (SceneTable& table : e.settings_tables()) t.push_back(std::move(table));
   t.push_back(
       bind("measure", measure_table(), [](auto& s) -> auto& { return s.measure; }, {"pattern"}));
   t.push_back(bind(

@@ -51,6 +51,13 @@ std::string normal_law_of(const Scene& s, std::string_view engine) {
   return "";
 }
 
+// The keys a law requires (its parameters without a usable default), as scene text. A new law
+// with required parameters adds them here (the test fails until it does).
+std::string required_law_keys(std::string_view engine, std::string_view law) {
+  if (engine == "dem" && law == "hooke") return "[run.dem.hooke]\ncharacteristic_velocity = 0.1\n";
+  return "";
+}
+
 TEST(EngineRegistry, EveryRowIsASceneValueThatBuildsItsEngine) {
   ASSERT_FALSE(engine_rows().empty());
   for (const EngineRow& row : engine_rows()) {
@@ -95,7 +102,8 @@ TEST(LawRegistry, EveryLawRowIsASceneValueThatRuns) {
     for (std::string_view law : row.normal_laws()) {
       SCOPED_TRACE(std::string(row.name) + " " + std::string(law));
       const std::string text = engine_scene(row.name) + "[run." + std::string(row.name) +
-                               "]\nnormal_law = \"" + std::string(law) + "\"\n";
+                               "]\nnormal_law = \"" + std::string(law) + "\"\n" +
+                               required_law_keys(row.name, law);
       const Scene scene = read_scene_string(text, "law.toml");
       EXPECT_EQ(normal_law_of(scene, row.name), law);
       const Scene back = read_scene_string(write_scene_toml(scene), "back.toml");
@@ -120,7 +128,7 @@ TEST(LawRegistry, TheDemRowNamesExactlyTheLawRegistry) {
 
 TEST(LawRegistry, UnknownLawIsRefusedWithTheRegistrysNames) {
   try {
-    read_scene_string("[run.dem]\nnormal_law = \"hooke\"\n", "law.toml");
+    read_scene_string("[run.dem]\nnormal_law = \"linear_spring\"\n", "law.toml");
     FAIL() << "an unknown law was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "run.dem.normal_law");

@@ -101,7 +101,7 @@ const std::vector<BadCase>& bad_cases() {
        "allowed: \"single\", \"type_I\", \"type_II\", \"type_III\", \"type_IV\", \"list\""},
       {"UnknownMode", "[driving]\nmode = \"push\"\n", "driving.mode", 2,
        "allowed: \"velocity\", \"thrust\""},
-      {"UnknownNormalLaw", "[run.dem]\nnormal_law = \"hooke\"\n", "run.dem.normal_law", 2,
+      {"UnknownNormalLaw", "[run.dem]\nnormal_law = \"linear_spring\"\n", "run.dem.normal_law", 2,
        "allowed: \"hertz\", \"hertz_disk\""},
       {"UnknownSplit", "[grains]\nsplit = \"volume\"\n", "grains.split", 2,
        "allowed: \"area\", \"count\""},

@@ -179,10 +179,19 @@ TEST(SceneWriter, WritesEveryKeyOfTheFormat) {
   for (const auto& schema : scene_detail::scene_schema()) {
     std::string path(schema.path);
     if (path == "materials.*") path = "materials.rubber";
+    // A law's parameters ([run.dem.<law>]) are written with that law only.
+    const toml::table* written = &doc;
+    toml::table law_doc;
+    if (const std::string law = "run.dem."; path.rfind(law, 0) == 0) {
+      Scene with_law = s;
+      dem_settings(with_law.run).normal_law = path.substr(law.size());
+      law_doc = toml::parse(write_scene_toml(with_law));
+      written = &law_doc;
+    }
     for (std::string_view key : schema.keys) {
       if (key == "dx_d" || key == "dy_d") continue;  // the writer resolves them into dx, dy
       const std::string dotted = path.empty() ? std::string(key) : path + "." + std::string(key);
-      EXPECT_TRUE(doc.at_path(dotted).node() != nullptr) << dotted;
+      EXPECT_TRUE(written->at_path(dotted).node() != nullptr) << dotted;
     }
   }
 }
@@ -191,6 +200,26 @@ TEST(SceneWriter, RefusesTwoMaterialsOfOneName) {
   Scene s;
   s.wall_material = {"steel", 2e11, 0.3, 7850.0};  // not the intruders' steel
   EXPECT_THROW(write_scene_toml(s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace granbox
+
+namespace granbox {
+namespace {
+
+// A later version may word a key's comment otherwise: run and sweep identities compare the
+// resolved scene without comments (sweep_command.cpp, run/checkpoint.cpp).
+TEST(SceneText, CommentsAreNotPartOfTheScene) {
+  EXPECT_EQ(without_trailing_comment("dt = 3.2e-06                 # s"), "dt = 3.2e-06");
+  EXPECT_EQ(without_trailing_comment("path = \"/a # b/c.txt\"  # a file"),
+            "path = \"/a # b/c.txt\"");
+  EXPECT_EQ(without_trailing_comment("name = \"x\\\"#y\"  # z"), "name = \"x\\\"#y\"");
+  EXPECT_EQ(without_trailing_comment("[run.dem]"), "[run.dem]");
+  const std::string a = "# from a.toml\n[run]\nengine = \"dem\"  # one wording\n";
+  const std::string b = "# from b.toml\n[run]\nengine = \"dem\"              # another\n";
+  EXPECT_EQ(without_comments(a), without_comments(b));
+  EXPECT_NE(without_comments(a), without_comments("[run]\nengine = \"box2d\"  # one wording\n"));
 }
 
 }  // namespace

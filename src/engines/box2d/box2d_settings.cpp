@@ -55,9 +55,9 @@ Table<Box2dSettings> table() {
 
 }  // namespace
 
-scene_detail::SceneTable box2d_settings_table() {
-  return scene_detail::bind(
-      "run.box2d", table(), [](auto& s) -> auto& { return box2d_settings(s.run); });
+std::vector<scene_detail::SceneTable> box2d_settings_tables() {
+  return {scene_detail::bind(
+      "run.box2d", table(), [](auto& s) -> auto& { return box2d_settings(s.run); })};
 }
 
 }  // namespace granbox

@@ -1,6 +1,8 @@
 #pragma once
 // The box2d engine's settings (scene keys run.box2d.*): the struct, held in RunSpec::engines, and
 // its key table (box2d_settings.cpp), which the engine's row registers with the scene format.
+#include <vector>
+
 #include "core/scene.h"
 
 namespace granbox {
@@ -42,7 +44,7 @@ inline const Box2dSettings& box2d_settings(const RunSpec& run) {
   return run.engines.get<Box2dSettings>();
 }
 
-// The key table of run.box2d.*, bound to RunSpec::engines (the engine row's settings_table).
-scene_detail::SceneTable box2d_settings_table();
+// The key table of run.box2d.*, bound to RunSpec::engines (the engine row's settings_tables).
+std::vector<scene_detail::SceneTable> box2d_settings_tables();
 
 }  // namespace granbox

@@ -1,6 +1,8 @@
 #pragma once
 // Contact laws of the dem engine as small pure functions and value types (SI units).
-// Normal laws are value types with evaluate(); they are listed once in law_registry.cpp.
+// Normal laws are value types with evaluate(); they are listed once in law_registry.cpp. A law
+// with parameters of its own declares them as `Parameters` (scene keys run.dem.<law>.*, whose
+// rows are in dem_settings.cpp) and takes them as evaluate's second argument.
 // Damping (restitution based) and tangential history are the LIGGGHTS hertz/history forms
 // (Di Renzo & Di Maio 2005). See docs/dem-engine.md for the formulas and choices.
 #include <cmath>
@@ -45,7 +47,9 @@ inline double damping_coefficient(double beta, double stiffness, double reduced_
 struct NormalSpring {
   double force = 0.0;                 // elastic repulsion k_n delta, N
   double damping_stiffness = 0.0;     // S_n in gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), N/m
-  double tangential_stiffness = 0.0;  // k_t of the tangential spring (= S_t), N/m
+  double tangential_stiffness = 0.0;  // k_t of the tangential spring, N/m
+  // S_t in gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*), N/m (the Hertz laws: S_t = k_t).
+  double tangential_damping_stiffness = 0.0;
 };
 
 // Inputs of a normal law for one contact.
@@ -56,6 +60,7 @@ struct NormalInput {
   double overlap = 0.0;         // delta > 0, m
   double root = 0.0;            // sqrt(R* delta), m (computed once by the caller)
   double height_sum = 0.0;      // H = h_i + h_j, m (thickness-aware laws)
+  double reduced_mass = 0.0;    // m*, kg (laws whose stiffness depends on the mass)
 };
 
 // Mindlin tangential stiffness of LIGGGHTS "tangential history": k_t = S_t = 8 G* sqrt(R* delta).
@@ -67,8 +72,8 @@ inline double tangential_stiffness(double shear_modulus, double root) {
 // k_t = 8 G* sqrt(R* delta).
 struct HertzLaw {
   static NormalSpring evaluate(const NormalInput& in) {
-    return {(4.0 / 3.0) * in.youngs * in.root * in.overlap, 2.0 * in.youngs * in.root,
-            tangential_stiffness(in.shear, in.root)};
+    const double kt = tangential_stiffness(in.shear, in.root);
+    return {(4.0 / 3.0) * in.youngs * in.root * in.overlap, 2.0 * in.youngs * in.root, kt, kt};
   }
 };
 
@@ -83,7 +88,29 @@ struct HertzDiskLaw {
     const double x = in.overlap * in.reduced_radius / (2.0 * h * h);
     const double f = ((0.9117 * x + 0.2722) * x + 0.003324) / ((x + 1.524) * x + 0.03159);
     const double kn = std::numbers::pi * in.youngs * h * f;
-    return {kn * in.overlap, 1.5 * kn, 6.0 * (in.shear / in.youngs) * kn};
+    const double kt = 6.0 * (in.shear / in.youngs) * kn;
+    return {kn * in.overlap, 1.5 * kn, kt, kt};
+  }
+};
+
+// LIGGGHTS "model hooke" (normal_model_hooke.h) with its "tangential history": a linear spring
+// whose constant is the Hertz secant at the overlap of a head-on impact at the characteristic
+// velocity V: k_n = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5), F = k_n delta,
+// gamma_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2)) = -2 beta sqrt(k_n m*), k_t = k_n and
+// gamma_t = gamma_n. Here as S_n = S_t = 6/5 k_n in gamma = -2 sqrt(5/6) beta sqrt(S m*). A
+// linear dashpot of damping ratio |beta| restitutes exactly e (no force limit, as LIGGGHTS).
+struct HookeLaw {
+  struct Parameters {
+    // V, m/s (LIGGGHTS' characteristicVelocity); required with this law, 0: not given.
+    double characteristic_velocity = 0.0;
+    bool operator==(const Parameters&) const = default;
+  };
+  static NormalSpring evaluate(const NormalInput& in, const Parameters& p) {
+    const double root_r = std::sqrt(in.reduced_radius);
+    const double v = p.characteristic_velocity;
+    const double kn = (16.0 / 15.0) * root_r * in.youngs *
+                      std::pow(15.0 * in.reduced_mass * v * v / (16.0 * root_r * in.youngs), 0.2);
+    return {kn * in.overlap, 1.2 * kn, kn, 1.2 * kn};
   }
 };
 

@@ -30,6 +30,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   if (!law_)
     throw InputError(scene.source_path, 0, "run.dem.normal_law",
                      "unknown normal law '" + dem_settings(scene.run).normal_law + "'");
+  law_settings_ = dem_settings(scene.run).laws;
   dt_ = dem_settings(scene.run).dt;
   inverse_dt_ = 1.0 / dt_;
   skin_ = dem_settings(scene.run).skin;

@@ -87,7 +87,8 @@ class DemEngine final : public Engine {
   double threshold_speed_ = 0.0;  // m/s
   double rayleigh_time_ = 0.0;    // s
   const NormalLawEntry *law_ = nullptr;
-  PairConstants table_[9];  // [3 * class_i + class_j]
+  EngineSettings law_settings_;  // a copy of run.dem's law parameters (law_->parameters)
+  PairConstants table_[9];       // [3 * class_i + class_j]
   Box box_;
   Particles p_;                // in locality order (locality_order)
   std::vector<int> order_;     // internal index -> body id (packing index)

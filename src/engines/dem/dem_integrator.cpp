@@ -137,7 +137,7 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
   const bool sparse = !full_pass_ && 4 * moving < static_cast<std::size_t>(p_.count);
   const std::int64_t at_rest = sparse ? mark_awake() : 0;
   const bool keep = sparse && sleeping_;  // otherwise every slot and disk is evaluated
-  const KernelContext ctx{&p_, box_, table_, history_dt};
+  const KernelContext ctx{&p_, box_, table_, history_dt, law_->parameters(law_settings_)};
   const int ranges = threads_;
   split_slots();
   using Clock = std::chrono::steady_clock;

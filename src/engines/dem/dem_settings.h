@@ -2,6 +2,7 @@
 // The dem engine's settings (scene keys run.dem.*): the struct, held in RunSpec::engines, and its
 // key table (dem_settings.cpp), which the engine's row registers with the scene format.
 #include <string>
+#include <vector>
 
 #include "core/scene.h"
 
@@ -20,6 +21,8 @@ struct DemSettings {
   // Skip the disks the plate holds at rest and the contacts between them while nothing that
   // could change them moves (exact: on and off give the same bytes; docs/dem-engine.md).
   bool sleeping = true;
+  // Each normal law's own parameters (run.dem.<law>.*, e.g. HookeLaw::Parameters), by type.
+  EngineSettings laws;
 
   bool operator==(const DemSettings&) const = default;  // every field
 };
@@ -29,7 +32,8 @@ inline const DemSettings& dem_settings(const RunSpec& run) {
   return run.engines.get<DemSettings>();
 }
 
-// The key table of run.dem.*, bound to RunSpec::engines (the engine row's settings_table).
-scene_detail::SceneTable dem_settings_table();
+// The key tables of run.dem.* and of each law's run.dem.<law>.*, bound to RunSpec::engines (the
+// engine row's settings_tables).
+std::vector<scene_detail::SceneTable> dem_settings_tables();
 
 }  // namespace granbox

@@ -106,7 +106,18 @@ void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {
 namespace granbox {
 
 void check_dem_scene(const Scene& scene, SceneFindings& findings) {
-  const double dt = dem_settings(scene.run).dt;
+  const DemSettings& settings = dem_settings(scene.run);
+  if (settings.normal_law == "hooke" &&
+      !(settings.laws.get<dem::HookeLaw::Parameters>().characteristic_velocity > 0.0)) {
+    findings.refusals.push_back(
+        {"run.dem.hooke.characteristic_velocity",
+         "run.dem.normal_law = \"hooke\" needs run.dem.hooke.characteristic_velocity > 0 (m/s: the "
+         "impact speed whose Hertz overlap sets the spring constant, LIGGGHTS' "
+         "characteristicVelocity)",
+         "run.dem.normal_law"});
+    return;
+  }
+  const double dt = settings.dt;
   const double rayleigh = scene_rayleigh_time(scene);
   const auto share = [&](double fraction) {
     return format_short(100.0 * fraction) + "% of the Rayleigh time " + format_short(rayleigh) +

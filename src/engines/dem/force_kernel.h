@@ -26,7 +26,23 @@ struct KernelContext {
   Box box;
   const PairConstants* table = nullptr;  // table[3 * class_i + class_j]
   double history_dt = 0.0;  // time the tangential spring integrates over (dt; 0 at start), s
+  const void* law_parameters = nullptr;  // the law's Parameters, for a law that has them
 };
+
+// Whether a normal law declares Parameters (contact_laws.h), and its evaluation either way.
+template <class Law>
+concept HasParameters = requires {
+  typename Law::Parameters;
+};
+
+template <class Law>
+[[gnu::always_inline]] inline NormalSpring evaluate_law(const NormalInput& in,
+                                                        const void* parameters) {
+  if constexpr (HasParameters<Law>)
+    return Law::evaluate(in, *static_cast<const typename Law::Parameters*>(parameters));
+  else
+    return Law::evaluate(in);
+}
 
 // Relative motion of a contact, j relative to i, in the contact frame.
 struct ContactKinematics {
@@ -54,20 +70,20 @@ inline bool same_bits(double a, double b) {
 }
 
 template <class Law>
-[[gnu::always_inline]] inline ContactForce contact_force(const ContactKinematics& k,
-                                                         const PairConstants& c,
-                                                         double reduced_radius, double reduced_mass,
-                                                         double height_sum, double spring,
-                                                         double history_dt) {
+[[gnu::always_inline]] inline ContactForce contact_force(
+    const ContactKinematics& k, const PairConstants& c, double reduced_radius, double reduced_mass,
+    double height_sum, double spring, double history_dt, const void* law_parameters) {
   const double root = std::sqrt(reduced_radius * k.overlap);
-  const NormalSpring s =
-      Law::evaluate({c.youngs, c.shear, reduced_radius, k.overlap, root, height_sum});
+  const NormalSpring s = evaluate_law<Law>(
+      {c.youngs, c.shear, reduced_radius, k.overlap, root, height_sum, reduced_mass},
+      law_parameters);
   const double fn =
       s.force - damping_coefficient(c.beta, s.damping_stiffness, reduced_mass) * k.normal_velocity;
   const double kt = s.tangential_stiffness;
   const TangentialUpdate t =
       tangential_history(spring, k.slip_velocity, history_dt, kt,
-                         damping_coefficient(c.beta, kt, reduced_mass), c.friction * std::fabs(fn));
+                         damping_coefficient(c.beta, s.tangential_damping_stiffness, reduced_mass),
+                         c.friction * std::fabs(fn));
   return {fn, t.force, t.spring};
 }
 
@@ -107,7 +123,7 @@ template <class Law>
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i - p.omega[j] * m.arm_j;
   const ContactForce f =
       contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
-                         sc.height_sum, l.spring[k], ctx.history_dt);
+                         sc.height_sum, l.spring[k], ctx.history_dt, ctx.law_parameters);
   store_slot<false>(l, k, m, f);
 }
 
@@ -128,7 +144,7 @@ template <class Law>
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i;
   const ContactForce f =
       contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
-                         sc.height_sum, l.spring[k], ctx.history_dt);
+                         sc.height_sum, l.spring[k], ctx.history_dt, ctx.law_parameters);
   store_slot<true>(l, k, m, f);
 }
 

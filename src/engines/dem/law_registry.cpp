@@ -37,13 +37,28 @@ void compute_marked_forces(const KernelContext& ctx, ContactList& list, const Ma
 }
 
 template <class Law>
+NormalSpring evaluate(const NormalInput& in, const void* parameters) {
+  return evaluate_law<Law>(in, parameters);
+}
+
+template <class Law>
+const void* parameters_of(const EngineSettings& laws) {
+  if constexpr (HasParameters<Law>)
+    return &laws.get<typename Law::Parameters>();
+  else
+    return nullptr;
+}
+
+template <class Law>
 constexpr NormalLawEntry entry(const char* name) {
-  return {name, &compute_contact_forces<Law>, &compute_marked_forces<Law>, &Law::evaluate};
+  return {name, &compute_contact_forces<Law>, &compute_marked_forces<Law>, &evaluate<Law>,
+          &parameters_of<Law>};
 }
 
 constexpr NormalLawEntry kNormalLaws[] = {
     entry<HertzLaw>("hertz"),
     entry<HertzDiskLaw>("hertz_disk"),
+    entry<HookeLaw>("hooke"),
 };
 
 // The rows' names, for the scene reader (through the engine registry).

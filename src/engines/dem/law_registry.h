@@ -1,11 +1,13 @@
 #pragma once
 // The one registry of normal contact laws: name -> value type, instantiated in the generic
-// neighbour loop. Adding a law = one value type in contact_laws.h + one row in
-// law_registry.cpp.
+// neighbour loop (compile-time dispatch: one loop per law). Adding a law = one value type in
+// contact_laws.h + one row in law_registry.cpp; a law with Parameters also gets their key table
+// in dem_settings.cpp (scene keys run.dem.<law>.*).
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "core/engine_settings.h"
 #include "engines/dem/contact_laws.h"
 #include "engines/dem/force_kernel.h"
 #include "engines/dem/marks.h"
@@ -21,7 +23,10 @@ struct NormalLawEntry {
   // The same over the marked slots of [begin, end) only.
   void (*compute_marked)(const KernelContext&, ContactList&, const Marks& marked, int begin,
                          int end, std::vector<int>& unsteady);
-  NormalSpring (*evaluate)(const NormalInput&);  // the law alone (tests)
+  // The law alone (tests); parameters: its Parameters (nullptr for a law without).
+  NormalSpring (*evaluate)(const NormalInput&, const void* parameters);
+  // Its Parameters inside DemSettings::laws (their defaults when not set); nullptr: none.
+  const void* (*parameters)(const EngineSettings& laws);
 };
 
 std::span<const NormalLawEntry> normal_laws();

@@ -49,6 +49,30 @@ inline double reduced_youngs(const Material& a, const Material& b) {
                 (1 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
 }
 
+struct Measured {
+  double restitution = 0;  // separation / approach normal speed
+  double duration = 0;     // s
+};
+
+// Steps until a contact has been made and lost: the separating normal speed `normal_speed`
+// over `approach`, and the contact duration.
+template <class NormalSpeed>
+Measured measure_contact(Engine& engine, double approach, NormalSpeed normal_speed) {
+  Snapshot s;
+  bool started = false;
+  double begin = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    engine.step();
+    engine.snapshot(s, true);
+    const bool touching = !s.contacts.empty();
+    if (touching && !started) started = true, begin = s.time - 0.5 * engine.dt();
+    if (started && !touching)
+      return {normal_speed(s) / approach, s.time - 0.5 * engine.dt() - begin};
+  }
+  ADD_FAILURE() << "no complete contact";
+  return {};
+}
+
 // Outcome of a head-on Hertz collision with restitution-based damping.
 struct CollisionOutcome {
   double restitution = 0;  // rebound / approach normal speed

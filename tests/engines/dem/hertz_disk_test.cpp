@@ -36,36 +36,13 @@ LinearDashpot linear_dashpot(double stiffness, double reduced_mass, double e) {
           std::numbers::pi / damped};
 }
 
-struct Measured {
-  double restitution = 0;  // separation / approach normal speed
-  double duration = 0;     // s
-};
-
-// Steps until the contact has been made and lost.
-template <class NormalSpeed>
-Measured collide(Engine& engine, double approach, NormalSpeed normal_speed) {
-  Snapshot s;
-  bool started = false;
-  double begin = 0;
-  for (int n = 0; n < 1000000; ++n) {
-    engine.step();
-    engine.snapshot(s, true);
-    const bool touching = !s.contacts.empty();
-    if (touching && !started) started = true, begin = s.time - 0.5 * engine.dt();
-    if (started && !touching)
-      return {normal_speed(s) / approach, s.time - 0.5 * engine.dt() - begin};
-  }
-  ADD_FAILURE() << "no complete contact";
-  return {};
-}
-
 Scene disk_law_scene() {
   Scene scene = dem_test::free_scene(0.2, 0.2, 2e-8);
   dem_settings(scene.run).normal_law = "hertz_disk";
   return scene;
 }
 
-void expect_linear_dashpot(const Measured& got, const LinearDashpot& want, double e) {
+void expect_linear_dashpot(const dem_test::Measured& got, const LinearDashpot& want, double e) {
   EXPECT_NEAR(got.restitution, want.restitution, 0.01 * want.restitution);
   EXPECT_NEAR(got.duration, want.duration, 0.01 * want.duration);
   EXPECT_LT(got.restitution, e * (1 - 0.5 * (1 - want.restitution / e)));  // visibly below e
@@ -82,7 +59,7 @@ TEST_P(HertzDiskHeadOn, GrainsFollowLinearDashpotOfSqrtFiveFourthsBeta) {
   auto engine = make_dem_engine(scene, packing);
   set_dem_body_velocity(*engine, 0, Vec2(v, 0), 0);
   set_dem_body_velocity(*engine, 1, Vec2(-v, 0), 0);
-  const Measured got = collide(*engine, 2 * v, [](const Snapshot& s) {
+  const dem_test::Measured got = dem_test::measure_contact(*engine, 2 * v, [](const Snapshot& s) {
     return s.bodies[1].velocity.x() - s.bodies[0].velocity.x();
   });
   const Material& m = scene.grains.material;
@@ -103,8 +80,8 @@ TEST(HertzDiskWall, FollowsLinearDashpotWithMirrorThickness) {
   auto engine =
       make_dem_engine(scene, dem_test::packing_of(scene, {dem_test::grain(0.1, r + 1e-7)}));
   set_dem_body_velocity(*engine, 0, Vec2(0, -v), 0);
-  const Measured got =
-      collide(*engine, v, [](const Snapshot& s) { return s.bodies[0].velocity.y(); });
+  const dem_test::Measured got = dem_test::measure_contact(
+      *engine, v, [](const Snapshot& s) { return s.bodies[0].velocity.y(); });
   const double mass = disk_mass(scene.grains.material.density, r, scene.grains.height);
   const double ys = dem_test::reduced_youngs(scene.grains.material, scene.wall_material);
   const double k0 = std::numbers::pi * ys * 2 * scene.grains.height * f0;

@@ -47,23 +47,29 @@ TEST(ContactLaw, StaticHertzDiskForce) {
   EXPECT_NEAR(static_force("hertz_disk", delta), std::numbers::pi * ys * h * f * delta, 1e-12);
 }
 
-// Every registered law: positive force and stiffnesses, and the LIGGGHTS convention that ties
-// the damping and tangential stiffnesses to the secant k_n = F / delta: S_n = 1.5 k_n (the Hertz
-// ratio 2 / (4/3)) and k_t = 6 (G*/Y*) k_n (8 G* / ((4/3) Y*)). For the Hertz law S_n is also the
-// tangent dF/d(delta) (finite difference) and k_t = 8 G* sqrt(R* delta).
-TEST(ContactLaw, EveryRegisteredLawTiesItsStiffnessesToTheSecant) {
+// The Hertz-family laws (hertz, hertz_disk): positive force and stiffnesses, and the LIGGGHTS
+// convention that ties the damping and tangential stiffnesses to the secant k_n = F / delta:
+// S_n = 1.5 k_n (the Hertz ratio 2 / (4/3)), k_t = 6 (G*/Y*) k_n (8 G* / ((4/3) Y*)) and
+// S_t = k_t. For the Hertz law S_n is also the tangent dF/d(delta) (finite difference) and
+// k_t = 8 G* sqrt(R* delta). (hooke, a linear spring, has its own rules: HookeLaw tests.)
+TEST(ContactLaw, TheHertzLawsTieTheirStiffnessesToTheSecant) {
   ASSERT_GE(dem::normal_laws().size(), 2u);
   EXPECT_STREQ(dem::normal_laws()[0].name, "hertz");
   const double ys = 2.76e6, gs = 1.1e6, r = 1e-3, h = 0.0064;
-  for (const dem::NormalLawEntry& law : dem::normal_laws()) {
+  for (const char* name : {"hertz", "hertz_disk"}) {
+    const dem::NormalLawEntry& law = *dem::find_normal_law(name);
+    EXPECT_EQ(law.parameters(EngineSettings{}), nullptr) << name;
     for (double delta : {1e-7, 1e-6, 1e-5, 1e-4}) {
-      auto eval = [&](double d) { return law.evaluate({ys, gs, r, d, std::sqrt(r * d), h}); };
+      auto eval = [&](double d) {
+        return law.evaluate({ys, gs, r, d, std::sqrt(r * d), h}, nullptr);
+      };
       const dem::NormalSpring s = eval(delta);
       ASSERT_GT(s.force, 0.0);
       const double secant = s.force / delta;
       EXPECT_NEAR(s.damping_stiffness, 1.5 * secant, 1e-12 * secant) << law.name << " " << delta;
       EXPECT_NEAR(s.tangential_stiffness, 6.0 * gs / ys * secant, 1e-12 * secant)
           << law.name << " " << delta;
+      EXPECT_EQ(s.tangential_damping_stiffness, s.tangential_stiffness) << law.name;
       if (std::string(law.name) == "hertz") {
         const double step = 1e-4 * delta;
         const double fd = (eval(delta + step).force - eval(delta - step).force) / (2 * step);
@@ -95,7 +101,7 @@ TEST(ContactLaw, DampingBetaMatchesRestitution) {
 
 TEST(DemEngine, UnknownLawIsInputError) {
   Scene scene = dem_test::free_scene(0.1, 0.1, 1e-6);
-  dem_settings(scene.run).normal_law = "hooke";
+  dem_settings(scene.run).normal_law = "linear_spring";
   try {
     make_dem_engine(scene, dem_test::packing_of(scene, {dem_test::grain(0.05, 0.05)}));
     FAIL() << "no error";
