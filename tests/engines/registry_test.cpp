@@ -55,6 +55,8 @@ std::string normal_law_of(const Scene& s, std::string_view engine) {
 // with required parameters adds them here (the test fails until it does).
 std::string required_law_keys(std::string_view engine, std::string_view law) {
   if (engine == "dem" && law == "hooke") return "[run.dem.hooke]\ncharacteristic_velocity = 0.1\n";
+  if (engine == "dem" && law == "walton_braun")
+    return "[run.dem.walton_braun]\nloading_stiffness = 1000.0\n";
   return "";
 }
 

@@ -5,6 +5,7 @@
 // rows are in dem_settings.cpp) and takes them as evaluate's second argument.
 // Damping (restitution based) and tangential history are the LIGGGHTS hertz/history forms
 // (Di Renzo & Di Maio 2005). See docs/dem-engine.md for the formulas and choices.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -61,6 +62,7 @@ struct NormalInput {
   double root = 0.0;            // sqrt(R* delta), m (computed once by the caller)
   double height_sum = 0.0;      // H = h_i + h_j, m (thickness-aware laws)
   double reduced_mass = 0.0;    // m*, kg (laws whose stiffness depends on the mass)
+  double restitution = 0.0;     // e of the pair (laws that use it directly)
 };
 
 // Mindlin tangential stiffness of LIGGGHTS "tangential history": k_t = S_t = 8 G* sqrt(R* delta).
@@ -111,6 +113,34 @@ struct HookeLaw {
     const double kn = (16.0 / 15.0) * root_r * in.youngs *
                       std::pow(15.0 * in.reduced_mass * v * v / (16.0 * root_r * in.youngs), 0.2);
     return {kn * in.overlap, 1.2 * kn, kn, 1.2 * kn};
+  }
+};
+
+// Walton & Braun's linear hysteretic law (J. Rheol. 30, 949, 1986; the hysteretic core of
+// LIGGGHTS' hooke/hysteresis without its adhesion): loading along k1 up to the largest overlap
+// delta_max the contact reached, unloading (and reloading below delta_max) along the stiffer
+// k2 = k1 / e^2 from the pair's restitution e, F = k2 (delta - delta_0) >= 0 with delta_0 =
+// delta_max (1 - k1/k2). No viscous normal damping: the hysteresis alone dissipates, and a
+// head-on impact restitutes e = sqrt(k1/k2) exactly. Tangential as hooke: k_t = k1,
+// gamma_t = -2 beta sqrt(k1 m*). History: delta_max, one value per contact.
+struct WaltonBraunLaw {
+  struct Parameters {
+    double loading_stiffness = 0.0;  // k1, N/m; required with this law, 0: not given
+    bool operator==(const Parameters&) const = default;
+  };
+  static constexpr int history_size = 1;  // history[0] = delta_max, m
+  static NormalSpring evaluate(const NormalInput& in, const Parameters& p, double* history) {
+    const double k1 = p.loading_stiffness;
+    double& largest = history[0];
+    double force;
+    if (in.overlap >= largest) {
+      largest = in.overlap;
+      force = k1 * in.overlap;
+    } else {
+      const double k2 = k1 / (in.restitution * in.restitution);
+      force = std::max(0.0, k2 * (in.overlap - largest * (1.0 - k1 / k2)));
+    }
+    return {force, 0.0, k1, 1.2 * k1};
   }
 };
 

@@ -127,6 +127,8 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
   const std::vector<int> walls = box_walls(box);
 
   ContactList next;
+  const int h = list.law_history;
+  next.law_history = h;
   next.first.reserve(list.first.size() + 16);
   next.second.reserve(list.first.size() + 16);
   next.spring.reserve(list.first.size() + 16);
@@ -143,6 +145,8 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
       next.first.push_back(i);
       next.second.push_back(j);
       next.spring.push_back(kept ? list.spring[old] : 0.0);
+      for (int v = 0; v < h; ++v)
+        next.law_state.push_back(kept ? list.law_state[std::size_t(old) * h + v] : 0.0);
     }
   }
   finish_contact_list(p, next);

@@ -1,6 +1,7 @@
 #pragma once
 // Verlet list of potential contacts (disk-disk and disk-wall) with skin, built with a cell
-// list, carrying the tangential history of surviving pairs over each rebuild.
+// list, carrying the tangential history (and the normal law's own, if it has one) of
+// surviving pairs over each rebuild.
 //
 // Each pair is stored once (first < second, walls as negative WallId in second). The force
 // pass writes what a slot gives each of its bodies to that body's own entries of a body-major
@@ -35,9 +36,13 @@ struct SlotConstants {
 };
 
 struct ContactList {
-  std::vector<int> first;                // internal index i (particles.h), ascending
-  std::vector<int> second;               // internal index j > i, or a WallId (< 0)
-  std::vector<double> spring;            // tangential history s along t, m
+  std::vector<int> first;      // internal index i (particles.h), ascending
+  std::vector<int> second;     // internal index j > i, or a WallId (< 0)
+  std::vector<double> spring;  // tangential history s along t, m
+  // The normal law's own history (contact_laws.h, `history_size` values per slot, e.g. the
+  // largest overlap of a hysteretic law): slot k's at [k * law_history, (k + 1) * law_history).
+  int law_history = 0;
+  std::vector<double> law_state;
   std::vector<SlotConstants> constants;  // per slot
   // Body p's entries: contrib[offsets[p] .. offsets[p+1]), first those of the slots where p is
   // first, then those where p is second, each in slot order. Slot k writes its first body's

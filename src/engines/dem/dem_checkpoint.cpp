@@ -66,6 +66,9 @@ std::string DemEngine::save_state() const {
   // The sleeping flags: the continuation keeps what the saved run would have kept, and counts
   // the same census.
   w.value(static_cast<std::uint8_t>(full_pass_)), w.vector(still_), w.vector(list_.steady);
+  // The normal law's own history, for a law that keeps one (the layout of the others is as
+  // before such laws existed).
+  if (list_.law_history > 0) w.vector(list_.law_state);
   return w.take();
 }
 
@@ -97,6 +100,12 @@ void DemEngine::restore_state(const std::string &bytes) {
   const std::uint8_t full_pass = r.value<std::uint8_t>();
   std::vector<std::uint8_t> still, steady;
   r.vector(still), r.vector(steady);
+  if (list_.law_history > 0) {
+    r.vector(list_.law_state);
+    if (list_.law_state.size() != list_.first.size() * std::size_t(list_.law_history) ||
+        !all_finite(list_.law_state))
+      corrupt("the contact law's history has the wrong size or a non-finite value");
+  }
   if (!r.done()) throw std::runtime_error("dem checkpoint: trailing bytes");
   const auto flags = [](const std::vector<std::uint8_t> &v) {
     return std::all_of(v.begin(), v.end(), [](std::uint8_t f) { return f <= 1; });

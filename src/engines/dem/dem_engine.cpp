@@ -31,6 +31,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
     throw InputError(scene.source_path, 0, "run.dem.normal_law",
                      "unknown normal law '" + dem_settings(scene.run).normal_law + "'");
   law_settings_ = dem_settings(scene.run).laws;
+  list_.law_history = law_->history_size;
   dt_ = dem_settings(scene.run).dt;
   inverse_dt_ = 1.0 / dt_;
   skin_ = dem_settings(scene.run).skin;
@@ -93,10 +94,10 @@ void DemEngine::step() {
 DemEngineInfo DemEngine::info() const {
   std::size_t total = 0;
   for (const auto *v :
-       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,    &p_.omega,
-        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy, &p_.basal_torque,
-        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass, &p_.inv_inertia,
-        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring})
+       {&p_.x,      &p_.y,      &p_.vx,     &p_.vy,       &p_.angle,     &p_.omega,
+        &p_.fx,     &p_.fy,     &p_.torque, &p_.basal_fx, &p_.basal_fy,  &p_.basal_torque,
+        &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass,  &p_.inv_inertia,
+        &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring, &list_.law_state})
     total += bytes(*v);
   total += bytes(still_) + bytes(list_.steady) + bytes(list_.slot_of_entry) +
            bytes(slot_marks_.words) + bytes(body_marks_.words);

@@ -72,12 +72,28 @@ Table<dem::HookeLaw::Parameters> hooke_table() {
   return t;
 }
 
+Table<dem::WaltonBraunLaw::Parameters> walton_braun_table() {
+  using S = dem::WaltonBraunLaw::Parameters;
+  Table<S> t;
+  t.keys = {
+      row::number<S>("loading_stiffness", &S::loading_stiffness, non_negative(), "N/m",
+                     "N/m, k1 (unloading k1 / e^2)",
+                     "required (> 0) with `normal_law = \"walton_braun\"`: the loading spring k1; "
+                     "the unloading spring is k1 / e^2 with the pair's restitution e; 0: not "
+                     "given"),
+  };
+  return t;
+}
+
 // The laws with parameters, each with its table (the names are rows of law_registry.cpp).
 struct LawTable {
   std::string_view name;  // a literal: the [run.dem] table lists it as a sub-table
   SceneTable table;
 };
-std::vector<LawTable> law_tables() { return {{"hooke", law_table("hooke", hooke_table())}}; }
+std::vector<LawTable> law_tables() {
+  return {{"hooke", law_table("hooke", hooke_table())},
+          {"walton_braun", law_table("walton_braun", walton_braun_table())}};
+}
 
 }  // namespace
 

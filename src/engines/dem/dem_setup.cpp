@@ -97,7 +97,8 @@ void make_pair_table(const Scene& scene, PairConstants (&table)[9]) {
       const EffectiveModuli e =
           effective_moduli(class_material(scene, a), class_material(scene, b));
       const PairCoefficients& c = scene.pairs.get(body_class(a), body_class(b));
-      table[3 * a + b] = {e.youngs, e.shear, damping_beta(c.restitution), c.friction};
+      table[3 * a + b] = {e.youngs, e.shear, damping_beta(c.restitution), c.friction,
+                          c.restitution};
     }
 }
 
@@ -115,6 +116,37 @@ void check_dem_scene(const Scene& scene, SceneFindings& findings) {
          "impact speed whose Hertz overlap sets the spring constant, LIGGGHTS' "
          "characteristicVelocity)",
          "run.dem.normal_law"});
+    return;
+  }
+  if (settings.normal_law == "walton_braun") {
+    const double k1 = settings.laws.get<dem::WaltonBraunLaw::Parameters>().loading_stiffness;
+    if (!(k1 > 0.0)) {
+      findings.refusals.push_back(
+          {"run.dem.walton_braun.loading_stiffness",
+           "run.dem.normal_law = \"walton_braun\" needs run.dem.walton_braun.loading_stiffness > "
+           "0 (N/m: the loading spring k1)",
+           "run.dem.normal_law"});
+      return;
+    }
+    // The stiffest branch, k2 = k1 / e^2 with the smallest restitution of the pairs, on the
+    // lightest contact (two small grains, m* = m/2): its half period pi sqrt(m*/k2) takes at
+    // least 10 steps (the velocity Verlet scheme is stable below 0.64 of it).
+    const PairTable& pairs = scene.pairs;
+    double e = 1.0;
+    for (const PairCoefficients* c : {&pairs.grain_grain, &pairs.grain_intruder, &pairs.grain_wall,
+                                      &pairs.intruder_intruder, &pairs.intruder_wall})
+      e = std::min(e, c->restitution);
+    const double m = 0.5 * disk_mass(scene.grains.material.density,
+                                     0.5 * scene.grains.small_diameter, scene.grains.height);
+    const double half_period = std::numbers::pi * std::sqrt(m * e * e / k1);
+    if (settings.dt > 0.1 * half_period)
+      findings.refusals.push_back(
+          {"run.dem.dt",
+           "run.dem.dt = " + format_plain(settings.dt) +
+               " s is above a tenth of the stiffest walton_braun contact's half period " +
+               format_short(half_period) + " s (k1 / e^2 = " + format_short(k1 / (e * e)) +
+               " N/m on two small grains); lower it or the loading stiffness",
+           "run.dem.walton_braun.loading_stiffness"});
     return;
   }
   const double dt = settings.dt;

@@ -15,10 +15,11 @@ namespace granbox::dem {
 
 // Constants of one class pair (grain, intruder, wall).
 struct PairConstants {
-  double youngs = 0.0;    // Y*, Pa
-  double shear = 0.0;     // G*, Pa
-  double beta = 0.0;      // damping beta from the restitution, non-dimensional
-  double friction = 0.0;  // Coulomb mu, non-dimensional
+  double youngs = 0.0;       // Y*, Pa
+  double shear = 0.0;        // G*, Pa
+  double beta = 0.0;         // damping beta from the restitution, non-dimensional
+  double friction = 0.0;     // Coulomb mu, non-dimensional
+  double restitution = 0.0;  // e, non-dimensional (laws that use it directly)
 };
 
 struct KernelContext {
@@ -29,16 +30,28 @@ struct KernelContext {
   const void* law_parameters = nullptr;  // the law's Parameters, for a law that has them
 };
 
-// Whether a normal law declares Parameters (contact_laws.h), and its evaluation either way.
+// Whether a normal law declares Parameters, and how many history values per contact it keeps
+// (contact_laws.h), and its evaluation in each case.
 template <class Law>
 concept HasParameters = requires {
   typename Law::Parameters;
 };
 
 template <class Law>
+constexpr int law_history_size() {
+  if constexpr (requires { Law::history_size; })
+    return Law::history_size;
+  else
+    return 0;
+}
+
+template <class Law>
 [[gnu::always_inline]] inline NormalSpring evaluate_law(const NormalInput& in,
-                                                        const void* parameters) {
-  if constexpr (HasParameters<Law>)
+                                                        const void* parameters,
+                                                        [[maybe_unused]] double* history) {
+  if constexpr (law_history_size<Law>() > 0)
+    return Law::evaluate(in, *static_cast<const typename Law::Parameters*>(parameters), history);
+  else if constexpr (HasParameters<Law>)
     return Law::evaluate(in, *static_cast<const typename Law::Parameters*>(parameters));
   else
     return Law::evaluate(in);
@@ -72,11 +85,12 @@ inline bool same_bits(double a, double b) {
 template <class Law>
 [[gnu::always_inline]] inline ContactForce contact_force(
     const ContactKinematics& k, const PairConstants& c, double reduced_radius, double reduced_mass,
-    double height_sum, double spring, double history_dt, const void* law_parameters) {
+    double height_sum, double spring, double history_dt, const void* law_parameters,
+    double* law_history) {
   const double root = std::sqrt(reduced_radius * k.overlap);
   const NormalSpring s = evaluate_law<Law>(
-      {c.youngs, c.shear, reduced_radius, k.overlap, root, height_sum, reduced_mass},
-      law_parameters);
+      {c.youngs, c.shear, reduced_radius, k.overlap, root, height_sum, reduced_mass, c.restitution},
+      law_parameters, law_history);
   const double fn =
       s.force - damping_coefficient(c.beta, s.damping_stiffness, reduced_mass) * k.normal_velocity;
   const double kt = s.tangential_stiffness;
@@ -87,10 +101,23 @@ template <class Law>
   return {fn, t.force, t.spring};
 }
 
+template <class Law>
 inline void clear_slot(ContactList& l, int k) {
   l.contrib[l.at_first[k]] = BodyForce{};
   if (l.at_second[k] >= 0) l.contrib[l.at_second[k]] = BodyForce{};
   l.spring[k] = 0.0;
+  constexpr int h = law_history_size<Law>();
+  for (int v = 0; v < h; ++v) l.law_state[std::size_t(k) * h + v] = 0.0;
+}
+
+// Slot k's normal-law history (nullptr for a law without one).
+template <class Law>
+inline double* law_history_of(ContactList& l, int k) {
+  constexpr int h = law_history_size<Law>();
+  if constexpr (h > 0)
+    return l.law_state.data() + std::size_t(k) * h;
+  else
+    return nullptr;
 }
 
 // Writes the slot's force to its bodies' entries: -F and its torque to first, +F and its
@@ -111,7 +138,7 @@ template <class Law>
   const int i = l.first[k], j = l.second[k];
   const double dx = ctx.box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
   const double d2 = dx * dx + dy * dy;
-  if (d2 >= sc.reach * sc.reach) return clear_slot(l, k);
+  if (d2 >= sc.reach * sc.reach) return clear_slot<Law>(l, k);
   ContactKinematics m;
   const double d = std::sqrt(d2), inv_d = 1.0 / d;
   m.nx = dx * inv_d, m.ny = dy * inv_d;
@@ -121,9 +148,9 @@ template <class Law>
   const double ux = p.vx[j] - p.vx[i], uy = p.vy[j] - p.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i - p.omega[j] * m.arm_j;
-  const ContactForce f =
-      contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
-                         sc.height_sum, l.spring[k], ctx.history_dt, ctx.law_parameters);
+  const ContactForce f = contact_force<Law>(
+      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, l.spring[k],
+      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(l, k));
   store_slot<false>(l, k, m, f);
 }
 
@@ -136,15 +163,15 @@ template <class Law>
   double gap;
   ContactKinematics m;
   wall_geometry(l.second[k], ctx.box, p.x[i], p.y[i], gap, m.nx, m.ny);
-  if (gap >= sc.reach) return clear_slot(l, k);
+  if (gap >= sc.reach) return clear_slot<Law>(l, k);
   m.overlap = sc.reach - gap;
   m.arm_i = p.radius[i] - 0.5 * m.overlap;
   const double ux = -p.vx[i], uy = -p.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
   m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i;
-  const ContactForce f =
-      contact_force<Law>(m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass,
-                         sc.height_sum, l.spring[k], ctx.history_dt, ctx.law_parameters);
+  const ContactForce f = contact_force<Law>(
+      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, l.spring[k],
+      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(l, k));
   store_slot<true>(l, k, m, f);
 }
 

@@ -11,12 +11,19 @@ namespace {
 template <class Law>
 [[gnu::always_inline]] inline void evaluate_slot(const KernelContext& ctx, ContactList& list, int k,
                                                  std::vector<int>& unsteady) {
+  constexpr int h = law_history_size<Law>();
   const double before = list.spring[k];
+  [[maybe_unused]] double history_before[h > 0 ? h : 1];
+  if constexpr (h > 0)
+    for (int v = 0; v < h; ++v) history_before[v] = list.law_state[std::size_t(k) * h + v];
   if (list.second[k] >= 0)
     disk_disk<Law>(ctx, list, k);
   else
     disk_wall<Law>(ctx, list, k);
-  const bool steady = same_bits(before, list.spring[k]);
+  bool steady = same_bits(before, list.spring[k]);
+  if constexpr (h > 0)
+    for (int v = 0; v < h; ++v)
+      steady = steady && same_bits(history_before[v], list.law_state[std::size_t(k) * h + v]);
   list.steady[k] = steady;
   if (!steady) unsteady.push_back(k);
 }
@@ -37,8 +44,8 @@ void compute_marked_forces(const KernelContext& ctx, ContactList& list, const Ma
 }
 
 template <class Law>
-NormalSpring evaluate(const NormalInput& in, const void* parameters) {
-  return evaluate_law<Law>(in, parameters);
+NormalSpring evaluate(const NormalInput& in, const void* parameters, double* history) {
+  return evaluate_law<Law>(in, parameters, history);
 }
 
 template <class Law>
@@ -51,14 +58,15 @@ const void* parameters_of(const EngineSettings& laws) {
 
 template <class Law>
 constexpr NormalLawEntry entry(const char* name) {
-  return {name, &compute_contact_forces<Law>, &compute_marked_forces<Law>, &evaluate<Law>,
-          &parameters_of<Law>};
+  return {name,           &compute_contact_forces<Law>, &compute_marked_forces<Law>,
+          &evaluate<Law>, &parameters_of<Law>,          law_history_size<Law>()};
 }
 
 constexpr NormalLawEntry kNormalLaws[] = {
     entry<HertzLaw>("hertz"),
     entry<HertzDiskLaw>("hertz_disk"),
     entry<HookeLaw>("hooke"),
+    entry<WaltonBraunLaw>("walton_braun"),
 };
 
 // The rows' names, for the scene reader (through the engine registry).

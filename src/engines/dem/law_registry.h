@@ -23,10 +23,12 @@ struct NormalLawEntry {
   // The same over the marked slots of [begin, end) only.
   void (*compute_marked)(const KernelContext&, ContactList&, const Marks& marked, int begin,
                          int end, std::vector<int>& unsteady);
-  // The law alone (tests); parameters: its Parameters (nullptr for a law without).
-  NormalSpring (*evaluate)(const NormalInput&, const void* parameters);
+  // The law alone (tests); parameters: its Parameters (nullptr for a law without); history:
+  // its history_size values of one contact (nullptr for a law without), updated.
+  NormalSpring (*evaluate)(const NormalInput&, const void* parameters, double* history);
   // Its Parameters inside DemSettings::laws (their defaults when not set); nullptr: none.
   const void* (*parameters)(const EngineSettings& laws);
+  int history_size;  // values per contact of the law's own history (ContactList::law_state)
 };
 
 std::span<const NormalLawEntry> normal_laws();

@@ -80,8 +80,8 @@ TEST(HookeLaw, TangentialSpringAndDampingAreTheNormalOnes) {
   laws.get<dem::HookeLaw::Parameters>().characteristic_velocity = 0.5;
   const void* p = law->parameters(laws);
   ASSERT_NE(p, nullptr);
-  const dem::NormalSpring a = law->evaluate({2.76e6, 1.1e6, 1e-3, 1e-6, 0, 0, 1e-4}, p);
-  const dem::NormalSpring b = law->evaluate({2.76e6, 1.1e6, 1e-3, 2e-6, 0, 0, 1e-4}, p);
+  const dem::NormalSpring a = law->evaluate({2.76e6, 1.1e6, 1e-3, 1e-6, 0, 0, 1e-4}, p, nullptr);
+  const dem::NormalSpring b = law->evaluate({2.76e6, 1.1e6, 1e-3, 2e-6, 0, 0, 1e-4}, p, nullptr);
   const double kn = a.force / 1e-6;
   EXPECT_NEAR(b.force, 2 * a.force, 1e-12 * b.force);  // linear in the overlap
   EXPECT_EQ(a.tangential_stiffness, kn);               // k_t = k_n

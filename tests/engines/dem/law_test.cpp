@@ -61,7 +61,7 @@ TEST(ContactLaw, TheHertzLawsTieTheirStiffnessesToTheSecant) {
     EXPECT_EQ(law.parameters(EngineSettings{}), nullptr) << name;
     for (double delta : {1e-7, 1e-6, 1e-5, 1e-4}) {
       auto eval = [&](double d) {
-        return law.evaluate({ys, gs, r, d, std::sqrt(r * d), h}, nullptr);
+        return law.evaluate({ys, gs, r, d, std::sqrt(r * d), h}, nullptr, nullptr);
       };
       const dem::NormalSpring s = eval(delta);
       ASSERT_GT(s.force, 0.0);
