@@ -139,6 +139,16 @@ if have thrust_map thrust_map_box2d; then
     -o "$OUT/thrust_map_engines"
 fi
 
+# The dem step (scenes/paper/dt_study.toml on three packings: -o dt_study, and --set
+# run.seed=2, 3 into dt_study_seed2, dt_study_seed3): the report over the 36 cases, the drag per
+# 5 s block (windows.csv), and dem's answers against the step (dt_table.md).
+if have dt_study dt_study_seed2 dt_study_seed3; then
+  "$G" report "$R/dt_study" "$R/dt_study_seed2" "$R/dt_study_seed3" --windows 1,5,10,15,20 \
+    -o "$OUT/dt_study"
+  /usr/bin/python3 "$OUT/dt_study/dt_table.py" "$R/dt_study" "$R/dt_study_seed2" \
+    "$R/dt_study_seed3" > "$OUT/dt_study/dt_table.md"
+fi
+
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
 # ran on dem, gathered from the reports above (their tables; no run directory needed). Run after
 # them: the dem separations are spread over the reports of several sessions.
