@@ -17,13 +17,18 @@ struct BasalLimits {
   bool sliding = false;     // true: dynamic regime
 };
 
-// The friction a disk can receive from the plate in its current state.
-inline BasalLimits basal_limits(const BasalFriction& coefficients, double mass, double radius,
-                                double gravity, double speed, double threshold_speed) {
-  const bool sliding = speed >= threshold_speed;
+// The friction a disk can receive from the plate in the given regime.
+inline BasalLimits basal_limits_in(const BasalFriction& coefficients, double mass, double radius,
+                                   double gravity, bool sliding) {
   const double mu = sliding ? coefficients.dynamic_coefficient : coefficients.static_coefficient;
   const double normal_load = mass * gravity;
   return {mu * normal_load, mu * normal_load * (2.0 / 3.0) * radius, sliding};
+}
+
+// The friction a disk can receive from the plate in its current state.
+inline BasalLimits basal_limits(const BasalFriction& coefficients, double mass, double radius,
+                                double gravity, double speed, double threshold_speed) {
+  return basal_limits_in(coefficients, mass, radius, gravity, speed >= threshold_speed);
 }
 
 }  // namespace granbox

@@ -25,14 +25,13 @@
 namespace granbox::dem {
 
 // Basal friction force on a disk, N. velocity: m/s; other_force: every in-plane force but the
-// plate's (contacts, thrust), N; mass: kg; inverse_dt: 1 / dt, 1/s.
+// plate's (contacts, thrust), N; mass_per_dt: m / dt, kg/s.
 // held (optional): set true when the static regime holds below its limit, false otherwise.
-inline Vec2 basal_friction_force(const Vec2& velocity, const Vec2& other_force, double mass,
-                                 double inverse_dt, const BasalLimits& limits,
-                                 bool* held = nullptr) {
+inline Vec2 basal_friction_force(const Vec2& velocity, const Vec2& other_force, double mass_per_dt,
+                                 const BasalLimits& limits, bool* held = nullptr) {
   if (held) *held = false;
   if (!limits.sliding) {
-    Vec2 hold = -other_force - (mass * inverse_dt) * velocity;  // = -(m / dt) * free velocity
+    Vec2 hold = -other_force - mass_per_dt * velocity;  // = -(m / dt) * free velocity
     const double magnitude2 = hold.squaredNorm();
     if (magnitude2 > limits.max_force * limits.max_force)
       hold *= limits.max_force / std::sqrt(magnitude2);
@@ -43,17 +42,15 @@ inline Vec2 basal_friction_force(const Vec2& velocity, const Vec2& other_force, 
   const double speed = velocity.norm();
   if (speed == 0.0) return Vec2(0.0, 0.0);
   const Vec2 direction = velocity / speed;
-  const double stopping =
-      (mass * inverse_dt) * velocity.dot(direction) + other_force.dot(direction);
+  const double stopping = mass_per_dt * velocity.dot(direction) + other_force.dot(direction);
   return -std::clamp(stopping, 0.0, limits.max_force) * direction;
 }
 
 // Basal friction torque on a disk, N m, same rule about the vertical axis. omega: rad/s;
-// other_torque: N m; inertia: kg m^2; inverse_dt: 1/s; held as for the force.
-inline double basal_friction_torque(double omega, double other_torque, double inertia,
-                                    double inverse_dt, const BasalLimits& limits,
-                                    bool* held = nullptr) {
-  const double stopping = other_torque + (inertia * inverse_dt) * omega;  // = (I / dt) * free omega
+// other_torque: N m; inertia_per_dt: I / dt, kg m^2/s; held as for the force.
+inline double basal_friction_torque(double omega, double other_torque, double inertia_per_dt,
+                                    const BasalLimits& limits, bool* held = nullptr) {
+  const double stopping = other_torque + inertia_per_dt * omega;  // = (I / dt) * free omega
   if (held) *held = !limits.sliding && std::fabs(stopping) <= limits.max_torque;
   if (!limits.sliding) return -std::clamp(stopping, -limits.max_torque, limits.max_torque);
   if (omega == 0.0) return 0.0;

@@ -54,12 +54,16 @@ void collect_candidates(const Particles& p, int i, int intruder_count, const Box
   std::sort(out.begin(), out.end());
 }
 
+// The contact distance r_i + r_j (walls: r_i), m.
+double slot_reach(const Particles& p, int i, int j) {
+  return j < 0 ? p.radius[i] : p.radius[i] + p.radius[j];
+}
+
 SlotConstants slot_constants(const Particles& p, int i, int j) {
   if (j < 0)
-    return {p.radius[i], p.radius[i], p.mass[i], 2.0 * p.height[i],
-            3 * p.partner_class[i] + wall_class};
-  const double reach = p.radius[i] + p.radius[j];
-  return {reach, p.radius[i] * p.radius[j] / reach, p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
+    return {p.radius[i], p.mass[i], 2.0 * p.height[i], 3 * p.partner_class[i] + wall_class};
+  const double reach = slot_reach(p, i, j);
+  return {p.radius[i] * p.radius[j] / reach, p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
           p.height[i] + p.height[j], 3 * p.partner_class[i] + p.partner_class[j]};
 }
 
@@ -155,8 +159,11 @@ void rebuild_contact_list(const Particles& p, int intruder_count, const Box& box
 
 void finish_contact_list(const Particles& p, ContactList& list) {
   list.constants.resize(list.first.size());
-  for (int k = 0; k < list.size(); ++k)
+  list.reach.resize(list.first.size());
+  for (int k = 0; k < list.size(); ++k) {
+    list.reach[k] = slot_reach(p, list.first[k], list.second[k]);
     list.constants[k] = slot_constants(p, list.first[k], list.second[k]);
+  }
   build_refs(p.count, list);
 }
 

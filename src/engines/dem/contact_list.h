@@ -26,9 +26,8 @@ struct SlotForce {
   double torque[2] = {0, 0};  // torque on first [0] and on second [1], N m
 };
 
-// Constants of one pair slot, fixed between rebuilds.
+// Constants of one pair slot, fixed between rebuilds, beside its contact distance (reach).
 struct SlotConstants {
-  double reach = 0.0;           // r_i + r_j (walls: r_i), m
   double reduced_radius = 0.0;  // R* (walls: r_i), m
   double reduced_mass = 0.0;    // m* (walls: m_i), kg
   double height_sum = 0.0;      // H = h_i + h_j (walls: 2 h_i), m
@@ -43,7 +42,10 @@ struct ContactList {
   // largest overlap of a hysteretic law): slot k's at [k * law_history, (k + 1) * law_history).
   int law_history = 0;
   std::vector<double> law_state;
-  std::vector<SlotConstants> constants;  // per slot
+  // Per slot: the contact distance r_i + r_j (walls: r_i), m, on its own (the one constant a
+  // slot whose disks do not touch reads), and the rest.
+  std::vector<double> reach;
+  std::vector<SlotConstants> constants;
   // Body p's entries: contrib[offsets[p] .. offsets[p+1]), first those of the slots where p is
   // first, then those where p is second, each in slot order. Slot k writes its first body's
   // entry at_first[k] and its second body's at_second[k] (-1 for a wall).

@@ -57,6 +57,15 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
     ordered.disks[k] = packing.disks[order_[k]];
   }
   p_ = make_particles(scene, ordered);
+  plate_.resize(p_.count);
+  for (int i = 0; i < p_.count; ++i) {
+    const BasalFriction &mu = basal_[p_.partner_class[i]];
+    PlateConstants &c = plate_[i];
+    c.holding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, false);
+    c.sliding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, true);
+    c.mass_per_dt = p_.mass[i] * inverse_dt_;
+    c.inertia_per_dt = p_.inertia[i] * inverse_dt_;
+  }
   drive_force_.assign(intruder_count_, Vec2(0, 0));
   for (int i = 0; i < intruder_count_; ++i)
     if (velocity_mode_) p_.vx[i] = imposed_velocity_;
@@ -99,14 +108,15 @@ DemEngineInfo DemEngine::info() const {
         &p_.radius, &p_.height, &p_.mass,   &p_.inertia,  &p_.inv_mass,  &p_.inv_inertia,
         &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring, &list_.law_state})
     total += bytes(*v);
+  total += bytes(plate_);
   total += bytes(still_) + bytes(list_.steady) + bytes(list_.slot_of_entry) +
            bytes(slot_marks_.words) + bytes(body_marks_.words);
   for (const auto &v : moving_) total += bytes(v);
   for (const auto &v : unsteady_) total += bytes(v);
   total += bytes(p_.partner_class) + bytes(p_.kind) + bytes(list_.first) + bytes(list_.second) +
            bytes(list_.offsets) + bytes(list_.at_first) + bytes(list_.at_second) +
-           bytes(list_.contrib) + bytes(list_.constants) + bytes(drive_force_) + bytes(order_) +
-           bytes(index_of_);
+           bytes(list_.contrib) + bytes(list_.reach) + bytes(list_.constants) +
+           bytes(drive_force_) + bytes(order_) + bytes(index_of_);
   return {rayleigh_time_, dt_ / rayleigh_time_, total, rebuilds_, list_.size()};
 }
 

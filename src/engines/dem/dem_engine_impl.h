@@ -51,17 +51,16 @@ class DemEngine final : public Engine {
 
  private:
   bool imposed(int i) const { return velocity_mode_ && i < intruder_count_; }
-  double predict(int i);  // next position of disk i; returns its squared move
-                          // since the rebuild
+  struct BodyPass;  // a body update's arrays and constants as a local (dem_integrator.cpp)
+  struct PlateConstants;
+  BodyPass body_pass();
   void predict_all();
   void rebuild();
   void evaluate_forces(double history_dt, double kick, double angle_dt);
   void split_slots();  // slot_split_ from body_split_ and the current list
   void rebalance();
+  // Disk i's contact slots summed in list order (readout; the pass does the same sums).
   void gather_contacts(int i, double &fx, double &fy, double &torque) const;
-  double update_body(int i, double kick, double angle_dt);
-  // update_body, and whether disk i came out still (listed in moving if not; intruders always).
-  double update_tracked(int i, double kick, double angle_dt, std::vector<int> &moving);
   // Sleeping: marks the slots and disks this pass must evaluate; returns the grains at rest.
   std::int64_t mark_awake();
   void list_from_flags();  // moving_ and unsteady_ from still_ and list_.steady
@@ -90,7 +89,15 @@ class DemEngine final : public Engine {
   EngineSettings law_settings_;  // a copy of run.dem's law parameters (law_->parameters)
   PairConstants table_[9];       // [3 * class_i + class_j]
   Box box_;
-  Particles p_;                // in locality order (locality_order)
+  Particles p_;  // in locality order (locality_order)
+  // Per disk, fixed for the run: what the plate can give it in each regime (basal_limits_in),
+  // and m / dt, I / dt; formed once with the arithmetic a pass would use.
+  struct PlateConstants {
+    BasalLimits holding, sliding;  // basal_limits_in(.., false), (.., true)
+    double mass_per_dt = 0.0;      // kg/s
+    double inertia_per_dt = 0.0;   // kg m^2/s
+  };
+  std::vector<PlateConstants> plate_;
   std::vector<int> order_;     // internal index -> body id (packing index)
   std::vector<int> index_of_;  // body id -> internal index
   ContactList list_;

@@ -25,18 +25,79 @@ namespace {
 Vec2 imposed_basal_force(const Vec2 &velocity, const Vec2 &other_force, const BasalLimits &limits) {
   if (limits.sliding && velocity.squaredNorm() > 0.0)
     return -limits.max_force * velocity.normalized();
-  return basal_friction_force(Vec2(0.0, 0.0), other_force, 1.0, 0.0, limits);
+  return basal_friction_force(Vec2(0.0, 0.0), other_force, 0.0, limits);
 }
 
 }  // namespace
 
-inline double DemEngine::predict(int i) {
-  const Particles &p = p_;
-  double x = p.x[i] + dt_ * p.vx[i];
-  if (box_.periodic_x) x -= box_.length_x * std::floor(x / box_.length_x);
-  const double y = p.y[i] + dt_ * p.vy[i];
-  next_x_[i] = x, next_y_[i] = y;
-  const double mx = box_.wrap_dx(x - ref_x_[i]), my = y - ref_y_[i];
+// What a body update reads and writes, copied into a local (body_pass) so that the compiler
+// keeps it in registers: reached through the engine's vectors, every store of a still flag (a
+// byte, which may alias anything) would reload them all.
+struct DemEngine::BodyPass {
+  double *x, *y, *vx, *vy, *angle, *omega, *fx, *fy, *torque;
+  double *basal_fx, *basal_fy, *basal_torque, *next_x, *next_y;
+  const double *ref_x, *ref_y, *radius, *inv_mass, *inv_inertia;
+  const PlateConstants *plate;
+  std::uint8_t *still;
+  Vec2 *drive_force;
+  const BodyForce *contrib;
+  const int *offsets;
+  Box box;
+  double dt, thrust, threshold_speed;
+  int intruder_count;
+  bool velocity_mode, fix_rotation, plate_torque_on;  // plate_torque_on: basal_torque_
+
+  bool imposed(int i) const { return velocity_mode && i < intruder_count; }
+  double predict(int i) const;
+  void gather_contacts(int i) const;
+  double update_body(int i, double kick, double angle_dt) const;
+  double update_tracked(int i, double kick, double angle_dt, std::vector<int> &moving) const;
+};
+
+DemEngine::BodyPass DemEngine::body_pass() {
+  Particles &p = p_;
+  return {p.x.data(),
+          p.y.data(),
+          p.vx.data(),
+          p.vy.data(),
+          p.angle.data(),
+          p.omega.data(),
+          p.fx.data(),
+          p.fy.data(),
+          p.torque.data(),
+          p.basal_fx.data(),
+          p.basal_fy.data(),
+          p.basal_torque.data(),
+          next_x_.data(),
+          next_y_.data(),
+          ref_x_.data(),
+          ref_y_.data(),
+          p.radius.data(),
+          p.inv_mass.data(),
+          p.inv_inertia.data(),
+          plate_.data(),
+          still_.data(),
+          drive_force_.data(),
+          list_.contrib.data(),
+          list_.offsets.data(),
+          box_,
+          dt_,
+          thrust_,
+          threshold_speed_,
+          intruder_count_,
+          velocity_mode_,
+          fix_rotation_,
+          basal_torque_};
+}
+
+// Disk i's next position x + dt v (into next_x, next_y); returns its squared move since the
+// last rebuild.
+[[gnu::always_inline]] inline double DemEngine::BodyPass::predict(int i) const {
+  double nx = x[i] + dt * vx[i];
+  if (box.periodic_x) nx -= box.length_x * std::floor(nx / box.length_x);
+  const double ny = y[i] + dt * vy[i];
+  next_x[i] = nx, next_y[i] = ny;
+  const double mx = box.wrap_dx(nx - ref_x[i]), my = ny - ref_y[i];
   return mx * mx + my * my;
 }
 
@@ -44,82 +105,88 @@ inline double DemEngine::predict(int i) {
 // the same arithmetic as the fused pass, so the continuation is bit for bit the
 // same.
 void DemEngine::predict_all() {
+  const BodyPass pass = body_pass();
   next_move2_ = 0.0;
-  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, predict(i));
+  for (int i = 0; i < p_.count; ++i) next_move2_ = std::max(next_move2_, pass.predict(i));
 }
 
-// Sums disk i's contact slots in list order (the same order whoever calls it).
-void DemEngine::gather_contacts(int i, double &fx_out, double &fy_out, double &tq_out) const {
-  double fx = 0.0, fy = 0.0,
-         tq = 0.0;  // locals: no store per term through the references
-  const BodyForce *entries = list_.contrib.data();
-  const int end = list_.offsets[i + 1];
-  for (int r = list_.offsets[i]; r < end; ++r) {
+// Disk i's contact slots summed in list order (the same order whoever calls it).
+[[gnu::always_inline]] inline void sum_entries(const BodyForce *entries, int begin, int end,
+                                               double &fx_out, double &fy_out, double &tq_out) {
+  double fx = 0.0, fy = 0.0, tq = 0.0;  // locals: no store per term through the references
+  for (int r = begin; r < end; ++r) {
     const BodyForce &f = entries[r];
     fx += f.fx, fy += f.fy, tq += f.torque;
   }
   fx_out = fx, fy_out = fy, tq_out = tq;
 }
 
-// Sums disk i's contact slots, adds basal friction and driving, kicks the
+void DemEngine::gather_contacts(int i, double &fx, double &fy, double &tq) const {
+  sum_entries(list_.contrib.data(), list_.offsets[i], list_.offsets[i + 1], fx, fy, tq);
+}
+
+// Disk i's contact sums into fx, fy, torque (update_body takes them from there).
+[[gnu::always_inline]] inline void DemEngine::BodyPass::gather_contacts(int i) const {
+  sum_entries(contrib, offsets[i], offsets[i + 1], fx[i], fy[i], torque[i]);
+}
+
+// Takes disk i's contact sums (in fx, fy, torque), adds basal friction and driving, kicks the
 // velocity and predicts the next position (returns its squared move since the
 // last rebuild).
-[[gnu::always_inline]] inline double DemEngine::update_body(int i, double kick, double angle_dt) {
-  Particles &p = p_;
-  if (angle_dt != 0.0) p.angle[i] += angle_dt * p.omega[i];
-  double fx, fy, tq;
-  gather_contacts(i, fx, fy, tq);
-  const bool intruder = i < intruder_count_;
-  if (intruder && !velocity_mode_) fx += thrust_;
-  const double vx = p.vx[i], vy = p.vy[i], w = p.omega[i], m = p.mass[i], r = p.radius[i];
-  const BasalFriction &mu = basal_[p.partner_class[i]];
+[[gnu::always_inline]] inline double DemEngine::BodyPass::update_body(int i, double kick,
+                                                                      double angle_dt) const {
+  if (angle_dt != 0.0) angle[i] += angle_dt * omega[i];
+  double f_x = fx[i], f_y = fy[i], tq = torque[i];
+  const bool intruder = i < intruder_count;
+  if (intruder && !velocity_mode) f_x += thrust;
+  const double v_x = vx[i], v_y = vy[i], w = omega[i], r = radius[i];
+  const PlateConstants &c = plate[i];
   // One regime for force and torque, chosen by the slip speed |v| + |omega| r
   // (the fastest point of the face relative to the plate), as the box2d engine
-  // does.
-  const double speed = std::sqrt(vx * vx + vy * vy);
-  const BasalLimits limits =
-      basal_limits(mu, m, r, gravity_, speed + std::fabs(w) * r, threshold_speed_);
+  // does. A disk at rest has |v| = +0 without the square root (the same bits).
+  const double speed = (v_x == 0.0 && v_y == 0.0) ? 0.0 : std::sqrt(v_x * v_x + v_y * v_y);
+  const BasalLimits &limits = speed + std::fabs(w) * r >= threshold_speed ? c.sliding : c.holding;
   bool held = false, spin_held = false;
-  const Vec2 basal =
-      imposed(i) ? imposed_basal_force(Vec2(vx, vy), Vec2(fx, fy), limits)
-                 : basal_friction_force(Vec2(vx, vy), Vec2(fx, fy), m, inverse_dt_, limits, &held);
-  const double basal_torque =
-      basal_friction_torque(w, tq, p.inertia[i], inverse_dt_, limits, &spin_held);
-  const double plate_torque = basal_torque_ ? basal_torque : 0.0;
-  p.basal_fx[i] = basal.x(), p.basal_fy[i] = basal.y(), p.basal_torque[i] = plate_torque;
-  fx += basal.x(), fy += basal.y(), tq += plate_torque;
-  p.fx[i] = fx, p.fy[i] = fy, p.torque[i] = tq;
-  if (intruder) drive_force_[i] = velocity_mode_ ? Vec2(-fx, -fy) : Vec2(thrust_, 0.0);
+  const Vec2 basal = imposed(i) ? imposed_basal_force(Vec2(v_x, v_y), Vec2(f_x, f_y), limits)
+                                : basal_friction_force(Vec2(v_x, v_y), Vec2(f_x, f_y),
+                                                       c.mass_per_dt, limits, &held);
+  const double plate_torque_now =
+      basal_friction_torque(w, tq, c.inertia_per_dt, limits, &spin_held);
+  const double plate_torque = plate_torque_on ? plate_torque_now : 0.0;
+  basal_fx[i] = basal.x(), basal_fy[i] = basal.y(), basal_torque[i] = plate_torque;
+  f_x += basal.x(), f_y += basal.y(), tq += plate_torque;
+  fx[i] = f_x, fy[i] = f_y, torque[i] = tq;
+  if (intruder) drive_force[i] = velocity_mode ? Vec2(-f_x, -f_y) : Vec2(thrust, 0.0);
   // Inside a step (kick = dt) a hold below the plate's limit stops the disk within the step:
   // exactly zero (basal_force.h), not the rounded sum. The opening half kick (dt/2) halves.
-  const bool full_kick = kick == dt_;
+  const bool full_kick = kick == dt;
   if (imposed(i)) {
-    if (!fix_rotation_) p.omega[i] += kick * tq * p.inv_inertia[i];
+    if (!fix_rotation) omega[i] += kick * tq * inv_inertia[i];
   } else {
     if (held && full_kick) {
-      p.vx[i] = 0.0, p.vy[i] = 0.0;
+      vx[i] = 0.0, vy[i] = 0.0;
     } else {
-      p.vx[i] += kick * fx * p.inv_mass[i];
-      p.vy[i] += kick * fy * p.inv_mass[i];
+      vx[i] += kick * f_x * inv_mass[i];
+      vy[i] += kick * f_y * inv_mass[i];
     }
-    if (spin_held && basal_torque_ && full_kick)
-      p.omega[i] = 0.0;
+    if (spin_held && plate_torque_on && full_kick)
+      omega[i] = 0.0;
     else
-      p.omega[i] += kick * tq * p.inv_inertia[i];
+      omega[i] += kick * tq * inv_inertia[i];
   }
   return predict(i);
 }
 
 // update_body, and whether the disk came out still (dem_engine_impl.h).
-[[gnu::always_inline]] inline double DemEngine::update_tracked(int i, double kick, double angle_dt,
-                                                               std::vector<int> &moving) {
-  const double vx = p_.vx[i], vy = p_.vy[i], w = p_.omega[i], angle = p_.angle[i];
+[[gnu::always_inline]] inline double DemEngine::BodyPass::update_tracked(
+    int i, double kick, double angle_dt, std::vector<int> &moving) const {
+  const double v_x = vx[i], v_y = vy[i], w = omega[i], a = angle[i];
   const double move2 = update_body(i, kick, angle_dt);
-  const bool still = same_bits(vx, p_.vx[i]) && same_bits(vy, p_.vy[i]) &&
-                     same_bits(w, p_.omega[i]) && same_bits(angle, p_.angle[i]) &&
-                     same_bits(p_.x[i], next_x_[i]) && same_bits(p_.y[i], next_y_[i]);
-  still_[i] = still;
-  if (!still || i < intruder_count_) moving.push_back(i);
+  const bool is_still = same_bits(v_x, vx[i]) && same_bits(v_y, vy[i]) && same_bits(w, omega[i]) &&
+                        same_bits(a, angle[i]) && same_bits(x[i], next_x[i]) &&
+                        same_bits(y[i], next_y[i]);
+  still[i] = is_still;
+  if (!is_still || i < intruder_count) moving.push_back(i);
   return move2;
 }
 
@@ -140,6 +207,7 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
   const KernelContext ctx{&p_, box_, table_, history_dt, law_->parameters(law_settings_)};
   const int ranges = threads_;
   split_slots();
+  const BodyPass pass = body_pass();
   using Clock = std::chrono::steady_clock;
   double max_move2 = 0.0;
 #pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
@@ -165,13 +233,20 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
       // A disk left out keeps its bits, and its move since the rebuild, which was within the
       // skin's half when it was last updated (else the list would have been rebuilt and
       // everything evaluated since): the rebuild comes at the same step either way.
-      if (keep)
+      // The contact sums first (into fx, fy, torque), then the bodies: two short loops
+      // overlap more disks in flight than one long one.
+      if (keep) {
+        body_marks_.for_each(body_split_[t], body_split_[t + 1],
+                             [&](int i) { pass.gather_contacts(i); });
         body_marks_.for_each(body_split_[t], body_split_[t + 1], [&](int i) {
-          max_move2 = std::max(max_move2, update_tracked(i, kick, angle_dt, moving));
+          max_move2 = std::max(max_move2, pass.update_tracked(i, kick, angle_dt, moving));
         });
-      else
-        for (int i = body_split_[t]; i < body_split_[t + 1]; ++i)
-          max_move2 = std::max(max_move2, update_tracked(i, kick, angle_dt, moving));
+      } else {
+        const int begin_i = body_split_[t], end_i = body_split_[t + 1];
+        for (int i = begin_i; i < end_i; ++i) pass.gather_contacts(i);
+        for (int i = begin_i; i < end_i; ++i)
+          max_move2 = std::max(max_move2, pass.update_tracked(i, kick, angle_dt, moving));
+      }
       busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
     }
   }

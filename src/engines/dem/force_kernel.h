@@ -101,21 +101,42 @@ template <class Law>
   return {fn, t.force, t.spring};
 }
 
+// Raw views of what the neighbour loop reads and writes, taken once per loop (slot_arrays) and
+// held in a local: the compiler keeps them in registers. Reached through the vectors instead,
+// every store of a steady flag (a byte, which may alias anything) would reload them all.
+struct SlotArrays {
+  const double *x, *y, *vx, *vy, *omega, *radius;  // the disks (particles.h)
+  const int *first, *second, *at_first, *at_second;
+  const double* reach;
+  const SlotConstants* constants;
+  double* spring;
+  double* law_state;
+  BodyForce* contrib;
+  std::uint8_t* steady;
+};
+
+inline SlotArrays slot_arrays(const Particles& p, ContactList& l) {
+  return {p.x.data(),        p.y.data(),         p.vx.data(),      p.vy.data(),
+          p.omega.data(),    p.radius.data(),    l.first.data(),   l.second.data(),
+          l.at_first.data(), l.at_second.data(), l.reach.data(),   l.constants.data(),
+          l.spring.data(),   l.law_state.data(), l.contrib.data(), l.steady.data()};
+}
+
 template <class Law>
-inline void clear_slot(ContactList& l, int k) {
-  l.contrib[l.at_first[k]] = BodyForce{};
-  if (l.at_second[k] >= 0) l.contrib[l.at_second[k]] = BodyForce{};
-  l.spring[k] = 0.0;
+[[gnu::always_inline]] inline void clear_slot(const SlotArrays& a, int k) {
+  a.contrib[a.at_first[k]] = BodyForce{};
+  if (a.at_second[k] >= 0) a.contrib[a.at_second[k]] = BodyForce{};
+  a.spring[k] = 0.0;
   constexpr int h = law_history_size<Law>();
-  for (int v = 0; v < h; ++v) l.law_state[std::size_t(k) * h + v] = 0.0;
+  for (int v = 0; v < h; ++v) a.law_state[std::size_t(k) * h + v] = 0.0;
 }
 
 // Slot k's normal-law history (nullptr for a law without one).
 template <class Law>
-inline double* law_history_of(ContactList& l, int k) {
+[[gnu::always_inline]] inline double* law_history_of(const SlotArrays& a, int k) {
   constexpr int h = law_history_size<Law>();
   if constexpr (h > 0)
-    return l.law_state.data() + std::size_t(k) * h;
+    return a.law_state + std::size_t(k) * h;
   else
     return nullptr;
 }
@@ -123,56 +144,56 @@ inline double* law_history_of(ContactList& l, int k) {
 // Writes the slot's force to its bodies' entries: -F and its torque to first, +F and its
 // torque to second (a wall has no entry).
 template <bool kWall>
-inline void store_slot(ContactList& l, int k, const ContactKinematics& m, const ContactForce& f) {
+[[gnu::always_inline]] inline void store_slot(const SlotArrays& a, int k,
+                                              const ContactKinematics& m, const ContactForce& f) {
   const double fx = f.normal * m.nx - f.tangential * m.ny;
   const double fy = f.normal * m.ny + f.tangential * m.nx;
-  l.contrib[l.at_first[k]] = {-fx, -fy, -m.arm_i * f.tangential};
-  if constexpr (!kWall) l.contrib[l.at_second[k]] = {fx, fy, -m.arm_j * f.tangential};
-  l.spring[k] = f.spring;
+  a.contrib[a.at_first[k]] = {-fx, -fy, -m.arm_i * f.tangential};
+  if constexpr (!kWall) a.contrib[a.at_second[k]] = {fx, fy, -m.arm_j * f.tangential};
+  a.spring[k] = f.spring;
 }
 
 template <class Law>
-[[gnu::always_inline]] inline void disk_disk(const KernelContext& ctx, ContactList& l, int k) {
-  const Particles& p = *ctx.particles;
-  const SlotConstants& sc = l.constants[k];
-  const int i = l.first[k], j = l.second[k];
-  const double dx = ctx.box.wrap_dx(p.x[j] - p.x[i]), dy = p.y[j] - p.y[i];
-  const double d2 = dx * dx + dy * dy;
-  if (d2 >= sc.reach * sc.reach) return clear_slot<Law>(l, k);
+[[gnu::always_inline]] inline void disk_disk(const KernelContext& ctx, const SlotArrays& a, int k) {
+  const SlotConstants& sc = a.constants[k];
+  const int i = a.first[k], j = a.second[k];
+  const double dx = ctx.box.wrap_dx(a.x[j] - a.x[i]), dy = a.y[j] - a.y[i];
+  const double d2 = dx * dx + dy * dy, reach = a.reach[k];
+  if (d2 >= reach * reach) return clear_slot<Law>(a, k);
   ContactKinematics m;
   const double d = std::sqrt(d2), inv_d = 1.0 / d;
   m.nx = dx * inv_d, m.ny = dy * inv_d;
-  m.overlap = sc.reach - d;
-  m.arm_i = p.radius[i] - 0.5 * m.overlap;
-  m.arm_j = p.radius[j] - 0.5 * m.overlap;
-  const double ux = p.vx[j] - p.vx[i], uy = p.vy[j] - p.vy[i];
+  m.overlap = reach - d;
+  m.arm_i = a.radius[i] - 0.5 * m.overlap;
+  m.arm_j = a.radius[j] - 0.5 * m.overlap;
+  const double ux = a.vx[j] - a.vx[i], uy = a.vy[j] - a.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
-  m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i - p.omega[j] * m.arm_j;
+  m.slip_velocity = -ux * m.ny + uy * m.nx - a.omega[i] * m.arm_i - a.omega[j] * m.arm_j;
   const ContactForce f = contact_force<Law>(
-      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, l.spring[k],
-      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(l, k));
-  store_slot<false>(l, k, m, f);
+      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, a.spring[k],
+      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(a, k));
+  store_slot<false>(a, k, m, f);
 }
 
 // A wall is a fixed plane: R* = r_i, m* = m_i, H = 2 h_i (mirror-image disk).
 template <class Law>
-[[gnu::always_inline]] inline void disk_wall(const KernelContext& ctx, ContactList& l, int k) {
-  const Particles& p = *ctx.particles;
-  const SlotConstants& sc = l.constants[k];
-  const int i = l.first[k];
+[[gnu::always_inline]] inline void disk_wall(const KernelContext& ctx, const SlotArrays& a, int k) {
+  const SlotConstants& sc = a.constants[k];
+  const int i = a.first[k];
+  const double reach = a.reach[k];
   double gap;
   ContactKinematics m;
-  wall_geometry(l.second[k], ctx.box, p.x[i], p.y[i], gap, m.nx, m.ny);
-  if (gap >= sc.reach) return clear_slot<Law>(l, k);
-  m.overlap = sc.reach - gap;
-  m.arm_i = p.radius[i] - 0.5 * m.overlap;
-  const double ux = -p.vx[i], uy = -p.vy[i];
+  wall_geometry(a.second[k], ctx.box, a.x[i], a.y[i], gap, m.nx, m.ny);
+  if (gap >= reach) return clear_slot<Law>(a, k);
+  m.overlap = reach - gap;
+  m.arm_i = a.radius[i] - 0.5 * m.overlap;
+  const double ux = -a.vx[i], uy = -a.vy[i];
   m.normal_velocity = ux * m.nx + uy * m.ny;
-  m.slip_velocity = -ux * m.ny + uy * m.nx - p.omega[i] * m.arm_i;
+  m.slip_velocity = -ux * m.ny + uy * m.nx - a.omega[i] * m.arm_i;
   const ContactForce f = contact_force<Law>(
-      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, l.spring[k],
-      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(l, k));
-  store_slot<true>(l, k, m, f);
+      m, ctx.table[sc.pair_class], sc.reduced_radius, sc.reduced_mass, sc.height_sum, a.spring[k],
+      ctx.history_dt, ctx.law_parameters, law_history_of<Law>(a, k));
+  store_slot<true>(a, k, m, f);
 }
 
 }  // namespace granbox::dem

@@ -9,38 +9,43 @@ namespace {
 
 // One slot: its force, and whether its history moved (listed in unsteady if so).
 template <class Law>
-[[gnu::always_inline]] inline void evaluate_slot(const KernelContext& ctx, ContactList& list, int k,
-                                                 std::vector<int>& unsteady) {
+[[gnu::always_inline]] inline void evaluate_slot(const KernelContext& ctx, const SlotArrays& a,
+                                                 int k, std::vector<int>& unsteady) {
   constexpr int h = law_history_size<Law>();
-  const double before = list.spring[k];
+  const double before = a.spring[k];
   [[maybe_unused]] double history_before[h > 0 ? h : 1];
   if constexpr (h > 0)
-    for (int v = 0; v < h; ++v) history_before[v] = list.law_state[std::size_t(k) * h + v];
-  if (list.second[k] >= 0)
-    disk_disk<Law>(ctx, list, k);
+    for (int v = 0; v < h; ++v) history_before[v] = a.law_state[std::size_t(k) * h + v];
+  if (a.second[k] >= 0)
+    disk_disk<Law>(ctx, a, k);
   else
-    disk_wall<Law>(ctx, list, k);
-  bool steady = same_bits(before, list.spring[k]);
+    disk_wall<Law>(ctx, a, k);
+  bool steady = same_bits(before, a.spring[k]);
   if constexpr (h > 0)
     for (int v = 0; v < h; ++v)
-      steady = steady && same_bits(history_before[v], list.law_state[std::size_t(k) * h + v]);
-  list.steady[k] = steady;
+      steady = steady && same_bits(history_before[v], a.law_state[std::size_t(k) * h + v]);
+  a.steady[k] = steady;
   if (!steady) unsteady.push_back(k);
 }
 
 // The neighbour loop over the pair slots [begin, end), once for every law (the engine's
-// threads each run it on their own range: each slot is written by one thread only).
+// threads each run it on their own range: each slot is written by one thread only). The
+// context and the arrays are local copies (SlotArrays).
 template <class Law>
-void compute_contact_forces(const KernelContext& ctx, ContactList& list, int begin, int end,
+void compute_contact_forces(const KernelContext& context, ContactList& list, int begin, int end,
                             std::vector<int>& unsteady) {
-  for (int k = begin; k < end; ++k) evaluate_slot<Law>(ctx, list, k, unsteady);
+  const KernelContext ctx = context;
+  const SlotArrays a = slot_arrays(*ctx.particles, list);
+  for (int k = begin; k < end; ++k) evaluate_slot<Law>(ctx, a, k, unsteady);
 }
 
 // The same over the marked slots of [begin, end) only (sleeping: the others keep their force).
 template <class Law>
-void compute_marked_forces(const KernelContext& ctx, ContactList& list, const Marks& marked,
+void compute_marked_forces(const KernelContext& context, ContactList& list, const Marks& marked,
                            int begin, int end, std::vector<int>& unsteady) {
-  marked.for_each(begin, end, [&](int k) { evaluate_slot<Law>(ctx, list, k, unsteady); });
+  const KernelContext ctx = context;
+  const SlotArrays a = slot_arrays(*ctx.particles, list);
+  marked.for_each(begin, end, [&](int k) { evaluate_slot<Law>(ctx, a, k, unsteady); });
 }
 
 template <class Law>

@@ -129,8 +129,11 @@ TEST(HookeScene, TheResolvedSceneHoldsTheParameterAndReadsBack) {
   Scene back = read_scene_string(text, "back.toml");
   back.source_path = scene.source_path;
   EXPECT_EQ(back, scene);
-  // Another law's scene does not write the table (its resolved text is as before the law).
-  EXPECT_THAT(write_scene_toml(Scene{}), ::testing::Not(HasSubstr("run.dem.hooke")));
+  // Another law's scene does not write the table, even with the parameter set (its resolved
+  // text is as before the law).
+  Scene hertz = scene;
+  dem_settings(hertz.run).normal_law = "hertz";
+  EXPECT_THAT(write_scene_toml(hertz), ::testing::Not(HasSubstr("run.dem.hooke")));
 }
 
 }  // namespace

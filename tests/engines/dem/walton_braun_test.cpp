@@ -70,7 +70,9 @@ TEST_P(WaltonBraunHeadOn, RestitutesSqrtK1OverK2AndLastsBothQuarterPeriods) {
       0.5 * std::numbers::pi * (std::sqrt(m / kLoading) + std::sqrt(m / k2)) + flight;
   EXPECT_NEAR(got.restitution, c.restitution, 0.002 * c.restitution);
   EXPECT_NEAR(got.duration, duration, 0.002 * duration);
-  if (c.skin < 1e-5) EXPECT_GT(dem_engine_info(*engine).list_rebuilds, 10);  // during the impact
+  if (c.skin < 1e-5) {
+    EXPECT_GT(dem_engine_info(*engine).list_rebuilds, 10);  // during the impact
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Restitutions, WaltonBraunHeadOn,
