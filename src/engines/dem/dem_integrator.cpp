@@ -50,7 +50,11 @@ struct DemEngine::BodyPass {
   bool imposed(int i) const { return velocity_mode && i < intruder_count; }
   double predict(int i) const;
   void gather_contacts(int i) const;
+  // kGrain: i is known to be a grain (i >= intruder_count), the loop without the intruders'
+  // branches.
+  template <bool kGrain>
   double update_body(int i, double kick, double angle_dt) const;
+  template <bool kGrain>
   double update_tracked(int i, double kick, double angle_dt, std::vector<int> &moving) const;
 };
 
@@ -133,11 +137,12 @@ void DemEngine::gather_contacts(int i, double &fx, double &fy, double &tq) const
 // Takes disk i's contact sums (in fx, fy, torque), adds basal friction and driving, kicks the
 // velocity and predicts the next position (returns its squared move since the
 // last rebuild).
+template <bool kGrain>
 [[gnu::always_inline]] inline double DemEngine::BodyPass::update_body(int i, double kick,
                                                                       double angle_dt) const {
   if (angle_dt != 0.0) angle[i] += angle_dt * omega[i];
   double f_x = fx[i], f_y = fy[i], tq = torque[i];
-  const bool intruder = i < intruder_count;
+  const bool intruder = !kGrain && i < intruder_count;
   if (intruder && !velocity_mode) f_x += thrust;
   const double v_x = vx[i], v_y = vy[i], w = omega[i], r = radius[i];
   const PlateConstants &c = plate[i];
@@ -147,7 +152,8 @@ void DemEngine::gather_contacts(int i, double &fx, double &fy, double &tq) const
   const double speed = (v_x == 0.0 && v_y == 0.0) ? 0.0 : std::sqrt(v_x * v_x + v_y * v_y);
   const BasalLimits &limits = speed + std::fabs(w) * r >= threshold_speed ? c.sliding : c.holding;
   bool held = false, spin_held = false;
-  const Vec2 basal = imposed(i) ? imposed_basal_force(Vec2(v_x, v_y), Vec2(f_x, f_y), limits)
+  const bool is_imposed = !kGrain && imposed(i);
+  const Vec2 basal = is_imposed ? imposed_basal_force(Vec2(v_x, v_y), Vec2(f_x, f_y), limits)
                                 : basal_friction_force(Vec2(v_x, v_y), Vec2(f_x, f_y),
                                                        c.mass_per_dt, limits, &held);
   const double plate_torque_now =
@@ -160,7 +166,7 @@ void DemEngine::gather_contacts(int i, double &fx, double &fy, double &tq) const
   // Inside a step (kick = dt) a hold below the plate's limit stops the disk within the step:
   // exactly zero (basal_force.h), not the rounded sum. The opening half kick (dt/2) halves.
   const bool full_kick = kick == dt;
-  if (imposed(i)) {
+  if (is_imposed) {
     if (!fix_rotation) omega[i] += kick * tq * inv_inertia[i];
   } else {
     if (held && full_kick) {
@@ -178,15 +184,16 @@ void DemEngine::gather_contacts(int i, double &fx, double &fy, double &tq) const
 }
 
 // update_body, and whether the disk came out still (dem_engine_impl.h).
+template <bool kGrain>
 [[gnu::always_inline]] inline double DemEngine::BodyPass::update_tracked(
     int i, double kick, double angle_dt, std::vector<int> &moving) const {
   const double v_x = vx[i], v_y = vy[i], w = omega[i], a = angle[i];
-  const double move2 = update_body(i, kick, angle_dt);
+  const double move2 = update_body<kGrain>(i, kick, angle_dt);
   const bool is_still = same_bits(v_x, vx[i]) && same_bits(v_y, vy[i]) && same_bits(w, omega[i]) &&
                         same_bits(a, angle[i]) && same_bits(x[i], next_x[i]) &&
                         same_bits(y[i], next_y[i]);
   still[i] = is_still;
-  if (!is_still || i < intruder_count) moving.push_back(i);
+  if (!is_still || (!kGrain && i < intruder_count)) moving.push_back(i);
   return move2;
 }
 
@@ -239,13 +246,16 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
         body_marks_.for_each(body_split_[t], body_split_[t + 1],
                              [&](int i) { pass.gather_contacts(i); });
         body_marks_.for_each(body_split_[t], body_split_[t + 1], [&](int i) {
-          max_move2 = std::max(max_move2, pass.update_tracked(i, kick, angle_dt, moving));
+          max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
         });
       } else {
         const int begin_i = body_split_[t], end_i = body_split_[t + 1];
         for (int i = begin_i; i < end_i; ++i) pass.gather_contacts(i);
-        for (int i = begin_i; i < end_i; ++i)
-          max_move2 = std::max(max_move2, pass.update_tracked(i, kick, angle_dt, moving));
+        const int grains_from = std::clamp(intruder_count_, begin_i, end_i);
+        for (int i = begin_i; i < grains_from; ++i)
+          max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
+        for (int i = grains_from; i < end_i; ++i)
+          max_move2 = std::max(max_move2, pass.update_tracked<true>(i, kick, angle_dt, moving));
       }
       busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
     }
