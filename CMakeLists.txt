@@ -32,7 +32,6 @@ find_package(box2d 2.4 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)

@@ -9,8 +9,9 @@ add_library(granbox_dem STATIC
   dem_setup.cpp
   dem_settings.cpp
   contact_list.cpp
-  law_registry.cpp)
+  law_registry.cpp
+  thread_team.cpp)
 # dem_settings.cpp declares the run.dem key table with the scene format's rows.
-target_link_libraries(granbox_dem PUBLIC granbox_core PRIVATE granbox_scene tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
+target_link_libraries(granbox_dem PUBLIC granbox_core PRIVATE granbox_scene tomlplusplus::tomlplusplus Threads::Threads)
 # sqrt without errno handling: same results, no branch to the library call.
 target_compile_options(granbox_dem PRIVATE -fno-math-errno)

@@ -75,8 +75,12 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   moving_.resize(threads_);
   unsteady_.resize(threads_);
   body_split_ = even_split(p_.count, threads_);
+  contact_split_ = body_split_;
   slot_split_.resize(threads_ + 1);
   busy_.assign(threads_, 0.0);
+  contact_busy_.assign(threads_, 0.0);
+  range_move2_.assign(threads_, 0.0);
+  team_ = std::make_unique<ThreadTeam>(threads_);
   rebuild();
   evaluate_forces(0.0, 0.5 * dt_,
                   0.0);  // F_0, and the opening half kick to v_{1/2}

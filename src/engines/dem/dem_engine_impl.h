@@ -11,6 +11,7 @@
 //   dem_checkpoint.cpp  save_state / restore_state
 //   dem_test_hooks.cpp  set_dem_body_velocity, set_dem_basal_torque, dem_engine_info
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -25,6 +26,7 @@
 #include "engines/dem/law_registry.h"
 #include "engines/dem/marks.h"
 #include "engines/dem/particles.h"
+#include "engines/dem/thread_team.h"
 
 namespace granbox::dem {
 
@@ -128,9 +130,16 @@ class DemEngine final : public Engine {
   // [body_split_[t], body_split_[t+1]) and the slots whose first disk is among
   // them, a contiguous, spatially compact range each; the split follows the
   // threads' measured speed every 32 steps.
+  // The slots follow a split of their own over their first disks (contact_split_), balanced
+  // by the neighbour loop's time alone, so that each of the two loops is balanced, not only
+  // their sum (the barrier between them waits for the slower thread of each).
   std::vector<int> body_split_;
+  std::vector<int> contact_split_;
   std::vector<int> slot_split_;
-  std::vector<double> busy_;  // per thread, s of work since the last rebalance
+  std::vector<double> busy_;          // per thread, s of body work since the last rebalance
+  std::vector<double> contact_busy_;  // per thread, s of neighbour loop since then
+  std::vector<double> range_move2_;   // per range, its largest squared move of the pass
+  std::unique_ptr<ThreadTeam> team_;  // runs the ranges (member t: range t)
   int balance_steps_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;

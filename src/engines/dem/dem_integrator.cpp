@@ -6,8 +6,6 @@
 // next_x_, next_y_; the step starts by swapping them in) and the angle at the
 // start of that pass, so that a step runs two parallel loops: contacts, then
 // bodies.
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -201,7 +199,7 @@ template <bool kGrain>
 // resultant, its kick by `kick` (dt inside a step, dt/2 at the start) and its
 // next position; the angle advances by angle_dt with the velocity before the
 // kick (dt inside a step, 0 at the start). Each loop runs over the threads'
-// ranges (dem_threading.cpp).
+// ranges (dem_threading.cpp), on the engine's team (thread_team.h).
 void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt) {
   // A pass is sparse (marked slots and disks only) unless the last cannot stand for it or a
   // quarter of the disks moved: then marking costs more than it saves, and everything is
@@ -216,50 +214,46 @@ void DemEngine::evaluate_forces(double history_dt, double kick, double angle_dt)
   split_slots();
   const BodyPass pass = body_pass();
   using Clock = std::chrono::steady_clock;
-  double max_move2 = 0.0;
-#pragma omp parallel num_threads(ranges) if (ranges > 1) reduction(max : max_move2)
-  {
-    // Range t is run by thread t (by thread t mod team if OpenMP gave fewer
-    // threads).
-    const int team = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < ranges; t += team) {  // busy_[t] is written by its thread only
-      const auto begin = Clock::now();
-      unsteady_[t].clear();
-      if (keep)
-        law_->compute_marked(ctx, list_, slot_marks_, slot_split_[t], slot_split_[t + 1],
-                             unsteady_[t]);
-      else
-        law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1], unsteady_[t]);
-      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+  // Range t is run by team member t; each writes its own entries of the per-range vectors.
+  team_->run([&](int t) {
+    auto begin = Clock::now();
+    unsteady_[t].clear();
+    if (keep)
+      law_->compute_marked(ctx, list_, slot_marks_, slot_split_[t], slot_split_[t + 1],
+                           unsteady_[t]);
+    else
+      law_->compute_forces(ctx, list_, slot_split_[t], slot_split_[t + 1], unsteady_[t]);
+    contact_busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+    team_->barrier();
+    begin = Clock::now();
+    std::vector<int> &moving = moving_[t];
+    moving.clear();
+    double max_move2 = 0.0;
+    // A disk left out keeps its bits, and its move since the rebuild, which was within the
+    // skin's half when it was last updated (else the list would have been rebuilt and
+    // everything evaluated since): the rebuild comes at the same step either way.
+    // The contact sums first (into fx, fy, torque), then the bodies: two short loops
+    // overlap more disks in flight than one long one.
+    if (keep) {
+      body_marks_.for_each(body_split_[t], body_split_[t + 1],
+                           [&](int i) { pass.gather_contacts(i); });
+      body_marks_.for_each(body_split_[t], body_split_[t + 1], [&](int i) {
+        max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
+      });
+    } else {
+      const int begin_i = body_split_[t], end_i = body_split_[t + 1];
+      for (int i = begin_i; i < end_i; ++i) pass.gather_contacts(i);
+      const int grains_from = std::clamp(intruder_count_, begin_i, end_i);
+      for (int i = begin_i; i < grains_from; ++i)
+        max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
+      for (int i = grains_from; i < end_i; ++i)
+        max_move2 = std::max(max_move2, pass.update_tracked<true>(i, kick, angle_dt, moving));
     }
-#pragma omp barrier
-    for (int t = me; t < ranges; t += team) {
-      const auto begin = Clock::now();
-      std::vector<int> &moving = moving_[t];
-      moving.clear();
-      // A disk left out keeps its bits, and its move since the rebuild, which was within the
-      // skin's half when it was last updated (else the list would have been rebuilt and
-      // everything evaluated since): the rebuild comes at the same step either way.
-      // The contact sums first (into fx, fy, torque), then the bodies: two short loops
-      // overlap more disks in flight than one long one.
-      if (keep) {
-        body_marks_.for_each(body_split_[t], body_split_[t + 1],
-                             [&](int i) { pass.gather_contacts(i); });
-        body_marks_.for_each(body_split_[t], body_split_[t + 1], [&](int i) {
-          max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
-        });
-      } else {
-        const int begin_i = body_split_[t], end_i = body_split_[t + 1];
-        for (int i = begin_i; i < end_i; ++i) pass.gather_contacts(i);
-        const int grains_from = std::clamp(intruder_count_, begin_i, end_i);
-        for (int i = begin_i; i < grains_from; ++i)
-          max_move2 = std::max(max_move2, pass.update_tracked<false>(i, kick, angle_dt, moving));
-        for (int i = grains_from; i < end_i; ++i)
-          max_move2 = std::max(max_move2, pass.update_tracked<true>(i, kick, angle_dt, moving));
-      }
-      busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
-    }
-  }
+    range_move2_[t] = max_move2;
+    busy_[t] += std::chrono::duration<double>(Clock::now() - begin).count();
+  });
+  double max_move2 = 0.0;  // max is exact: the same whatever the ranges
+  for (int t = 0; t < ranges; ++t) max_move2 = std::max(max_move2, range_move2_[t]);
   next_move2_ = max_move2;
   if (!full_pass_) {  // the passes inside steps; a dense one keeps nothing
     at_rest_last_ = at_rest, at_rest_max_ = std::max(at_rest_max_, at_rest);
