@@ -61,8 +61,10 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   for (int i = 0; i < p_.count; ++i) {
     const BasalFriction &mu = basal_[p_.partner_class[i]];
     PlateConstants &c = plate_[i];
-    c.holding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, false);
-    c.sliding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, true);
+    const BasalLimits holding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, false);
+    const BasalLimits sliding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, true);
+    c.holding_force = holding.max_force, c.holding_torque = holding.max_torque;
+    c.sliding_force = sliding.max_force, c.sliding_torque = sliding.max_torque;
     c.mass_per_dt = p_.mass[i] * inverse_dt_;
     c.inertia_per_dt = p_.inertia[i] * inverse_dt_;
   }

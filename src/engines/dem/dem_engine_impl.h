@@ -95,9 +95,11 @@ class DemEngine final : public Engine {
   // Per disk, fixed for the run: what the plate can give it in each regime (basal_limits_in),
   // and m / dt, I / dt; formed once with the arithmetic a pass would use.
   struct PlateConstants {
-    BasalLimits holding, sliding;  // basal_limits_in(.., false), (.., true)
-    double mass_per_dt = 0.0;      // kg/s
-    double inertia_per_dt = 0.0;   // kg m^2/s
+    // basal_limits_in(.., false) and (.., true): N, N m.
+    double holding_force = 0.0, holding_torque = 0.0;
+    double sliding_force = 0.0, sliding_torque = 0.0;
+    double mass_per_dt = 0.0;     // kg/s
+    double inertia_per_dt = 0.0;  // kg m^2/s
   };
   std::vector<PlateConstants> plate_;
   std::vector<int> order_;     // internal index -> body id (packing index)

@@ -148,7 +148,9 @@ template <bool kGrain>
   // (the fastest point of the face relative to the plate), as the box2d engine
   // does. A disk at rest has |v| = +0 without the square root (the same bits).
   const double speed = (v_x == 0.0 && v_y == 0.0) ? 0.0 : std::sqrt(v_x * v_x + v_y * v_y);
-  const BasalLimits &limits = speed + std::fabs(w) * r >= threshold_speed ? c.sliding : c.holding;
+  const bool sliding = speed + std::fabs(w) * r >= threshold_speed;
+  const BasalLimits limits{sliding ? c.sliding_force : c.holding_force,
+                           sliding ? c.sliding_torque : c.holding_torque, sliding};
   bool held = false, spin_held = false;
   const bool is_imposed = !kGrain && imposed(i);
   const Vec2 basal = is_imposed ? imposed_basal_force(Vec2(v_x, v_y), Vec2(f_x, f_y), limits)

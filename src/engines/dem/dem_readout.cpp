@@ -46,28 +46,46 @@ BodyState DemEngine::body_state(int i) const {
 // (each disk's kinetic energy into energy_), then the energy summed in body-id order, the same
 // sum as kinetic_energy() over a snapshot. A sum of the values is finite exactly when they all
 // are (a huge but finite sum that overflows only makes the caller look closer).
+// The per-disk pass runs on the team over the body ranges; maxima and minima are exact in
+// any order, the finiteness sum is a flag, and the energy is summed afterwards in body-id
+// order: the same figures for any thread count.
 bool DemEngine::kinematic_check(KinematicCheck &out) const {
   const Particles &p = p_;
   const int n = p.count;
   energy_.resize(n);
-  double sum = 0.0, max_v2 = 0.0;
-  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
-  double min_y = min_x, max_y = -min_x;
-  for (int i = 0; i < n; ++i) {
-    const Motion m = reported_motion(i);
-    const double v2 = m.vx * m.vx + m.vy * m.vy;
-    energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * m.omega * m.omega;
-    sum += (p.x[i] + p.y[i]) + (m.vx + m.vy) + (m.omega + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) +
-           p.basal_fy[i];
-    max_v2 = std::max(max_v2, v2);
-    min_x = std::min(min_x, p.x[i]), max_x = std::max(max_x, p.x[i]);
-    min_y = std::min(min_y, p.y[i]), max_y = std::max(max_y, p.y[i]);
+  struct Range {
+    double sum = 0.0, max_v2 = 0.0;
+    double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
+    double min_y = min_x, max_y = -min_x;
+  };
+  std::vector<Range> ranges(threads_);
+  team_->run([&](int t) {
+    Range r;
+    for (int i = body_split_[t]; i < body_split_[t + 1]; ++i) {
+      const Motion m = reported_motion(i);
+      const double v2 = m.vx * m.vx + m.vy * m.vy;
+      energy_[i] = 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * m.omega * m.omega;
+      r.sum += (p.x[i] + p.y[i]) + (m.vx + m.vy) + (m.omega + p.fx[i]) + (p.fy[i] + p.basal_fx[i]) +
+               p.basal_fy[i];
+      r.max_v2 = std::max(r.max_v2, v2);
+      r.min_x = std::min(r.min_x, p.x[i]), r.max_x = std::max(r.max_x, p.x[i]);
+      r.min_y = std::min(r.min_y, p.y[i]), r.max_y = std::max(r.max_y, p.y[i]);
+    }
+    ranges[t] = r;
+  });
+  Range all;
+  bool finite = true;
+  for (const Range &r : ranges) {
+    finite = finite && std::isfinite(r.sum);
+    all.max_v2 = std::max(all.max_v2, r.max_v2);
+    all.min_x = std::min(all.min_x, r.min_x), all.max_x = std::max(all.max_x, r.max_x);
+    all.min_y = std::min(all.min_y, r.min_y), all.max_y = std::max(all.max_y, r.max_y);
   }
   double energy = 0.0;
   for (int id = 0; id < n; ++id) energy += energy_[index_of_[id]];
-  out.finite = std::isfinite(sum) && std::isfinite(max_v2);
-  out.max_speed = std::sqrt(max_v2);
-  out.min_x = min_x, out.max_x = max_x, out.min_y = min_y, out.max_y = max_y;
+  out.finite = finite && std::isfinite(all.max_v2);
+  out.max_speed = std::sqrt(all.max_v2);
+  out.min_x = all.min_x, out.max_x = all.max_x, out.min_y = all.min_y, out.max_y = all.max_y;
   out.kinetic_energy = energy;
   return true;
 }
