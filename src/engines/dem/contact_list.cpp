@@ -93,6 +93,7 @@ void build_refs(int body_count, ContactList& list) {
     if (list.at_second[k] >= 0) list.slot_of_entry[list.at_second[k]] = k;
   }
   list.steady.assign(list.size(), 0);
+  list.cleared.assign(list.size(), 0);
 }
 
 }  // namespace

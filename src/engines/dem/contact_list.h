@@ -56,6 +56,10 @@ struct ContactList {
   // Sleeping (dem_integrator.cpp): steady[k] = slot k's last evaluation left its history
   // unchanged bit for bit (set by the neighbour loop; valid after the first full pass).
   std::vector<std::uint8_t> steady;
+  // cleared[k]: slot k's last evaluation found its disks apart and zeroed its entries, spring
+  // and law history, which are still zero (nothing else writes them between passes): the next
+  // evaluation that finds them apart has nothing to write. 0 after a rebuild or a restore.
+  std::vector<std::uint8_t> cleared;
 
   int size() const { return static_cast<int>(first.size()); }
   // The force of slot k (from the entries of its bodies).

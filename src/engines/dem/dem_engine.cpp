@@ -115,7 +115,7 @@ DemEngineInfo DemEngine::info() const {
         &ref_x_,    &ref_y_,    &next_x_,   &next_y_,     &list_.spring, &list_.law_state})
     total += bytes(*v);
   total += bytes(plate_);
-  total += bytes(still_) + bytes(list_.steady) + bytes(list_.slot_of_entry) +
+  total += bytes(still_) + bytes(list_.steady) + bytes(list_.cleared) + bytes(list_.slot_of_entry) +
            bytes(slot_marks_.words) + bytes(body_marks_.words);
   for (const auto &v : moving_) total += bytes(v);
   for (const auto &v : unsteady_) total += bytes(v);

@@ -113,17 +113,21 @@ struct SlotArrays {
   double* law_state;
   BodyForce* contrib;
   std::uint8_t* steady;
+  std::uint8_t* cleared;
 };
 
 inline SlotArrays slot_arrays(const Particles& p, ContactList& l) {
   return {p.x.data(),        p.y.data(),         p.vx.data(),      p.vy.data(),
           p.omega.data(),    p.radius.data(),    l.first.data(),   l.second.data(),
           l.at_first.data(), l.at_second.data(), l.reach.data(),   l.constants.data(),
-          l.spring.data(),   l.law_state.data(), l.contrib.data(), l.steady.data()};
+          l.spring.data(),   l.law_state.data(), l.contrib.data(), l.steady.data(),
+          l.cleared.data()};
 }
 
 template <class Law>
 [[gnu::always_inline]] inline void clear_slot(const SlotArrays& a, int k) {
+  if (a.cleared[k]) return;  // zero already, bit for bit
+  a.cleared[k] = 1;
   a.contrib[a.at_first[k]] = BodyForce{};
   if (a.at_second[k] >= 0) a.contrib[a.at_second[k]] = BodyForce{};
   a.spring[k] = 0.0;
@@ -151,6 +155,7 @@ template <bool kWall>
   a.contrib[a.at_first[k]] = {-fx, -fy, -m.arm_i * f.tangential};
   if constexpr (!kWall) a.contrib[a.at_second[k]] = {fx, fy, -m.arm_j * f.tangential};
   a.spring[k] = f.spring;
+  a.cleared[k] = 0;
 }
 
 template <class Law>
