@@ -5,7 +5,8 @@
 //                       the registry's factory
 //   dem_integrator.cpp  forces, kicks and drifts (velocity Verlet), the two parallel loops,
 //                       sleeping (what each pass evaluates, marks.h)
-//   dem_threading.cpp   how those loops share the disks and slots between threads
+//   dem_threading.cpp   how those loops share the disks and slots between threads (run on the
+//                       engine's ThreadTeam, thread_team.h)
 //   dem_readout.cpp     Snapshot / BodyState / ContactRecord for the rest of granbox, and the
 //                       runaway check's figures (kinematic_check)
 //   dem_checkpoint.cpp  save_state / restore_state
@@ -59,7 +60,7 @@ class DemEngine final : public Engine {
   void predict_all();
   void rebuild();
   void evaluate_forces(double history_dt, double kick, double angle_dt);
-  void split_slots();  // slot_split_ from body_split_ and the current list
+  void split_slots();  // slot_split_ from contact_split_ and the current list
   void rebalance();
   // Disk i's contact slots summed in list order (readout; the pass does the same sums).
   void gather_contacts(int i, double &fx, double &fy, double &torque) const;
