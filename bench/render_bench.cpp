@@ -3,7 +3,7 @@
 //   render_bench [--grains N] [--contacts N] [--size WxH] [--frames N] [--out DIR]
 //                [--movie out.mp4] [--example frame.png] [--window m] [--arrows 1]
 //                [--extras 1] [--snapshot run/snapshots/snap_X.gbs --cell 0.1x0.1
-//                [--fake-contacts 1]]
+//                [--fake-contacts 1]] [--png-level L]
 // Prints ms per frame for each stage and end-to-end frames/s through FrameSink.
 #include <algorithm>
 #include <chrono>
@@ -55,6 +55,7 @@ struct Settings {
   bool extras = false;                // packing-fraction heat map and an ROI outline
   std::string snapshot;               // a run's .gbs file instead of the synthetic scene
   bool fake_contacts = false;         // --snapshot: replace its contacts by --contacts ones
+  int png_level = 1;                  // --png-level: the FrameSink's level (0: run-length coder)
   double cell_x = 0.4, cell_y = 0.4;  // cell of --snapshot, m
 };
 
@@ -203,6 +204,8 @@ Settings parse(int argc, char** argv) {
       s.arrows = value == "1";
     else if (key == "--extras")
       s.extras = value == "1";
+    else if (key == "--png-level")
+      s.png_level = std::stoi(value);
     else if (key == "--fake-contacts")
       s.fake_contacts = value == "1";
     else if (key == "--snapshot")
@@ -281,7 +284,7 @@ int main(int argc, char** argv) {
       "render %dx%d: build %.1f ms, draw %.1f ms, readback %.1f ms per frame (wall);"
       " %.1f ms CPU per frame, all threads\n",
       s.width, s.height, sum.build_ms / n, sum.draw_ms / n, sum.readback_ms / n, render_cpu);
-  for (int level : {1, 6}) {
+  for (int level : {0, 1, 6}) {
     start = Clock::now();
     const double thread_start = cpu_ms(CLOCK_THREAD_CPUTIME_ID);
     std::size_t bytes = 0;
@@ -291,8 +294,8 @@ int main(int argc, char** argv) {
                 bytes / 1024.0);
   }
   FrameSinkStats stats;
-  const double png_fps =
-      end_to_end_fps(renderer, snap, options, {.directory = s.out}, s.frames, stats);
+  const double png_fps = end_to_end_fps(
+      renderer, snap, options, {.directory = s.out, .zlib_level = s.png_level}, s.frames, stats);
   std::printf(
       "end to end, PNG via FrameSink worker: %.1f frames/s (encode %.1f ms, write %.1f ms,"
       " submit blocked %.1f ms per frame)\n",

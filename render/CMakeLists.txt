@@ -13,6 +13,7 @@ add_library(granbox_render STATIC
   gl_pipeline.cpp
   renderer.cpp
   png.cpp
+  deflate_runs.cpp
   ffmpeg_pipe.cpp
   frame_sink.cpp
   frame_schedule.cpp)

@@ -109,6 +109,10 @@ FfmpegPipe::FfmpegPipe(const std::filesystem::path& movie, int width, int height
   }
   fd_ = fds[1];
   pid_ = pid;
+  // A 1 MB pipe (Linux's default limit for a user; the default is 64 KB): a 1080p frame of
+  // 6 MB then goes over in 6 turns between this writer and ffmpeg's reader instead of ~95.
+  // Where the system allows less, the default size stays; nothing else changes.
+  (void)::fcntl(fd_, F_SETPIPE_SZ, 1 << 20);
 }
 
 FfmpegPipe::~FfmpegPipe() {

@@ -24,7 +24,7 @@ struct FrameSinkOptions {
   bool png = true;                                 // write PNG files
   std::filesystem::path movie{};                   // empty: no movie; else an mp4 made by ffmpeg
   double movie_fps = 10.0;                         // movie frame rate, frames per second
-  int zlib_level = 1;                              // PNG deflate level, 1 (fast) to 9 (small)
+  int zlib_level = 0;                              // PNG: 0 run-length coder (fastest), 1-9 libdeflate
   std::size_t queue_capacity = 3;                  // frames waiting before submit() blocks
   std::function<void(const std::string&)> warn{};  // gets warnings; unset: printed to stderr
 };

@@ -190,7 +190,7 @@ TEST_F(RenderPixels, PngDecodesToTheSamePixels) {
   options.width = 320;
   options.chains = options.time_stamp = options.scale_bar = options.colour_bar = true;
   const Image image = renderer_->render(chain_scene(), options);
-  for (int level : {1, 9}) {
+  for (int level : {0, 1, 9}) {
     const std::vector<std::uint8_t> png = encode_png(image, level);
     int w = 0, h = 0, channels = 0;
     stbi_uc* decoded =
