@@ -149,6 +149,17 @@ if have dt_study dt_study_seed2 dt_study_seed3; then
     "$R/dt_study_seed3" > "$OUT/dt_study/dt_table.md"
 fi
 
+# The decisive constant-velocity series on dem over the whole run (scenes/paper/velocity_decisive.toml
+# with --engine dem --set run.dem.dt=1e-5 --set run.threads=1, into velocity_decisive_dem):
+# the report over the cases that completed, with time windows, then decisive.py's tables of the
+# drag against the single intruder (decisive.md, runs.csv, drag_vs_gap.png,
+# drag_vs_wall_distance.png) from the run directories.
+if have velocity_decisive_dem; then
+  "$G" report "$R/velocity_decisive_dem" --windows 5,20,40,60,80,100 \
+    -o "$OUT/velocity_decisive_dem"
+  /usr/bin/python3 "$OUT/decisive.py" "$OUT/velocity_decisive_dem" "$R/velocity_decisive_dem"
+fi
+
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
 # ran on dem, gathered from the reports above (their tables; no run directory needed). Run after
 # them: the dem separations are spread over the reports of several sessions.
