@@ -17,12 +17,12 @@ For every run, from its intruders.csv (one row per intruder per sample):
   - windowed means over 5-20, 20-40, 40-60, 60-80 s and 80 s to the end;
   - the drag against the distance from the group's front (the largest x + r_int) to the +x wall,
     in 10 mm bins.
-The drag reduction of a case at packing s is F_pair(s) / F_single(s) - 1, the pair against the
-single intruder of the same seed (the seed fixes the random placement; the duo has about 13
-fewer grains than the single intruder for the same phi, so the two packings are alike in the
-large, not grain for grain); its mean over the packings and the standard error of that mean (sample sd / sqrt(n)) are given, with the t value
-mean / SE. The unpaired form, mean_pair / mean_single - 1, is given beside it, its error from
-both standard errors.
+The drag reduction of a case is mean_pair / mean_single - 1 over the packings that ran, with
+its standard error from both means' (sample sd / sqrt(n)) and Welch's t = (mean_pair -
+mean_single) / sqrt(SE_pair^2 + SE_single^2). The seed does not pair the runs: the duo has
+about 12 fewer grains than the single intruder at the same phi, and the random placement then
+differs grain for grain (packing.txt). The per-seed ratio F_pair(s) / F_single(s) - 1 is given
+beside it for reference only.
 
 Writes OUT_DIR/runs.csv (one row per run), OUT_DIR/decisive.md (the tables),
 OUT_DIR/drag_vs_gap.png (whole-run and 5-20 s means against the gap, each packing and the mean
@@ -145,15 +145,16 @@ def main(argv: list[str]) -> int:
     lines = ["# The decisive constant-velocity series", "",
              "Made by docs/results/decisive.py from the run directories "
              f"({', '.join(Path(a).name for a in argv[2:])}). Drag per intruder in N; "
-             "'whole' is every sample from 5 s to the end of the run; the reduction is "
-             "F_pair/F_single - 1 on the same seed, mean over packings ± standard error "
-             "(sd / sqrt(n)), t = mean / SE.", ""]
+             "'whole' is every sample interval from 5 s to the end of the run; ± is a standard "
+             "error (sd / sqrt(n) over the packings); against the single intruder: "
+             "mean_pair / mean_single - 1 with its standard error and Welch's t (the seed does "
+             "not pair the runs: see decisive.py).", ""]
     cells = sorted({k[2] for k in runs})
     for cell in cells:
         lines += [f"## Cell Lx = {cell}", ""]
         for n in names:
             lines += [f"### Mean drag over {n}", "",
-                      "| case | packings | drag (N), mean ± SE | sd | vs single, paired: mean ± SE | t | packings below single | vs single, unpaired |",
+                      "| case | packings | drag (N), mean ± SE | sd | vs single: mean_pair / mean_single - 1 | Welch t | runs below the single mean | per-seed ratio - 1, mean ± SE |",
                       "|---|---|---|---|---|---|---|---|"]
             single = {s: r[n] for (c, s, ce), r in runs.items() if c == "single" and ce == cell}
             sm, _, sse = mean_se(list(single.values()))
@@ -162,18 +163,18 @@ def main(argv: list[str]) -> int:
                 if not values:
                     continue
                 m, sd, se = mean_se(list(values.values()))
-                paired = [values[s] / single[s] - 1 for s in values if s in single and not math.isnan(values[s])]
-                pm, _, pse = mean_se(paired)
-                below = sum(1 for p in paired if p < 0)
                 if case == "single":
                     lines.append(f"| single | {len(values)} | {m:.4f} ± {se:.4f} | {sd:.4f} | - | - | - | - |")
                     continue
+                paired = [values[s] / single[s] - 1 for s in values if s in single]
+                pm, _, pse = mean_se(paired)
+                below = sum(1 for v in values.values() if v < sm)
                 um = m / sm - 1
                 use = math.hypot(se / m, sse / sm) * (m / sm)
-                t = pm / pse if pse and not math.isnan(pse) else math.nan
+                t = (m - sm) / math.hypot(se, sse) if se > 0 and sse > 0 else math.nan
                 lines.append(f"| {case} | {len(values)} | {m:.4f} ± {se:.4f} | {sd:.4f} | "
-                             f"{100 * pm:+.1f} ± {100 * pse:.1f} % | {t:+.1f} | {below} of {len(paired)} | "
-                             f"{100 * um:+.1f} ± {100 * use:.1f} % |")
+                             f"{100 * um:+.1f} ± {100 * use:.1f} % | {t:+.1f} | {below} of {len(values)} | "
+                             f"{100 * pm:+.1f} ± {100 * pse:.1f} % |")
             lines.append("")
         lines += ["### Drag against the distance from the front to the +x wall", "",
                   "Mean over packings of each run's mean drag per intruder in 10 mm bins of "
