@@ -11,14 +11,7 @@
 #include <vector>
 
 #include "render/png.h"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb_image.h>
-#pragma GCC diagnostic pop
+#include "stb_image_static.h"
 
 namespace granbox::render {
 namespace {

@@ -10,15 +10,8 @@
 #include <iterator>
 
 #include "render/ffmpeg_pipe.h"
+#include "stb_image_static.h"
 #include "support/readers.h"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb_image.h>
-#pragma GCC diagnostic pop
 
 namespace granbox::render {
 namespace {

@@ -7,15 +7,8 @@
 #include "render/palette.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "stb_image_static.h"
 #include "test_scenes.h"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb_image.h>
-#pragma GCC diagnostic pop
 
 namespace granbox::render {
 namespace {
