@@ -225,7 +225,11 @@ double end_to_end_fps(Renderer& renderer, const Snapshot& snap, const FrameOptio
                       FrameSinkOptions sink_options, int frames, FrameSinkStats& stats) {
   const auto start = Clock::now();
   FrameSink sink(std::move(sink_options));
-  for (int k = 0; k < frames; ++k) sink.submit(renderer.render(snap, options));
+  for (int k = 0; k < frames; ++k) {
+    Image image = sink.take_buffer();
+    renderer.render_into(snap, options, image);
+    sink.submit(std::move(image));
+  }
   sink.finish();
   stats = sink.stats();
   return frames / (ms_since(start) / 1000.0);

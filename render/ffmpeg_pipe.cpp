@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -46,6 +47,58 @@ bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
 
 }  // namespace
 
+int even(int n) { return n + (n & 1); }
+
+// BT.601 limited range in 8-bit fixed point (the coefficients x 256 of the standard's
+// Y = 16 + 219 (0.299 R + 0.587 G + 0.114 B) / 255 and the colour differences).
+void rgb_to_i420(const Image& image, std::vector<std::uint8_t>& out) {
+  const int w = image.width, h = image.height;
+  const int W = even(w), H = even(h);
+  const std::size_t luma = static_cast<std::size_t>(W) * H;
+  const std::size_t chroma = luma / 4;
+  out.resize(luma + 2 * chroma);
+  std::uint8_t* Y = out.data();
+  std::uint8_t* U = Y + luma;
+  std::uint8_t* V = U + chroma;
+  const std::uint8_t* rgb = image.rgb.data();
+  for (int y = 0; y < H; ++y) {
+    std::uint8_t* row = Y + static_cast<std::size_t>(y) * W;
+    if (y >= h) {
+      std::memset(row, 16, W);
+      continue;
+    }
+    const std::uint8_t* p = rgb + static_cast<std::size_t>(y) * w * 3;
+    for (int x = 0; x < w; ++x) {
+      const int r = p[3 * x], g = p[3 * x + 1], b = p[3 * x + 2];
+      row[x] = static_cast<std::uint8_t>(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
+    }
+    if (W > w) row[w] = 16;
+  }
+  for (int cy = 0; cy < H / 2; ++cy) {
+    std::uint8_t* u = U + static_cast<std::size_t>(cy) * (W / 2);
+    std::uint8_t* v = V + static_cast<std::size_t>(cy) * (W / 2);
+    const int y0 = 2 * cy, y1 = std::min(2 * cy + 1, h - 1);
+    const bool pad_row = 2 * cy + 1 >= h;  // the block's second row is padding (black)
+    const std::uint8_t* p0 = rgb + static_cast<std::size_t>(y0) * w * 3;
+    const std::uint8_t* p1 = rgb + static_cast<std::size_t>(y1) * w * 3;
+    for (int cx = 0; cx < W / 2; ++cx) {
+      const int x0 = 2 * cx, x1 = 2 * cx + 1;
+      const bool pad_col = x1 >= w;
+      // Sum of the 2x2 block; padding pixels are black (RGB 0 0 0) and still count.
+      int r = p0[3 * x0], g = p0[3 * x0 + 1], b = p0[3 * x0 + 2];
+      if (!pad_col) r += p0[3 * x1], g += p0[3 * x1 + 1], b += p0[3 * x1 + 2];
+      if (!pad_row) {
+        r += p1[3 * x0], g += p1[3 * x0 + 1], b += p1[3 * x0 + 2];
+        if (!pad_col) r += p1[3 * x1], g += p1[3 * x1 + 1], b += p1[3 * x1 + 2];
+      }
+      // Mean of four (rounded), then the colour differences.
+      r = (r + 2) >> 2, g = (g + 2) >> 2, b = (b + 2) >> 2;
+      u[cx] = static_cast<std::uint8_t>(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+      v[cx] = static_cast<std::uint8_t>(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+    }
+  }
+}
+
 std::string find_executable(const std::string& name) {
   const char* path = std::getenv("PATH");
   std::istringstream dirs(path ? path : "/usr/bin:/bin");
@@ -67,32 +120,13 @@ FfmpegPipe::FfmpegPipe(const std::filesystem::path& movie, int width, int height
   if (::pipe2(fds, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("cannot create a pipe to ffmpeg: ") +
                              std::strerror(errno));
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string size = std::to_string(even(width)) + "x" + std::to_string(even(height));
   const std::string rate = std::to_string(fps);
-  std::vector<std::string> args = {"ffmpeg",
-                                   "-hide_banner",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-f",
-                                   "rawvideo",
-                                   "-pix_fmt",
-                                   "rgb24",
-                                   "-s",
-                                   size,
-                                   "-r",
-                                   rate,
-                                   "-i",
-                                   "-",
-                                   "-vf",
-                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                   "-c:v",
-                                   "libx264",
-                                   "-preset",
-                                   "veryfast",
-                                   "-pix_fmt",
-                                   "yuv420p",
-                                   movie.string()};
+  std::vector<std::string> args = {"ffmpeg",  "-hide_banner", "-loglevel", "error",    "-y",
+                                   "-f",      "rawvideo",     "-pix_fmt",  "yuv420p",  "-s",
+                                   size,      "-r",           rate,        "-i",       "-",
+                                   "-c:v",    "libx264",      "-preset",   "veryfast", "-pix_fmt",
+                                   "yuv420p", movie.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -127,7 +161,8 @@ void FfmpegPipe::write(const Image& frame) {
   if (fd_ < 0) throw std::runtime_error("movie " + movie_.string() + " is already closed");
   if (frame.width != width_ || frame.height != height_)
     throw std::runtime_error("movie frames must all have the same size");
-  if (!write_all(fd_, frame.rgb.data(), frame.rgb.size()))
+  rgb_to_i420(frame, i420_);
+  if (!write_all(fd_, i420_.data(), i420_.size()))
     throw std::runtime_error("ffmpeg stopped accepting frames for " + movie_.string() + ": " +
                              std::strerror(errno));
 }

@@ -86,6 +86,14 @@ void FrameSink::submit(Image image) {
   changed_.notify_all();
 }
 
+Image FrameSink::take_buffer() {
+  std::lock_guard lock(mutex_);
+  if (free_.empty()) return Image();
+  Image image = std::move(free_.back());
+  free_.pop_back();
+  return image;
+}
+
 void FrameSink::finish() {
   {
     std::lock_guard lock(mutex_);
@@ -132,6 +140,8 @@ void FrameSink::run_worker() {
       error_ = std::current_exception();
       changed_.notify_all();
     }
+    std::lock_guard lock(mutex_);
+    if (free_.size() < options_.queue_capacity + 1) free_.push_back(std::move(image));
   }
 }
 

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "render/image.h"
 
@@ -19,13 +20,13 @@ namespace granbox::render {
 class FfmpegPipe;
 
 struct FrameSinkOptions {
-  std::filesystem::path directory = "frames";      // PNG files go here (created if missing)
-  std::string prefix = "frame_";                   // file name: prefix + 6-digit index + ".png"
-  bool png = true;                                 // write PNG files
-  std::filesystem::path movie{};                   // empty: no movie; else an mp4 made by ffmpeg
-  double movie_fps = 10.0;                         // movie frame rate, frames per second
-  int zlib_level = 0;                              // PNG: 0 run-length coder (fastest), 1-9 libdeflate
-  std::size_t queue_capacity = 3;                  // frames waiting before submit() blocks
+  std::filesystem::path directory = "frames";  // PNG files go here (created if missing)
+  std::string prefix = "frame_";               // file name: prefix + 6-digit index + ".png"
+  bool png = true;                             // write PNG files
+  std::filesystem::path movie{};               // empty: no movie; else an mp4 made by ffmpeg
+  double movie_fps = 10.0;                     // movie frame rate, frames per second
+  int zlib_level = 0;                          // PNG: 0 run-length coder (fastest), 1-9 libdeflate
+  std::size_t queue_capacity = 3;              // frames waiting before submit() blocks
   std::function<void(const std::string&)> warn{};  // gets warnings; unset: printed to stderr
 };
 
@@ -48,6 +49,10 @@ class FrameSink {
 
   // Queues the next frame; rethrows an error the worker met with an earlier frame.
   void submit(Image image);
+  // An image whose pixels the worker is done with (empty when none is free yet), to render
+  // the next frame into: a 1080p frame is 6 MB, and a fresh one per frame costs its page
+  // faults and zeroing (bench/RESULTS.md). Its size and pixels are whatever it last held.
+  Image take_buffer();
   // Writes everything queued, closes the movie, joins the worker; rethrows worker errors.
   void finish();
 
@@ -66,6 +71,7 @@ class FrameSink {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Image> queue_;
+  std::vector<Image> free_;  // written frames, handed back by take_buffer()
   int submitted_ = 0;
   bool closing_ = false;
   bool finished_ = false;

@@ -134,7 +134,9 @@ void FrameRecorder::on_sample(const Snapshot& snapshot) {
   if (!impl_->schedule.due(snapshot.time)) return;
   if (impl_->scene.output.frame_packing_map)
     impl_->options.heat_map = packing_grid(snapshot, impl_->scene);
-  impl_->sink.submit(impl_->renderer.render(snapshot, impl_->options));
+  render::Image image = impl_->sink.take_buffer();
+  impl_->renderer.render_into(snapshot, impl_->options, image);
+  impl_->sink.submit(std::move(image));
   ++impl_->frames;
 }
 
