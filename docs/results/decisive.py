@@ -6,7 +6,16 @@ long-cell twin velocity_decisive_long.toml): cases named CASE_seed=N, CASE one o
 gap_0, gap_0.5, gap_1.5, gap_2, gap_5. Only completed runs are used (DONE, and summary.json
 with status "completed"; an interrupted run is left out until it has been resumed).
 
-    /usr/bin/python3 docs/results/decisive.py OUT_DIR SWEEP_DIR [SWEEP_DIR...]
+    /usr/bin/python3 docs/results/decisive.py OUT_DIR [--prior DIR] SWEEP_DIR [SWEEP_DIR...]
+
+--prior DIR: the results of runs whose directories are gone (an earlier OUT_DIR, committed):
+its runs.csv (whole-run and windowed means per run), wall_bins.csv (per run, the drag in each
+10 mm bin of the distance to the wall) and legacy_bins.csv (bins kept only as means over
+packings, for runs whose per-run bins were not recorded: each row cell, case, bin, the mean
+and the runs it averages). A run found in a SWEEP_DIR replaces the prior row of the same cell,
+case and seed; a run in legacy_bins.csv cannot be replaced (its bins cannot be taken out of
+the mean), and is an error. Every run's bins are written to OUT_DIR/wall_bins.csv and the
+legacy means are carried to OUT_DIR/legacy_bins.csv, so OUT_DIR serves as the next --prior.
 
 For every run, from its intruders.csv (one row per intruder per sample):
   - the drag per intruder over each sample interval: the mean over the group of drag_mean_N
@@ -109,14 +118,81 @@ def read_run(directory: Path) -> dict | None:
     return run
 
 
+def read_prior(prior: Path, runs: dict, legacy: dict) -> None:
+    names = ["whole"] + [window_name(w) for w in WINDOWS]
+    with open(prior / "runs.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["case"], int(row["seed"]), row["cell"])
+            run = {"t_end_s": float(row["t_end_s"]), "stop": "", "prior": True,
+                   "lx": float(row["cell"].rstrip("m")), "bins": defaultdict(list)}
+            for n in names:
+                run[n] = float(row[f"drag_{n}_N"])
+            runs[key] = run
+    if (prior / "wall_bins.csv").is_file():
+        with open(prior / "wall_bins.csv", newline="") as f:
+            for row in csv.DictReader(f):
+                key = (row["case"], int(row["seed"]), row["cell"])
+                if key in runs:
+                    runs[key]["bins"][int(row["bin"])].append(float(row["drag_N"]))
+    if (prior / "legacy_bins.csv").is_file():
+        with open(prior / "legacy_bins.csv", newline="") as f:
+            for row in csv.DictReader(f):
+                seeds = tuple(int(x) for x in row["seeds"].split())
+                legacy[(row["case"], row["cell"], int(row["bin"]))] = (float(row["drag_N"]), seeds)
+                for seed in seeds:
+                    run = runs.get((row["case"], seed, row["cell"]))
+                    if run is not None and run["bins"]:
+                        raise ValueError(f"{prior}: {row['case']} seed {seed} ({row['cell']}) has "
+                                         "bins in both wall_bins.csv and legacy_bins.csv")
+                    if run is not None:
+                        run["legacy"] = True
+
+
+def bin_means(runs: dict, legacy: dict, case: str, cell: str) -> dict[int, tuple[float, int]]:
+    """Mean over packings of each run's mean drag per bin, and the number of runs: runs with
+    their own bins, and the legacy means weighted by the runs they average."""
+    sums: dict[int, list[float]] = defaultdict(lambda: [0.0, 0])
+    for (c, s, ce), r in runs.items():
+        if c == case and ce == cell:
+            for b, v in r["bins"].items():
+                sums[b][0] += sum(v) / len(v)
+                sums[b][1] += 1
+    for (c, ce, b), (mean, seeds) in legacy.items():
+        if c == case and ce == cell:
+            sums[b][0] += mean * len(seeds)
+            sums[b][1] += len(seeds)
+    return {b: (t / n, n) for b, (t, n) in sums.items() if n}
+
+
 def main(argv: list[str]) -> int:
-    if len(argv) < 3:
+    args = list(argv[1:])
+    prior = None
+    if "--prior" in args:
+        i = args.index("--prior")
+        if i + 1 >= len(args):
+            print("error: --prior needs a directory", file=sys.stderr)
+            return 2
+        prior = Path(args[i + 1])
+        del args[i:i + 2]
+    if len(args) < 2:
         print(__doc__, file=sys.stderr)
         return 2
-    out = Path(argv[1])
+    out = Path(args[0])
+    sweeps = args[1:]
     runs: dict[tuple[str, int, str], dict] = {}
+    legacy: dict[tuple[str, str, int], tuple[float, tuple[int, ...]]] = {}
+    if prior is not None:
+        if not (prior / "runs.csv").is_file():
+            print(f"error: {prior}: no runs.csv (not an earlier output of decisive.py)",
+                  file=sys.stderr)
+            return 2
+        try:
+            read_prior(prior, runs, legacy)
+        except ValueError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
     pattern = re.compile(r"^(.*)_seed=(\d+)$")
-    for sweep in map(Path, argv[2:]):
+    for sweep in map(Path, sweeps):
         if not (sweep / "sweep.json").is_file():
             print(f"error: {sweep}: not a sweep directory (no sweep.json)", file=sys.stderr)
             return 2
@@ -127,9 +203,14 @@ def main(argv: list[str]) -> int:
             run = read_run(d)
             if run is not None:
                 cell = f"{run['lx']:g}m"
-                runs[(m.group(1), int(m.group(2)), cell)] = run
+                key = (m.group(1), int(m.group(2)), cell)
+                if runs.get(key, {}).get("legacy"):
+                    print(f"error: {d}: this run is among the legacy bins of {prior} and cannot "
+                          "replace them", file=sys.stderr)
+                    return 2
+                runs[key] = run
     if not runs:
-        print("error: no complete run of the decisive cases in " + " ".join(argv[2:]),
+        print("error: no complete run of the decisive cases in " + " ".join(sweeps),
               file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
@@ -142,9 +223,30 @@ def main(argv: list[str]) -> int:
             w.writerow([cell, case, seed, f"{run['t_end_s']:.2f}"] +
                        [f"{run[n]:.6g}" for n in names])
 
+    order = sorted(runs.items(), key=lambda k: (k[0][2], CASES.index(k[0][0]), k[0][1]))
+    with open(out / "wall_bins.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["cell", "case", "seed", "bin", "distance_mm", "drag_N"])
+        for (case, seed, cell), run in order:
+            for b in sorted(run["bins"]):
+                v = run["bins"][b]
+                w.writerow([cell, case, seed, b, f"{b * 10}-{b * 10 + 10}", f"{sum(v) / len(v):.6g}"])
+    if legacy:
+        with open(out / "legacy_bins.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["cell", "case", "bin", "distance_mm", "drag_N", "seeds"])
+            for (case, cell, b), (mean, seeds) in sorted(legacy.items(), key=lambda k: (k[0][1], CASES.index(k[0][0]), -k[0][2])):
+                w.writerow([cell, case, b, f"{b * 10}-{b * 10 + 10}", f"{mean:.6g}", " ".join(map(str, seeds))])
+    fresh = sum(1 for r in runs.values() if not r.get("prior"))
+    source = ", ".join(Path(a).name for a in sweeps)
+    if prior is not None:
+        source += (f"; and {len(runs) - fresh} earlier runs whose directories are gone, from "
+                   f"{prior.name}/runs.csv" + (" (their wall-distance bins from legacy_bins.csv: "
+                   "means over packings rounded to 1 mN, as an earlier decisive.md gave them)"
+                   if legacy else ""))
     lines = ["# The decisive constant-velocity series", "",
-             "Made by docs/results/decisive.py from the run directories "
-             f"({', '.join(Path(a).name for a in argv[2:])}). Drag per intruder in N; "
+             f"Made by docs/results/decisive.py from the run directories ({source}). "
+             "Drag per intruder in N; "
              "'whole' is every sample interval from 5 s to the end of the run; ± is a standard "
              "error (sd / sqrt(n) over the packings); against the single intruder: "
              "mean_pair / mean_single - 1 with its standard error and Welch's t (the seed does "
@@ -181,15 +283,40 @@ def main(argv: list[str]) -> int:
                   "that distance (from 5 s on).", "",
                   "| distance (mm) | " + " | ".join(CASES) + " |",
                   "|---|" + "---|" * len(CASES)]
-        bins = sorted({b for (c, s, ce), r in runs.items() if ce == cell for b in r["bins"]}, reverse=True)
+        means = {case: bin_means(runs, legacy, case, cell) for case in CASES}
+        bins = sorted({b for m in means.values() for b in m}, reverse=True)
         for b in bins:
             row = []
             for case in CASES:
-                v = [sum(r["bins"][b]) / len(r["bins"][b]) for (c, s, ce), r in runs.items()
-                     if c == case and ce == cell and b in r["bins"]]
-                row.append(f"{sum(v) / len(v):.3f} ({len(v)})" if v else "-")
+                v = means[case].get(b)
+                row.append(f"{v[0]:.3f} ({v[1]})" if v else "-")
             lines.append(f"| {b * 10:.0f}-{b * 10 + 10:.0f} | " + " | ".join(row) + " |")
         lines.append("")
+    if len(cells) > 1:
+        base = "0.4m" if "0.4m" in cells else cells[0]
+        for cell in (c for c in cells if c != base):
+            lines += [f"## Lx = {cell} against Lx = {base}: the far wall's share", "",
+                      "The same cases and travel in the longer cell, where the front stays far "
+                      "from the +x wall; different packings (unpaired): mean_long / mean_short - 1 "
+                      "with its standard error and Welch's t, per window.", "",
+                      "| case | window | packings long, short | drag long (N) | drag short (N) | long / short - 1 | Welch t |",
+                      "|---|---|---|---|---|---|---|"]
+            for case in CASES:
+                for n in names:
+                    a = [r[n] for (c, s, ce), r in runs.items() if c == case and ce == cell and not math.isnan(r[n])]
+                    b = [r[n] for (c, s, ce), r in runs.items() if c == case and ce == base and not math.isnan(r[n])]
+                    if not a or not b:
+                        continue
+                    am, _, ase = mean_se(a)
+                    bm, _, bse = mean_se(b)
+                    ase = 0.0 if math.isnan(ase) else ase
+                    bse = 0.0 if math.isnan(bse) else bse
+                    rel = am / bm - 1
+                    rse = math.hypot(ase / am, bse / bm) * (am / bm)
+                    t = (am - bm) / math.hypot(ase, bse) if ase > 0 and bse > 0 else math.nan
+                    lines.append(f"| {case} | {n} | {len(a)}, {len(b)} | {am:.4f} ± {ase:.4f} | "
+                                 f"{bm:.4f} ± {bse:.4f} | {100 * rel:+.1f} ± {100 * rse:.1f} % | {t:+.1f} |")
+            lines.append("")
     (out / "decisive.md").write_text("\n".join(lines) + "\n")
 
     try:
@@ -229,14 +356,11 @@ def main(argv: list[str]) -> int:
 
         fig, ax = plt.subplots(figsize=(6.5, 4.2))
         for case in CASES:
-            bins = sorted({b for (c, s, ce), r in runs.items() if c == case and ce == cell for b in r["bins"]})
+            m = bin_means(runs, legacy, case, cell)
+            bins = sorted(m)
             if not bins:
                 continue
-            ys = []
-            for b in bins:
-                v = [sum(r["bins"][b]) / len(r["bins"][b]) for (c, s, ce), r in runs.items()
-                     if c == case and ce == cell and b in r["bins"]]
-                ys.append(sum(v) / len(v))
+            ys = [m[b][0] for b in bins]
             ax.plot([(b + 0.5) * BIN_M * 1000 for b in bins], ys, "o-" if case == "single" else ".-",
                     lw=2 if case == "single" else 1, color="k" if case == "single" else None, label=case)
         ax.set_xlabel("distance from the front to the +x wall (mm)")

@@ -157,7 +157,27 @@ fi
 if have velocity_decisive_dem; then
   "$G" report "$R/velocity_decisive_dem" --windows 5,20,40,60,80,100 \
     -o "$OUT/velocity_decisive_dem"
+  rm -f "$OUT/velocity_decisive_dem/legacy_bins.csv"  # every run's own bins are at hand
   /usr/bin/python3 "$OUT/decisive.py" "$OUT/velocity_decisive_dem" "$R/velocity_decisive_dem"
+fi
+
+# The rest of the series, run in a later session (the first sweep's directories were gone):
+# gaps 0, 0.5 and 5 on seeds 4-8 (`granbox sweep ... --cases gap_0_seed=4,...` into
+# velocity_decisive_dem_seeds_4-8), and the long cell (velocity_decisive_long.toml, the same
+# settings, the single intruder and gap 2 on seeds 1-2, into velocity_decisive_long_dem). Their
+# own reports, then decisive.py over them with the committed results of the first 33 runs as
+# --prior (runs.csv, legacy_bins.csv: decisive.py's docstring).
+if have velocity_decisive_dem_seeds_4-8; then
+  "$G" report "$R/velocity_decisive_dem_seeds_4-8" --windows 5,20,40,60,80,100 \
+    -o "$OUT/velocity_decisive_dem_seeds_4-8"
+fi
+if have velocity_decisive_long_dem; then
+  "$G" report "$R/velocity_decisive_long_dem" --windows 5,20,40,60,80,100 \
+    -o "$OUT/velocity_decisive_long_dem"
+fi
+if have velocity_decisive_dem_seeds_4-8 || have velocity_decisive_long_dem; then
+  /usr/bin/python3 "$OUT/decisive.py" "$OUT/velocity_decisive_dem" --prior "$OUT/velocity_decisive_dem" \
+    $(some velocity_decisive_dem_seeds_4-8 velocity_decisive_long_dem)
 fi
 
 # The velocity duo over 5-20 s on both engines, every separation and single-intruder seed that
