@@ -130,7 +130,7 @@ Scene everything_changed() {
   box2d_settings(s.run).restitution_threshold = 0.5;
   box2d_settings(s.run).warm_starting = false;
   box2d_settings(s.run).allow_sleeping = false;
-  dem_settings(s.run) = {1e-7, "hertz_disk", 1e-4, 0.4};
+  dem_settings(s.run) = {1e-7, "hertz_disk", 1e-4, 0.4, true, {}};
   s.prep = {1.5, ""};
   s.output.contacts = false;
   s.output.contacts_interval = 0.02;

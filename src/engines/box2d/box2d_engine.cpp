@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -44,6 +45,8 @@ void validate(const Scene& scene, const Packing& packing) {
     throw InputError(file, 0, "run.box2d.position_iterations", "must be >= 0");
   if (s.restitution_threshold < 0)
     throw InputError(file, 0, "run.box2d.restitution_threshold", "must be >= 0");
+  if (!(s.push_threshold_factor >= 0))
+    throw InputError(file, 0, "run.box2d.push_threshold_factor", "must be >= 0");
   if (!(s.substep_motion > 0)) throw InputError(file, 0, "run.box2d.substep_motion", "must be > 0");
   if (s.max_substeps < 1) throw InputError(file, 0, "run.box2d.max_substeps", "must be >= 1");
   if (packing.intruder_count < 0 || packing.intruder_count > static_cast<int>(packing.disks.size()))
@@ -79,6 +82,14 @@ Box2dEngineImpl::Box2dEngineImpl(const Scene& scene, const Packing& packing)
   ground_ = world_->CreateBody(&ground_def);
   create_walls(*world_, packing.length_x, packing.length_y);
   disks_ = create_disks(*world_, ground_, scene, packing);
+  // A thrust intruder at rest against the grains closes on them at F_T dt / M after the force
+  // of one step: below a few times that, a contact of an intruder is pushed, not struck.
+  if (driving_.mode == DrivingMode::thrust && intruder_count_ > 0) {
+    double lightest = disks_[0].mass;
+    for (int i = 1; i < intruder_count_; ++i) lightest = std::min(lightest, disks_[i].mass);
+    const double push = settings_.push_threshold_factor * driving_.thrust * settings_.dt / lightest;
+    listener_.set_intruder_threshold(static_cast<float>(push * b2units::velocity));
+  }
   set_up_freezing(scene.basal);
   substep_ = settings_.dt;
   min_radius_ = 0.5 * scene.grains.small_diameter;
@@ -225,7 +236,11 @@ std::vector<std::pair<std::string, double>> Box2dEngineImpl::diagnostics() const
           {"thaws_by_load", d(freeze_counts_.thaws_by_load)},
           {"thaws_by_approach", d(freeze_counts_.thaws_by_approach)},
           {"most_frozen", d(freeze_counts_.most_frozen)},
-          {"frozen_at_end", world_stats().frozen_bodies}};
+          {"frozen_at_end", world_stats().frozen_bodies},
+          // m/s: contacts of an intruder closing slower than this are inelastic
+          {"intruder_restitution_threshold_m_s",
+           std::max(settings_.restitution_threshold,
+                    static_cast<double>(listener_.intruder_threshold()) / b2units::velocity)}};
 }
 
 std::vector<std::pair<std::string, double>> Box2dEngineImpl::census() const {

@@ -22,6 +22,12 @@ Table<Box2dSettings> table() {
                       "per step"),
       row::number<S>("restitution_threshold", &S::restitution_threshold, non_negative(), "m/s",
                      "m/s", "approach speed below which contacts are inelastic"),
+      row::number<S>("push_threshold_factor", &S::push_threshold_factor, non_negative(), "-",
+                     "x F_T dt / M: a thrust intruder's contacts are inelastic below this",
+                     "under thrust, a driven intruder's contacts are also inelastic below this "
+                     "many times F_T dt / M, the closing speed one step of the thrust gives it "
+                     "at rest (a steady push, not an impact; docs/box2d-engine.md, Pair "
+                     "coefficients); 0: only restitution_threshold"),
       row::boolean<S>("warm_starting", &S::warm_starting, "", "reuse the last step's impulses"),
       row::boolean<S>("allow_sleeping", &S::allow_sleeping, "resting clusters sleep until touched",
                       "clusters at rest for 0.5 s sleep until touched (Box2D islands)"),

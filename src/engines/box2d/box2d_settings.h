@@ -17,9 +17,13 @@ struct Box2dSettings {
   int position_iterations = 10;         // position-correction iterations per step
   double restitution_threshold = 1e-3;  // normal approach speed below which contacts are
                                         // inelastic (Box2D restitution threshold), m/s
-  bool warm_starting = true;            // reuse last step's impulses as the solver's start
-  bool allow_sleeping = true;           // clusters at rest for 0.5 s sleep until touched
-                                        // (Box2D islands; exact for bodies held at rest)
+  // Under thrust, contacts of a driven intruder are inelastic below push_threshold_factor x
+  // F_T dt / M as well: the closing speed that one step of the steady thrust gives a resting
+  // intruder (a push, not an impact; Box2D would bounce it every step). 0: only the above.
+  double push_threshold_factor = 2.0;  // non-dimensional
+  bool warm_starting = true;           // reuse last step's impulses as the solver's start
+  bool allow_sleeping = true;          // clusters at rest for 0.5 s sleep until touched
+                                       // (Box2D islands; exact for bodies held at rest)
   // Sub-steps: a step is split into n equal Box2D steps so that the fastest body moves at
   // most substep_motion small-grain radii per Box2D step (a rigid contact is found only once
   // the disks overlap, so this bounds the penetration of an impact). n <= max_substeps.

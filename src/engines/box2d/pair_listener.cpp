@@ -2,6 +2,8 @@
 
 #include <box2d/b2_contact.h>
 
+#include <algorithm>
+
 #include "engines/box2d/body_ids.h"
 
 namespace granbox {
@@ -12,7 +14,9 @@ void PairCoefficientListener::BeginContact(b2Contact* contact) {
   const PairCoefficients& pair = pairs_.get(a, b);
   contact->SetFriction(static_cast<float>(pair.friction));
   contact->SetRestitution(static_cast<float>(pair.restitution));
-  contact->SetRestitutionThreshold(restitution_threshold_);
+  const bool intruder = a == BodyClass::intruder || b == BodyClass::intruder;
+  contact->SetRestitutionThreshold(intruder ? std::max(restitution_threshold_, intruder_threshold_)
+                                            : restitution_threshold_);
 }
 
 void PairCoefficientListener::PreSolve(b2Contact* contact, const b2Manifold*) {

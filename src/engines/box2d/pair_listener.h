@@ -23,6 +23,11 @@ class PairCoefficientListener : public b2ContactListener {
         intruder_count_(intruder_count),
         restitution_threshold_(restitution_threshold) {}
 
+  // The threshold of contacts that involve an intruder (mm/s), when larger than the one above
+  // (engine constructor: the thrust's push per step, docs/box2d-engine.md).
+  void set_intruder_threshold(float threshold) { intruder_threshold_ = threshold; }
+  float intruder_threshold() const { return intruder_threshold_; }
+
   void BeginContact(b2Contact* contact) override;
   // While a table is set (the first step after a checkpoint restore), every contact about
   // to be solved gets its saved impulses as the solver's start. nullptr: none.
@@ -40,6 +45,7 @@ class PairCoefficientListener : public b2ContactListener {
   PairTable pairs_;
   int intruder_count_;
   float restitution_threshold_;
+  float intruder_threshold_ = 0.0f;
   const ImpulseTable* warm_start_ = nullptr;
   const ImpulseTable* carried_ = nullptr;
   const std::vector<std::uint8_t>* carried_flags_ = nullptr;

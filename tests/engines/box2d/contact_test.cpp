@@ -1,6 +1,9 @@
 // Masses, per-pair restitution of head-on collisions, refused scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "box2d_test_scenes.h"
 #include "core/error.h"
 #include "engines/box2d/box2d_settings.h"
@@ -103,6 +106,46 @@ TEST(Box2dContact, ImpactBelowRestitutionThresholdIsInelastic) {
   ASSERT_EQ(s.contacts.size(), 1u);
   EXPECT_EQ(s.contacts[0].j, wall_left);
   EXPECT_NEAR(s.bodies[0].velocity.x(), 0.0, 1e-3 * v0);
+}
+
+// A thrust intruder held by the wall through one grain is in static equilibrium: it must come
+// to rest and stay there. Each step the thrust gives the resting intruder F_T dt / M of closing
+// speed on the grain (3.5 mm/s here, above the 1 mm/s restitution threshold), and Box2D would
+// answer it with the pair's restitution every step: the intruder bounces and never rests. With
+// push_threshold_factor (default 2) the intruder's contacts are inelastic below 2 F_T dt / M.
+TEST(Box2dContact, ThrustIntruderPushedAgainstAWallThroughAGrainRests) {
+  for (const double factor : {2.0, 0.0}) {
+    Scene scene = open_plate_scene();  // 0.2 m x 0.2 m, plate friction on
+    scene.driving.mode = DrivingMode::thrust;
+    scene.driving.thrust = 0.1;  // N: more than the intruder's own plate hold (0.039 N)
+    box2d_settings(scene.run).push_threshold_factor = factor;
+    // The grain touches the right wall, the intruder touches the grain (10 um gaps).
+    auto engine = make_box2d_with_diagnostics(
+        scene, packing_of(scene, {intruder(0.18799, 0.1), grain(0.19799, 0.1)}));
+    run_steps(*engine, 500);  // 0.1 s: the gaps close, the impact is over
+    double fastest = 0.0, x_min = 1.0, x_max = 0.0;
+    for (int k = 0; k < 500; ++k) {
+      engine->step();
+      const BodyState b = body_state(*engine, 0);
+      fastest = std::max(fastest, std::abs(b.velocity.x()));
+      x_min = std::min(x_min, b.position.x());
+      x_max = std::max(x_max, b.position.x());
+    }
+    const double push = scene.driving.thrust * engine->dt() / intruder_mass(scene);  // m/s
+    if (factor > 0) {
+      EXPECT_LT(fastest, 1e-6) << "at rest against the wall";
+      EXPECT_LT(x_max - x_min, 1e-7);
+      bool reported = false;
+      for (const auto& [key, value] : engine->diagnostics())
+        if (key == "intruder_restitution_threshold_m_s") {
+          reported = true;
+          EXPECT_NEAR(value, factor * push, 1e-6 * push);
+        }
+      EXPECT_TRUE(reported);
+    } else {
+      EXPECT_GT(fastest, 0.3 * push) << "without the rule the intruder bounces every step";
+    }
+  }
 }
 
 TEST(Box2dContact, PeriodicCellIsRefused) {
