@@ -187,3 +187,19 @@ fi
   $(for d in velocity_duo_engines_20s velocity_duo_engines_20s_gap_0.5 velocity_duo_engines_20s_gaps_0.25-4 \
     velocity_duo_box2d_30s single_engines_20s_seeds_2-3 velocity_duo_dem_20s_seed2 \
     velocity_duo_dem_20s_seed3 velocity_duo_dem_20s_seed3_gaps_0-1.5; do [ -d "$OUT/$d" ] && echo "$OUT/$d"; done)
+
+# box2d near the yield thrust: the 0.1 N gap-2 duo on box2d at several settings, before and after
+# the push threshold (docs/results/README.md, "box2d near the yield thrust", has the commands),
+# beside dem on three packings.
+if have thrust_map_dem_0.1N_seed1 creep_box2d_push_dt1ms_100s; then
+  creep_runs=()
+  for p in "dem seed 1=thrust_map_dem_0.1N_seed1" "dem seed 2=thrust_map_dem_0.1N_seed2" \
+    "dem seed 3=thrust_map_dem_0.1N_seed3" "box2d dt 1 ms, 100 s=creep_box2d_push_dt1ms_100s" \
+    "box2d dt 0.2 ms (defaults)=creep_box2d_push_dt0.2ms" "box2d dt 1 ms, freezing=creep_box2d_push_dt1ms_freeze" \
+    "before: box2d dt 1 ms=creep_box2d_dt1ms" "before: box2d dt 1 ms, freezing=creep_box2d_dt1ms_freeze" \
+    "before: box2d dt 0.2 ms (defaults)=creep_box2d_dt0.2ms" "before: box2d dt 1 ms, 100 iterations=creep_box2d_dt1ms_vi100" \
+    "before: box2d dt 1 ms, restitution_threshold 0.05 m/s=creep_box2d_dt1ms_rt0.05"; do
+    [ -e "$R/${p#*=}" ] && creep_runs+=("${p%%=*}=$R/${p#*=}")
+  done
+  /usr/bin/python3 "$OUT/creep.py" "$OUT/thrust_creep_0.1N" "${creep_runs[@]}"
+fi

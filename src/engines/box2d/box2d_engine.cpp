@@ -152,7 +152,11 @@ void Box2dEngineImpl::step() {
 void Box2dEngineImpl::apply_forces() {
   if (driving_.mode == DrivingMode::thrust) {
     const b2Vec2 thrust(static_cast<float>(driving_.thrust * b2units::force), 0.0f);
-    for (int i = 0; i < intruder_count_; ++i) disks_[i].body->ApplyForceToCenter(thrust, true);
+    // wake = false: an intruder whose island Box2D has put to sleep (every body in it below the
+    // sleep tolerance for 0.5 s: the thrust held by the grains and the plate) stays asleep,
+    // a state that is at rest and stays so; anything that moves and touches the island wakes
+    // it, and the thrust acts again from that step. A moving intruder never sleeps.
+    for (int i = 0; i < intruder_count_; ++i) disks_[i].body->ApplyForceToCenter(thrust, false);
   }
   for (std::size_t i = 0; i < disks_.size(); ++i)
     if (external_forces_[i] != Vec2::Zero())

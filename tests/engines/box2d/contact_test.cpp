@@ -148,6 +148,37 @@ TEST(Box2dContact, ThrustIntruderPushedAgainstAWallThroughAGrainRests) {
   }
 }
 
+// Once at rest the pushed intruder, the grain and the plate make an island that Box2D puts to
+// sleep (0.5 s below its tolerance): the thrust is not applied to a sleeping intruder, and the
+// state stays as it is. Anything that moves it wakes it: the thrust acts again at once.
+TEST(Box2dContact, ThrustIntruderAtRestSleepsAndWakesWhenMoved) {
+  Scene scene = open_plate_scene();
+  scene.driving.mode = DrivingMode::thrust;
+  scene.driving.thrust = 0.1;
+  auto engine = make_box2d_with_diagnostics(
+      scene, packing_of(scene, {intruder(0.18799, 0.1), grain(0.19799, 0.1)}));
+  run_steps(*engine, 5000);  // 1 s
+  EXPECT_EQ(engine->world_stats().awake_bodies, 0);
+  const BodyState rest = body_state(*engine, 0);
+  EXPECT_EQ(rest.drive_force, Vec2(scene.driving.thrust, 0.0));
+  // At rest: the grain's push and the plate balance the thrust (the readout of the last step).
+  EXPECT_NEAR(rest.contact_force.x() + rest.basal_force.x() + rest.drive_force.x(), 0.0,
+              1e-3 * scene.driving.thrust);
+  run_steps(*engine, 500);
+  EXPECT_EQ(body_state(*engine, 0).position, rest.position);  // asleep: nothing moves
+  // Pulled back at 5 cm/s: awake, and the thrust brings it back against the grain.
+  engine->set_velocity(0, Vec2(-0.05, 0.0), 0.0);
+  engine->step();
+  EXPECT_GT(engine->world_stats().awake_bodies, 0);
+  double x_min = 1.0;
+  for (int k = 0; k < 2500; ++k) {
+    engine->step();
+    x_min = std::min(x_min, body_state(*engine, 0).position.x());
+  }
+  EXPECT_LT(x_min, rest.position.x() - 1e-5);                                 // it moved back
+  EXPECT_NEAR(body_state(*engine, 0).position.x(), rest.position.x(), 2e-5);  // and returned
+}
+
 TEST(Box2dContact, PeriodicCellIsRefused) {
   Scene scene = open_plate_scene();
   scene.cell.periodic_x = true;
