@@ -97,7 +97,7 @@ def main(argv: list[str]) -> int:
     except ImportError:
         print("warning: no matplotlib: table only", file=sys.stderr)
         return 0
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(10, 4.2))
     for label, engine, s in series_all:
         ax.plot([p[0] for p in s], [p[1] for p in s], "-" if engine == "dem" else "--",
                 lw=2 if engine == "dem" else 1.2, label=label)
@@ -105,7 +105,7 @@ def main(argv: list[str]) -> int:
     ax.set_xlabel("t (s)")
     ax.set_ylabel("travel of the group's front (mm)")
     ax.set_title("gap-2 duo at F_T = 0.1 N per intruder (dem solid, box2d dashed)")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     fig.savefig(out / "creep_travel.png", dpi=120)
     plt.close(fig)
