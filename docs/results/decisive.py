@@ -298,7 +298,9 @@ def main(argv: list[str]) -> int:
             lines += [f"## Lx = {cell} against Lx = {base}: the far wall's share", "",
                       "The same cases and travel in the longer cell, where the front stays far "
                       "from the +x wall; different packings (unpaired): mean_long / mean_short - 1 "
-                      "with its standard error and Welch's t, per window.", "",
+                      "with its standard error and Welch's t, per window. * one packing: its "
+                      "uncertainty is the sd over packings of the other cell (the spread one run "
+                      "has), not a standard error of its own.", "",
                       "| case | window | packings long, short | drag long (N) | drag short (N) | long / short - 1 | Welch t |",
                       "|---|---|---|---|---|---|---|"]
             for case in CASES:
@@ -308,13 +310,16 @@ def main(argv: list[str]) -> int:
                     if not a or not b:
                         continue
                     am, _, ase = mean_se(a)
-                    bm, _, bse = mean_se(b)
-                    ase = 0.0 if math.isnan(ase) else ase
+                    bm, bsd, bse = mean_se(b)
+                    # One packing has no spread of its own: the other cell's sd over packings
+                    # stands for it (marked *).
+                    borrowed = len(a) == 1 and not math.isnan(bsd)
+                    ase = bsd if borrowed else (0.0 if math.isnan(ase) else ase)
                     bse = 0.0 if math.isnan(bse) else bse
                     rel = am / bm - 1
                     rse = math.hypot(ase / am, bse / bm) * (am / bm)
                     t = (am - bm) / math.hypot(ase, bse) if ase > 0 and bse > 0 else math.nan
-                    lines.append(f"| {case} | {n} | {len(a)}, {len(b)} | {am:.4f} ± {ase:.4f} | "
+                    lines.append(f"| {case} | {n} | {len(a)}, {len(b)} | {am:.4f} ± {ase:.4f}{'*' if borrowed else ''} | "
                                  f"{bm:.4f} ± {bse:.4f} | {100 * rel:+.1f} ± {100 * rse:.1f} % | {t:+.1f} |")
             lines.append("")
     (out / "decisive.md").write_text("\n".join(lines) + "\n")
