@@ -203,3 +203,11 @@ if have thrust_map_dem_0.1N_seed1 creep_box2d_push_dt1ms_100s; then
   done
   /usr/bin/python3 "$OUT/creep.py" "$OUT/thrust_creep_0.1N" "${creep_runs[@]}"
 fi
+
+# The thrust map's low-thrust cases on both engines, seed 1 (box2d at the scene's settings, with
+# the push threshold; dem the same cases again): six cases of 0.1 and 0.16 N per intruder.
+if have thrust_map_box2d thrust_map_dem_subset; then
+  "$G" report "$R/thrust_map_box2d" "$R/thrust_map_dem_subset" \
+    --cases single_thrust=0.1,IV_dy1.88_thrust=0.1,IV_dy3.0_thrust=0.1,single_thrust=0.16,III_thrust=0.1,IV_dy3.0_thrust=0.16 \
+    -o "$OUT/thrust_map_engines_low"
+fi
