@@ -45,9 +45,9 @@ bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
   return ok;
 }
 
-}  // namespace
+int even(int n) { return n + (n & 1); }  // n rounded up to even
 
-int even(int n) { return n + (n & 1); }
+}  // namespace
 
 // BT.601 limited range in 8-bit fixed point (the coefficients x 256 of the standard's
 // Y = 16 + 219 (0.299 R + 0.587 G + 0.114 B) / 255 and the colour differences).

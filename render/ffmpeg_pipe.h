@@ -19,7 +19,6 @@ std::string find_executable(const std::string& name);
 // the mean of each 2x2 block. An odd width or height is padded to even with black (Y 16,
 // U = V = 128), as the "pad" filter did before. `out` is resized to the I420 size.
 void rgb_to_i420(const Image& image, std::vector<std::uint8_t>& out);
-int even(int n);  // n rounded up to even
 
 class FfmpegPipe {
  public:
