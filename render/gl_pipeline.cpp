@@ -77,6 +77,49 @@ void main() {
   colour = vec4(c.rgb, c.a * coverage);
 })";
 
+// The capsule shaders for a == b (every disk), with the segment terms dropped: for a == b
+// they add exact zeros (u = (1, 0), v = (-0, 1), 0.5 (a + a) = a, h = 0), so the positions,
+// distances and pixels are the capsule program's, bit for bit, at less work per fragment.
+constexpr const char* disk_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec2 corner;
+layout(location = 1) in vec4 ends;     // centre.xy (twice)
+layout(location = 2) in vec2 shape;    // radius, outline width in px
+layout(location = 3) in vec4 fill;
+layout(location = 4) in vec4 edge;
+uniform vec4 to_clip;
+uniform float px_per_unit;
+out vec2 point;
+flat out vec2 centre;
+flat out vec2 outline;
+flat out vec4 fill_colour;
+flat out vec4 edge_colour;
+void main() {
+  float pad = shape.x + 1.0 / px_per_unit;
+  point = ends.xy + corner * pad;
+  centre = ends.xy;
+  outline = shape;
+  fill_colour = fill;
+  edge_colour = edge;
+  gl_Position = vec4(point * to_clip.xy + to_clip.zw, 0.0, 1.0);
+})";
+
+constexpr const char* disk_fragment_shader = R"(#version 330 core
+in vec2 point;
+flat in vec2 centre;
+flat in vec2 outline;
+flat in vec4 fill_colour;
+flat in vec4 edge_colour;
+uniform float px_per_unit;
+out vec4 colour;
+void main() {
+  float distance_px = (length(point - centre) - outline.x) * px_per_unit;  // < 0 inside
+  float coverage = clamp(0.5 - distance_px, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  float interior = clamp(0.5 - (distance_px + outline.y), 0.0, 1.0);
+  vec4 c = mix(edge_colour, fill_colour, interior);
+  colour = vec4(c.rgb, c.a * coverage);
+})";
+
 GLuint compile(GLenum type, const char* source) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
@@ -136,31 +179,16 @@ void set_transform(GLuint program, const ClipTransform& t) {
 GlPipeline::GlPipeline() {
   flat_program_ = link(flat_vertex_shader, flat_fragment_shader);
   capsule_program_ = link(capsule_vertex_shader, capsule_fragment_shader);
+  disk_program_ = link(disk_vertex_shader, disk_fragment_shader);
 
-  glGenVertexArrays(1, &flat_vao_);
-  glGenBuffers(1, &flat_buffer_);
-  glBindVertexArray(flat_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, flat_buffer_);
-  float_attribute(0, 2, sizeof(FlatVertex), offsetof(FlatVertex, x), false);
-  colour_attribute(1, sizeof(FlatVertex), offsetof(FlatVertex, colour), false);
-
-  glGenVertexArrays(1, &capsule_vao_);
-  glGenBuffers(1, &corner_buffer_);
-  glGenBuffers(1, &instance_buffer_);
-  glBindVertexArray(capsule_vao_);
   // One triangle enclosing the capsule's box [-1, 1] x [-1, 1] (twice its area): llvmpipe's
   // cost here is per triangle, not per pixel, so this beats a two-triangle quad by ~30%
   // (bench/RESULTS.md, "renderer").
   const float corners[] = {-2, -1, 2, -1, 0, 3};
+  glGenBuffers(1, &corner_buffer_);
   glBindBuffer(GL_ARRAY_BUFFER, corner_buffer_);
   glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-  float_attribute(0, 2, 2 * sizeof(float), 0, false);
-  glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
-  float_attribute(1, 4, sizeof(Capsule), offsetof(Capsule, ax), true);
-  float_attribute(2, 2, sizeof(Capsule), offsetof(Capsule, radius), true);
-  colour_attribute(3, sizeof(Capsule), offsetof(Capsule, fill), true);
-  colour_attribute(4, sizeof(Capsule), offsetof(Capsule, edge), true);
-  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 
   glGenFramebuffers(1, &framebuffer_);
   glGenRenderbuffers(1, &colour_target_);
@@ -169,12 +197,40 @@ GlPipeline::GlPipeline() {
 GlPipeline::~GlPipeline() {
   glDeleteRenderbuffers(1, &colour_target_);
   glDeleteFramebuffers(1, &framebuffer_);
-  const GLuint buffers[] = {flat_buffer_, corner_buffer_, instance_buffer_};
-  glDeleteBuffers(3, buffers);
-  const GLuint arrays[] = {flat_vao_, capsule_vao_};
-  glDeleteVertexArrays(2, arrays);
+  for (const auto* slots : {&flat_slots_, &capsule_slots_})
+    for (const Slot& slot : *slots) {
+      glDeleteBuffers(1, &slot.buffer);
+      glDeleteVertexArrays(1, &slot.vao);
+    }
+  glDeleteBuffers(1, &corner_buffer_);
   glDeleteProgram(flat_program_);
   glDeleteProgram(capsule_program_);
+  glDeleteProgram(disk_program_);
+}
+
+GlPipeline::Slot& GlPipeline::next_slot(std::vector<Slot>& slots, std::size_t& used, bool capsule) {
+  if (used == slots.size()) {
+    Slot slot;
+    glGenVertexArrays(1, &slot.vao);
+    glGenBuffers(1, &slot.buffer);
+    glBindVertexArray(slot.vao);
+    if (capsule) {
+      glBindBuffer(GL_ARRAY_BUFFER, corner_buffer_);
+      float_attribute(0, 2, 2 * sizeof(float), 0, false);
+      glBindBuffer(GL_ARRAY_BUFFER, slot.buffer);
+      float_attribute(1, 4, sizeof(Capsule), offsetof(Capsule, ax), true);
+      float_attribute(2, 2, sizeof(Capsule), offsetof(Capsule, radius), true);
+      colour_attribute(3, sizeof(Capsule), offsetof(Capsule, fill), true);
+      colour_attribute(4, sizeof(Capsule), offsetof(Capsule, edge), true);
+    } else {
+      glBindBuffer(GL_ARRAY_BUFFER, slot.buffer);
+      float_attribute(0, 2, sizeof(FlatVertex), offsetof(FlatVertex, x), false);
+      colour_attribute(1, sizeof(FlatVertex), offsetof(FlatVertex, colour), false);
+    }
+    glBindVertexArray(0);
+    slots.push_back(slot);
+  }
+  return slots[used++];
 }
 
 void GlPipeline::resize_target(int width, int height) {
@@ -191,6 +247,7 @@ void GlPipeline::resize_target(int width, int height) {
 
 void GlPipeline::begin(int width, int height, Rgba clear) {
   if (width != width_ || height != height_) resize_target(width, height);
+  flat_used_ = capsule_used_ = 0;
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
@@ -205,8 +262,9 @@ void GlPipeline::draw_triangles(const std::vector<FlatVertex>& vertices,
   if (vertices.empty()) return;
   glUseProgram(flat_program_);
   set_transform(flat_program_, transform);
-  glBindVertexArray(flat_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, flat_buffer_);
+  const Slot& slot = next_slot(flat_slots_, flat_used_, false);
+  glBindVertexArray(slot.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, slot.buffer);
   glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(FlatVertex), vertices.data(),
                GL_STREAM_DRAW);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
@@ -214,12 +272,23 @@ void GlPipeline::draw_triangles(const std::vector<FlatVertex>& vertices,
 
 void GlPipeline::draw_capsules(const std::vector<Capsule>& capsules, const ClipTransform& transform,
                                float px_per_m) {
+  draw_instances(capsule_program_, capsules, transform, px_per_m);
+}
+
+void GlPipeline::draw_disks(const std::vector<Capsule>& disks, const ClipTransform& transform,
+                            float px_per_m) {
+  draw_instances(disk_program_, disks, transform, px_per_m);
+}
+
+void GlPipeline::draw_instances(unsigned program, const std::vector<Capsule>& capsules,
+                                const ClipTransform& transform, float px_per_m) {
   if (capsules.empty()) return;
-  glUseProgram(capsule_program_);
-  set_transform(capsule_program_, transform);
-  glUniform1f(glGetUniformLocation(capsule_program_, "px_per_unit"), px_per_m);
-  glBindVertexArray(capsule_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
+  glUseProgram(program);
+  set_transform(program, transform);
+  glUniform1f(glGetUniformLocation(program, "px_per_unit"), px_per_m);
+  const Slot& slot = next_slot(capsule_slots_, capsule_used_, true);
+  glBindVertexArray(slot.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, slot.buffer);
   glBufferData(GL_ARRAY_BUFFER, capsules.size() * sizeof(Capsule), capsules.data(), GL_STREAM_DRAW);
   glDrawArraysInstanced(GL_TRIANGLES, 0, 3, static_cast<GLsizei>(capsules.size()));
 }

@@ -74,7 +74,7 @@ void Renderer::render_into(const Snapshot& snapshot, const FrameOptions& options
   const float px_per_m = static_cast<float>(view.px_per_m);
   pipeline_->begin(options.width, options.height, palette::plate);
   pipeline_->draw_triangles(g.outside, world);
-  pipeline_->draw_capsules(g.disks, world, px_per_m);
+  pipeline_->draw_disks(g.disks, world, px_per_m);
   pipeline_->draw_triangles(g.heat_map, world);
   pipeline_->draw_capsules(g.chains, world, px_per_m);
   pipeline_->draw_capsules(g.strokes, world, px_per_m);
