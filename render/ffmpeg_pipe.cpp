@@ -51,50 +51,74 @@ int even(int n) { return n + (n & 1); }  // n rounded up to even
 
 // BT.601 limited range in 8-bit fixed point (the coefficients x 256 of the standard's
 // Y = 16 + 219 (0.299 R + 0.587 G + 0.114 B) / 255 and the colour differences).
+namespace {
+
+std::uint8_t luma_of(const std::uint8_t* p) {
+  return static_cast<std::uint8_t>(((66 * p[0] + 129 * p[1] + 25 * p[2] + 128) >> 8) + 16);
+}
+
+// The chroma of a 2x2 block from the sums of its four pixels (padding pixels count as black).
+void put_chroma(int r, int g, int b, std::uint8_t* u, std::uint8_t* v) {
+  r = (r + 2) >> 2, g = (g + 2) >> 2, b = (b + 2) >> 2;  // mean of four, rounded
+  *u = static_cast<std::uint8_t>(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+  *v = static_cast<std::uint8_t>(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+}
+
+}  // namespace
+
+// One pass over each pair of rows: both rows' luma and their chroma from the same loads.
 void rgb_to_i420(const Image& image, std::vector<std::uint8_t>& out) {
   const int w = image.width, h = image.height;
   const int W = even(w), H = even(h);
   const std::size_t luma = static_cast<std::size_t>(W) * H;
   const std::size_t chroma = luma / 4;
   out.resize(luma + 2 * chroma);
-  std::uint8_t* Y = out.data();
-  std::uint8_t* U = Y + luma;
-  std::uint8_t* V = U + chroma;
-  const std::uint8_t* rgb = image.rgb.data();
-  for (int y = 0; y < H; ++y) {
-    std::uint8_t* row = Y + static_cast<std::size_t>(y) * W;
-    if (y >= h) {
-      std::memset(row, 16, W);
-      continue;
-    }
-    const std::uint8_t* p = rgb + static_cast<std::size_t>(y) * w * 3;
-    for (int x = 0; x < w; ++x) {
-      const int r = p[3 * x], g = p[3 * x + 1], b = p[3 * x + 2];
-      row[x] = static_cast<std::uint8_t>(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
-    }
-    if (W > w) row[w] = 16;
-  }
+  std::uint8_t* const Y = out.data();
+  std::uint8_t* const U = Y + luma;
+  std::uint8_t* const V = U + chroma;
+  const std::uint8_t* const rgb = image.rgb.data();
+  const int pairs = w / 2;  // 2x2 blocks without a padding column
   for (int cy = 0; cy < H / 2; ++cy) {
+    const int y0 = 2 * cy;
+    const bool pad_row = y0 + 1 >= h;  // the block's second row is padding (black)
+    const std::uint8_t* p0 = rgb + static_cast<std::size_t>(y0) * w * 3;
+    const std::uint8_t* p1 = pad_row ? p0 : p0 + static_cast<std::size_t>(w) * 3;
+    std::uint8_t* y_row0 = Y + static_cast<std::size_t>(y0) * W;
+    std::uint8_t* y_row1 = y_row0 + W;
     std::uint8_t* u = U + static_cast<std::size_t>(cy) * (W / 2);
     std::uint8_t* v = V + static_cast<std::size_t>(cy) * (W / 2);
-    const int y0 = 2 * cy, y1 = std::min(2 * cy + 1, h - 1);
-    const bool pad_row = 2 * cy + 1 >= h;  // the block's second row is padding (black)
-    const std::uint8_t* p0 = rgb + static_cast<std::size_t>(y0) * w * 3;
-    const std::uint8_t* p1 = rgb + static_cast<std::size_t>(y1) * w * 3;
-    for (int cx = 0; cx < W / 2; ++cx) {
-      const int x0 = 2 * cx, x1 = 2 * cx + 1;
-      const bool pad_col = x1 >= w;
-      // Sum of the 2x2 block; padding pixels are black (RGB 0 0 0) and still count.
-      int r = p0[3 * x0], g = p0[3 * x0 + 1], b = p0[3 * x0 + 2];
-      if (!pad_col) r += p0[3 * x1], g += p0[3 * x1 + 1], b += p0[3 * x1 + 2];
-      if (!pad_row) {
-        r += p1[3 * x0], g += p1[3 * x0 + 1], b += p1[3 * x0 + 2];
-        if (!pad_col) r += p1[3 * x1], g += p1[3 * x1 + 1], b += p1[3 * x1 + 2];
+    if (pad_row) {
+      std::memset(y_row1, 16, W);
+      for (int cx = 0; cx < pairs; ++cx) {
+        const std::uint8_t* a = p0 + 6 * cx;
+        y_row0[2 * cx] = luma_of(a);
+        y_row0[2 * cx + 1] = luma_of(a + 3);
+        put_chroma(a[0] + a[3], a[1] + a[4], a[2] + a[5], u + cx, v + cx);
       }
-      // Mean of four (rounded), then the colour differences.
-      r = (r + 2) >> 2, g = (g + 2) >> 2, b = (b + 2) >> 2;
-      u[cx] = static_cast<std::uint8_t>(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
-      v[cx] = static_cast<std::uint8_t>(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+    } else {
+      for (int cx = 0; cx < pairs; ++cx) {
+        const std::uint8_t* a = p0 + 6 * cx;
+        const std::uint8_t* b = p1 + 6 * cx;
+        y_row0[2 * cx] = luma_of(a);
+        y_row0[2 * cx + 1] = luma_of(a + 3);
+        y_row1[2 * cx] = luma_of(b);
+        y_row1[2 * cx + 1] = luma_of(b + 3);
+        put_chroma(a[0] + a[3] + b[0] + b[3], a[1] + a[4] + b[1] + b[4], a[2] + a[5] + b[2] + b[5],
+                   u + cx, v + cx);
+      }
+    }
+    if (W > w) {  // odd width: the last block's second column is padding
+      const std::uint8_t* a = p0 + 3 * (w - 1);
+      const std::uint8_t* b = p1 + 3 * (w - 1);
+      y_row0[w - 1] = luma_of(a);
+      y_row0[w] = 16;
+      if (pad_row) {
+        put_chroma(a[0], a[1], a[2], u + pairs, v + pairs);
+      } else {
+        y_row1[w - 1] = luma_of(b);
+        y_row1[w] = 16;
+        put_chroma(a[0] + b[0], a[1] + b[1], a[2] + b[2], u + pairs, v + pairs);
+      }
     }
   }
 }

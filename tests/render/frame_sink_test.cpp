@@ -230,6 +230,48 @@ TEST(RgbToI420, ChromaIsTheMeanOfEach2x2BlockAndOddSizesArePaddedBlack) {
   EXPECT_NEAR(U[3], quarter.u, 1.0);
 }
 
+TEST(RgbToI420, NoisyImagesOfEverySmallSizeMatchTheDefinitionPixelByPixel) {
+  // Every plane sample of random images, 1-9 x 1-7 px, against the equations in floating
+  // point: each luma from its pixel, each chroma from the mean of its 2x2 block with padding
+  // pixels black, padding luma 16 (within 1 for the 8-bit fixed point).
+  std::uint32_t state = 12345;
+  auto next = [&] {
+    return static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+  };
+  std::vector<std::uint8_t> out;
+  for (int w = 1; w <= 9; ++w)
+    for (int h = 1; h <= 7; ++h) {
+      Image image(w, h);
+      for (std::uint8_t& b : image.rgb) b = next();
+      rgb_to_i420(image, out);
+      const int W = w + (w & 1), H = h + (h & 1);
+      ASSERT_EQ(out.size(), std::size_t(W) * H * 3 / 2) << w << "x" << h;
+      auto px = [&](int x, int y, int c) -> double {
+        return x < w && y < h ? image.rgb[3 * (std::size_t(y) * w + x) + c] : 0.0;
+      };
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const double want = x < w && y < h ? bt601(px(x, y, 0), px(x, y, 1), px(x, y, 2)).y : 16;
+          ASSERT_NEAR(out[std::size_t(y) * W + x], want, 1.0)
+              << w << "x" << h << " at " << x << "," << y;
+        }
+      const std::uint8_t* U = out.data() + std::size_t(W) * H;
+      const std::uint8_t* V = U + std::size_t(W) * H / 4;
+      for (int cy = 0; cy < H / 2; ++cy)
+        for (int cx = 0; cx < W / 2; ++cx) {
+          double m[3];
+          for (int c = 0; c < 3; ++c)
+            m[c] = (px(2 * cx, 2 * cy, c) + px(2 * cx + 1, 2 * cy, c) + px(2 * cx, 2 * cy + 1, c) +
+                    px(2 * cx + 1, 2 * cy + 1, c)) /
+                   4;
+          const Yuv want = bt601(m[0], m[1], m[2]);
+          const std::size_t k = std::size_t(cy) * (W / 2) + cx;
+          ASSERT_NEAR(U[k], want.u, 1.0) << w << "x" << h << " block " << cx << "," << cy;
+          ASSERT_NEAR(V[k], want.v, 1.0) << w << "x" << h << " block " << cx << "," << cy;
+        }
+    }
+}
+
 // A stand-in ffmpeg that copies its standard input to its last argument: checks that the pipe
 // carries one I420 frame per frame, in order, of the (even) size it announced.
 TEST(FrameSink, MoviePipeCarriesI420Frames) {
