@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 
@@ -35,6 +36,24 @@ constexpr std::array<std::uint8_t, kCodeLen> kCodeLenOrder = {16, 17, 18, 0, 8, 
 struct Code {
   std::uint16_t bits = 0;  // bit-reversed, ready for the LSB-first stream
   std::uint8_t length = 0;
+};
+
+// A per-thread buffer that grows to the largest size asked and is never value-initialised
+// (std::vector's resize would write zeros over all of it, faulting in every page).
+template <typename T>
+class Scratch {
+ public:
+  T* get(std::size_t n) {
+    if (n > capacity_) {
+      data_.reset(new T[n]);  // default-initialised: untouched pages stay unmapped
+      capacity_ = n;
+    }
+    return data_.get();
+  }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  std::size_t capacity_ = 0;
 };
 
 // Huffman code lengths for `freq` (symbols with frequency 0 get length 0), none above `limit`.
@@ -186,9 +205,10 @@ void append_zlib_runs(const std::uint8_t* data, std::size_t size, std::size_t pi
   // distance (0: pixel, 1: row) in bit 9. Greedy: the longer of the two candidates.
   // Written through a raw pointer into a per-thread buffer of one token per byte at most (a
   // push_back on the thread_local vector reloads it at every token).
-  thread_local std::vector<std::uint32_t> token_buffer;
-  if (token_buffer.size() < size) token_buffer.resize(size);
-  std::uint32_t* const tokens = token_buffer.data();
+  // Not value-initialised: a frame touches only the pages its tokens fill (a 1080p frame
+  // about a fifth of the buffer), and the first frame does not fault in 25 MB of zeros.
+  thread_local Scratch<std::uint32_t> token_buffer;
+  std::uint32_t* const tokens = token_buffer.get(size);
   std::size_t token_count = 0;
   std::array<std::uint32_t, kLitLen> freq_ll{};
   std::array<std::uint32_t, kDist> freq_d{};
@@ -277,10 +297,9 @@ void append_zlib_runs(const std::uint8_t* data, std::size_t size, std::size_t pi
 
   // 3. One final dynamic block; then the stream: zlib header, the block, Adler-32.
   // The bits go to a scratch buffer kept per thread (sized above any Huffman coding of `size`
-  // literals, and not cleared again: resizing `out` to that bound would zero 2 x size bytes).
-  thread_local std::vector<std::uint8_t> scratch;
-  if (scratch.size() < 2 * size + 1024) scratch.resize(2 * size + 1024);
-  BitWriter bits(scratch.data());
+  // literals, never cleared: resizing `out` to that bound would zero 2 x size bytes).
+  thread_local Scratch<std::uint8_t> scratch;
+  BitWriter bits(scratch.get(2 * size + 1024));
   bits.put(1, 1);  // BFINAL
   bits.put(2, 2);  // dynamic Huffman
   bits.put(static_cast<std::uint32_t>(hlit - 257), 5);
@@ -313,7 +332,8 @@ void append_zlib_runs(const std::uint8_t* data, std::size_t size, std::size_t pi
   out.reserve(out.size() + produced + 6);
   out.push_back(0x78);  // deflate, 32 KB window
   out.push_back(0x01);  // fastest; (0x78 * 256 + 0x01) % 31 == 0
-  out.insert(out.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(produced));
+  const std::uint8_t* const stream = scratch.get(0);
+  out.insert(out.end(), stream, stream + produced);
   for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(adler >> (24 - 8 * k)));
 }
 
