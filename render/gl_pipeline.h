@@ -1,6 +1,7 @@
 #pragma once
-// The GL side of the renderer: one framebuffer object, two shader programs (flat triangles and
-// anti-aliased capsules drawn as instanced quads) and the read-back. Needs a current context.
+// The GL side of the renderer: one framebuffer object, three shader programs (flat triangles,
+// anti-aliased capsules drawn as instanced triangles, and the same for disks) and the
+// read-back. Needs a current context.
 #include <cstddef>
 #include <vector>
 
