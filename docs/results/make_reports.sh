@@ -164,7 +164,7 @@ fi
 # The rest of the series, run in a later session (the first sweep's directories were gone):
 # gaps 0, 0.5 and 5 on seeds 4-8 (`granbox sweep ... --cases gap_0_seed=4,...` into
 # velocity_decisive_dem_seeds_4-8), and the long cell (velocity_decisive_long.toml, the same
-# settings, the single intruder and gap 2 on seeds 1-2, into velocity_decisive_long_dem). Their
+# settings, every case on seeds 1-3, into velocity_decisive_long_dem). Their
 # own reports, then decisive.py over them with the committed results of the first 33 runs as
 # --prior (runs.csv, legacy_bins.csv: decisive.py's docstring).
 if have velocity_decisive_dem_seeds_4-8; then
