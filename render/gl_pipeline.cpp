@@ -5,8 +5,10 @@
 #include <GL/glext.h>
 
 #include <cstddef>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace granbox::render {
 namespace {
@@ -29,100 +31,82 @@ void main() { colour = vertex_colour; })";
 
 // A capsule (disk when a == b) inside a box 1 px larger than the shape, covered by one
 // triangle; the fragment shader turns the distance to the segment into coverage, which
-// anti-aliases every edge.
-constexpr const char* capsule_vertex_shader = R"(#version 330 core
+// anti-aliases every edge. Disks have shaders of their own without the segment terms: for
+// a == b those add exact zeros (u = (1, 0), v = (-0, 1), 0.5 (a + a) = a, h = 0), so the
+// positions, distances and pixels are the capsule program's, bit for bit, at less work per
+// fragment. The two share their inputs, outputs and the coverage-to-colour step.
+constexpr const char* instance_vertex_head = R"(#version 330 core
 layout(location = 0) in vec2 corner;   // triangle corner in box units
-layout(location = 1) in vec4 ends;     // a.xy, b.xy
+layout(location = 1) in vec4 ends;     // a.xy, b.xy (a disk: its centre twice)
 layout(location = 2) in vec2 shape;    // radius, outline width in px
 layout(location = 3) in vec4 fill;
 layout(location = 4) in vec4 edge;
 uniform vec4 to_clip;
 uniform float px_per_unit;
 out vec2 point;
-flat out vec4 segment;
 flat out vec2 outline;
 flat out vec4 fill_colour;
 flat out vec4 edge_colour;
+void pass_on(vec2 p) {
+  point = p;
+  outline = shape;
+  fill_colour = fill;
+  edge_colour = edge;
+  gl_Position = vec4(p * to_clip.xy + to_clip.zw, 0.0, 1.0);
+}
+)";
+
+constexpr const char* capsule_vertex_main = R"(flat out vec4 segment;
 void main() {
   vec2 a = ends.xy, b = ends.zw;
   float len = length(b - a);
   vec2 u = len > 0.0 ? (b - a) / len : vec2(1.0, 0.0);
   vec2 v = vec2(-u.y, u.x);
   float pad = shape.x + 1.0 / px_per_unit;
-  point = 0.5 * (a + b) + u * corner.x * (0.5 * len + pad) + v * corner.y * pad;
   segment = ends;
-  outline = shape;
-  fill_colour = fill;
-  edge_colour = edge;
-  gl_Position = vec4(point * to_clip.xy + to_clip.zw, 0.0, 1.0);
+  pass_on(0.5 * (a + b) + u * corner.x * (0.5 * len + pad) + v * corner.y * pad);
 })";
 
-constexpr const char* capsule_fragment_shader = R"(#version 330 core
+constexpr const char* disk_vertex_main = R"(flat out vec2 centre;
+void main() {
+  float pad = shape.x + 1.0 / px_per_unit;
+  centre = ends.xy;
+  pass_on(ends.xy + corner * pad);
+})";
+
+constexpr const char* instance_fragment_head = R"(#version 330 core
 in vec2 point;
-flat in vec4 segment;
 flat in vec2 outline;
 flat in vec4 fill_colour;
 flat in vec4 edge_colour;
 uniform float px_per_unit;
 out vec4 colour;
+// distance_px: from the shape's edge in px, < 0 inside.
+void shade(float distance_px) {
+  float coverage = clamp(0.5 - distance_px, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  float interior = clamp(0.5 - (distance_px + outline.y), 0.0, 1.0);
+  vec4 c = mix(edge_colour, fill_colour, interior);
+  colour = vec4(c.rgb, c.a * coverage);
+}
+)";
+
+constexpr const char* capsule_fragment_main = R"(flat in vec4 segment;
 void main() {
   vec2 a = segment.xy, ab = segment.zw - segment.xy;
   float len2 = dot(ab, ab);
   float h = len2 > 0.0 ? clamp(dot(point - a, ab) / len2, 0.0, 1.0) : 0.0;
-  float distance_px = (length(point - a - h * ab) - outline.x) * px_per_unit;  // < 0 inside
-  float coverage = clamp(0.5 - distance_px, 0.0, 1.0);
-  if (coverage <= 0.0) discard;
-  float interior = clamp(0.5 - (distance_px + outline.y), 0.0, 1.0);
-  vec4 c = mix(edge_colour, fill_colour, interior);
-  colour = vec4(c.rgb, c.a * coverage);
+  shade((length(point - a - h * ab) - outline.x) * px_per_unit);
 })";
 
-// The capsule shaders for a == b (every disk), with the segment terms dropped: for a == b
-// they add exact zeros (u = (1, 0), v = (-0, 1), 0.5 (a + a) = a, h = 0), so the positions,
-// distances and pixels are the capsule program's, bit for bit, at less work per fragment.
-constexpr const char* disk_vertex_shader = R"(#version 330 core
-layout(location = 0) in vec2 corner;
-layout(location = 1) in vec4 ends;     // centre.xy (twice)
-layout(location = 2) in vec2 shape;    // radius, outline width in px
-layout(location = 3) in vec4 fill;
-layout(location = 4) in vec4 edge;
-uniform vec4 to_clip;
-uniform float px_per_unit;
-out vec2 point;
-flat out vec2 centre;
-flat out vec2 outline;
-flat out vec4 fill_colour;
-flat out vec4 edge_colour;
-void main() {
-  float pad = shape.x + 1.0 / px_per_unit;
-  point = ends.xy + corner * pad;
-  centre = ends.xy;
-  outline = shape;
-  fill_colour = fill;
-  edge_colour = edge;
-  gl_Position = vec4(point * to_clip.xy + to_clip.zw, 0.0, 1.0);
-})";
+constexpr const char* disk_fragment_main = R"(flat in vec2 centre;
+void main() { shade((length(point - centre) - outline.x) * px_per_unit); })";
 
-constexpr const char* disk_fragment_shader = R"(#version 330 core
-in vec2 point;
-flat in vec2 centre;
-flat in vec2 outline;
-flat in vec4 fill_colour;
-flat in vec4 edge_colour;
-uniform float px_per_unit;
-out vec4 colour;
-void main() {
-  float distance_px = (length(point - centre) - outline.x) * px_per_unit;  // < 0 inside
-  float coverage = clamp(0.5 - distance_px, 0.0, 1.0);
-  if (coverage <= 0.0) discard;
-  float interior = clamp(0.5 - (distance_px + outline.y), 0.0, 1.0);
-  vec4 c = mix(edge_colour, fill_colour, interior);
-  colour = vec4(c.rgb, c.a * coverage);
-})";
-
-GLuint compile(GLenum type, const char* source) {
+// One shader from its source in parts (a shared head, then its own part).
+GLuint compile(GLenum type, std::initializer_list<const char*> parts) {
   const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  const std::vector<const char*> sources(parts);
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -135,9 +119,10 @@ GLuint compile(GLenum type, const char* source) {
   return shader;
 }
 
-GLuint link(const char* vertex_source, const char* fragment_source) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source);
+GLuint link(std::initializer_list<const char*> vertex_parts,
+            std::initializer_list<const char*> fragment_parts) {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_parts);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_parts);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vertex);
   glAttachShader(program, fragment);
@@ -177,9 +162,11 @@ void set_transform(GLuint program, const ClipTransform& t) {
 }  // namespace
 
 GlPipeline::GlPipeline() {
-  flat_program_ = link(flat_vertex_shader, flat_fragment_shader);
-  capsule_program_ = link(capsule_vertex_shader, capsule_fragment_shader);
-  disk_program_ = link(disk_vertex_shader, disk_fragment_shader);
+  flat_program_ = link({flat_vertex_shader}, {flat_fragment_shader});
+  capsule_program_ = link({instance_vertex_head, capsule_vertex_main},
+                          {instance_fragment_head, capsule_fragment_main});
+  disk_program_ =
+      link({instance_vertex_head, disk_vertex_main}, {instance_fragment_head, disk_fragment_main});
 
   // One triangle enclosing the capsule's box [-1, 1] x [-1, 1] (twice its area): llvmpipe's
   // cost here is per triangle, not per pixel, so this beats a two-triangle quad by ~30%
