@@ -23,8 +23,9 @@ A ``Table`` holds the columns of a CSV file (``table.columns``: name -> list of 
 Reference: docs/sweep.md, "Reading runs from Python".
 """
 
+from .files import BoundedReadError
 from .load import (Case, Run, Sweep, SweepFormatError, Table, load_run, load_sweep, load_sweeps,
                    read_csv)
 
-__all__ = ["Case", "Run", "Sweep", "SweepFormatError", "Table", "load_run", "load_sweep",
-           "load_sweeps", "read_csv"]
+__all__ = ["BoundedReadError", "Case", "Run", "Sweep", "SweepFormatError", "Table", "load_run",
+           "load_sweep", "load_sweeps", "read_csv"]

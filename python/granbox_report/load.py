@@ -10,6 +10,8 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path, PurePosixPath
 
+from .files import (CSV_LIMIT, JSON_LIMIT, SCENE_LIMIT, SWEEP_JSON_LIMIT, BoundedReadError,
+                    bounded_lines, check_path, open_bounded, read_text_bounded)
 from .table import case_row
 from .values import drag_samples, finite_number, is_count
 
@@ -41,12 +43,15 @@ class Table:
 
 
 def read_csv(path: str | Path) -> Table:
-    """A granbox CSV file (numbers only) as a Table; an absent file gives an empty one."""
+    """A granbox CSV file (numbers only) as a Table; an absent file gives an empty one. Read
+    line by line (files.open_bounded): a BoundedReadError (a ValueError) where it is not a
+    regular file, is larger than files.CSV_LIMIT or has a line longer than
+    files.CSV_LINE_LIMIT."""
     path = Path(path)
     if not path.exists():
         return Table({})
-    with path.open(newline="") as f:
-        reader = csv.reader(f)
+    with open_bounded(path, CSV_LIMIT, "a CSV file", newline="") as f:
+        reader = csv.reader(bounded_lines(f, path))
         header = next(reader, [])
         columns: dict[str, list[float]] = {name: [] for name in header}
         for row in reader:
@@ -60,34 +65,39 @@ def read_csv(path: str | Path) -> Table:
     return Table(columns)
 
 
-def _read_json(path: Path) -> dict | None:
-    """A JSON object file, or None where it is absent, unreadable or not an object."""
-    value, problem = read_json_file(path)
-    return value if not problem and isinstance(value, dict) else None
-
-
 def _error_text(e: Exception) -> str:
     """"Permission denied" for an OSError, else the exception's message."""
     return e.strerror if isinstance(e, OSError) and e.strerror else str(e)
 
 
-def read_json_file(path: Path) -> tuple[object, str]:
+def read_json_file(path: Path, limit: int = JSON_LIMIT,
+                   what: str = "a JSON file") -> tuple[object, str]:
     """(the JSON value of a file, "") or (None, what is wrong with it): "missing", "empty",
-    "truncated (...)", "not JSON (...)" or "unreadable (...)"."""
+    "truncated (...)", "not JSON (...)", "unreadable (...)", or a refusal of files.py ("is a
+    FIFO, not a regular file", "is 30 GiB where a summary.json is at most 64 MiB": `what` is
+    the file's kind in those words, `limit` its most bytes)."""
+    value, problem, _ = _read_json_checked(path, limit, what)
+    return value, problem
+
+
+def _read_json_checked(path: Path, limit: int, what: str) -> tuple[object, str, bool]:
+    """read_json_file, and whether the file was refused (not a regular file, too large)."""
     try:
-        text = path.read_text()
+        text = read_text_bounded(path, limit, what)
     except FileNotFoundError:
-        return None, "missing"
+        return None, "missing", False
+    except BoundedReadError as e:
+        return None, e.reason, True
     except (OSError, UnicodeDecodeError) as e:
-        return None, f"unreadable ({_error_text(e)})"
+        return None, f"unreadable ({_error_text(e)})", False
     if not text.strip():
-        return None, "empty"
+        return None, "empty", False
     try:
-        return json.loads(text), ""
+        return json.loads(text), "", False
     except json.JSONDecodeError as e:
         if e.pos >= len(text.rstrip()) or e.msg.startswith("Unterminated string"):
-            return None, f"truncated (the JSON ends unfinished after {len(text)} bytes)"
-        return None, f"not JSON ({e.msg} at line {e.lineno}, column {e.colno})"
+            return None, f"truncated (the JSON ends unfinished after {len(text)} bytes)", False
+        return None, f"not JSON ({e.msg} at line {e.lineno}, column {e.colno})", False
 
 
 # The statuses a run writes in its summary.json (src/app/run_loop.cpp).
@@ -172,11 +182,14 @@ SCENE_KEYS = (("run", "engine"), ("run", "seed"), ("intruders", "arrangement"),
 
 def read_scene(path: Path) -> tuple[dict, str]:
     """(the resolved scene.toml, "") or ({}, what is wrong: "missing", "not TOML (...)", "lacks
-    intruders.diameter ...")."""
+    intruders.diameter ...", "is a FIFO, not a regular file", "is 9 MiB where a scene.toml is
+    at most 8 MiB")."""
     try:
-        scene = tomllib.loads(path.read_text())
+        scene = tomllib.loads(read_text_bounded(path, SCENE_LIMIT, "a scene.toml"))
     except FileNotFoundError:
         return {}, "missing"
+    except BoundedReadError as e:
+        return {}, e.reason
     except (OSError, UnicodeDecodeError) as e:
         return {}, f"unreadable ({_error_text(e)})"
     except tomllib.TOMLDecodeError as e:
@@ -253,11 +266,59 @@ def _drag_problems(summary: dict) -> list[str]:
     return problems
 
 
+def origin_problems(summary: dict, scene: dict, case: dict | None = None) -> list[str]:
+    """Where a summary.json that parsed is not the run's: written by another engine than the
+    one its scene.toml (run.engine) or its sweep's case entry (sweep.json "engine") runs it
+    on, or from another scene than the case's (both summary.json and the case entry have
+    "scene_identity" and they differ). Each check needs both sides: an older run without
+    scene_identity, or a summary without engine, skips it."""
+    problems = []
+    engine = summary.get("engine")
+    run_section = scene.get("run") if isinstance(scene, dict) else None
+    scene_engine = run_section.get("engine") if isinstance(run_section, dict) else None
+    case_engine = case.get("engine") if isinstance(case, dict) else None
+    if isinstance(engine, str) and engine:
+        if isinstance(case_engine, str) and case_engine and case_engine != engine:
+            problems.append(f"summary.json was written by a {engine} run; the sweep runs this "
+                            f"case on {case_engine}")
+        if isinstance(scene_engine, str) and scene_engine and scene_engine != engine:
+            problems.append(f"summary.json was written by a {engine} run; its scene.toml runs "
+                            f"on {scene_engine} (run.engine)")
+    if isinstance(case, dict) and "scene_identity" in case and "scene_identity" in summary \
+            and summary["scene_identity"] != case["scene_identity"]:
+        def shown(v):
+            return v if isinstance(v, str) else json.dumps(v)
+        problems.append(f"summary.json is from another scene (scene identity "
+                        f"{shown(summary['scene_identity'])}; the sweep's case is "
+                        f"{shown(case['scene_identity'])})")
+    return problems
+
+
+def csv_problems(path: Path) -> list[str]:
+    """The CSV files of a run directory that the report would refuse to read: not a regular
+    file ("intruders.csv is a FIFO, not a regular file") or larger than files.CSV_LIMIT. Only
+    stat'ed, never opened or read."""
+    problems = []
+    try:
+        names = sorted(p.name for p in path.glob("*.csv"))
+    except OSError:
+        return []
+    for name in names:
+        reason = check_path(path / name, CSV_LIMIT, "a CSV file")
+        if reason:
+            problems.append(f"{name} {reason}")
+    return problems
+
+
 def run_problems(path: Path, complete: bool, scene_problem: str, summary,
-                 summary_problem: str) -> list[str]:
+                 summary_problem: str, scene: dict | None = None,
+                 case: dict | None = None) -> list[str]:
     """Why a run directory's files cannot be trusted ([] when they can): a scene.toml, a
-    summary.json unreadable or contradicting DONE. A run that has not written its summary yet
-    is not corrupt for lacking it (it is running, killed or not started)."""
+    summary.json unreadable or contradicting DONE, a summary.json written by another run than
+    the scene's or the sweep's case entry's (``origin_problems``; `case`: the entry of
+    sweep.json, None for a run on its own), a CSV file the report would refuse. A run that has
+    not written its summary yet is not corrupt for lacking it (it is running, killed or not
+    started)."""
     problems = []
     ran = complete or summary_problem != "missing"
     if scene_problem and (scene_problem != "missing" or ran):
@@ -271,19 +332,24 @@ def run_problems(path: Path, complete: bool, scene_problem: str, summary,
         problems.append(f"summary.json is a JSON {type(summary).__name__}, not an object")
     else:
         problems += summary_problems(summary, complete)
-    return problems
+        problems += origin_problems(summary, scene or {}, case)
+    return problems + csv_problems(path)
 
 
-def load_run(path: str | Path) -> Run:
+def load_run(path: str | Path, case: dict | None = None) -> Run:
     """Reads a run directory: its resolved scene, summary and completion marker, and what is
-    wrong with them (``Run.problems``: a corrupt run has no values in the report)."""
+    wrong with them (``Run.problems``: a corrupt run has no values in the report). `case`: the
+    run's entry in its sweep's sweep.json, which its summary must agree with (engine, scene
+    identity); None for a run on its own."""
     path = Path(path)
     scene, scene_problem = read_scene(path / "scene.toml")
-    summary, summary_problem = read_json_file(path / "summary.json")
+    summary, summary_problem = read_json_file(path / "summary.json", JSON_LIMIT,
+                                              "a summary.json")
     complete = (path / "DONE").exists()
     return Run(path=path, scene=scene, summary=summary if isinstance(summary, dict) else None,
                complete=complete,
-               problems=run_problems(path, complete, scene_problem, summary, summary_problem))
+               problems=run_problems(path, complete, scene_problem, summary, summary_problem,
+                                     scene, case))
 
 
 class UnknownCaseError(ValueError):
@@ -381,7 +447,7 @@ CASE_NAME_RULE = "1-100 characters of A-Z a-z 0-9 . _ = + -, not starting with .
 def read_manifest(path: Path) -> dict:
     """A sweep directory's sweep.json, checked against what granbox sweep writes
     (``check_manifest``); SweepFormatError where it is unreadable or describes no sweep."""
-    manifest, problem = read_json_file(path)
+    manifest, problem = read_json_file(path, SWEEP_JSON_LIMIT, "a sweep.json")
     if problem:
         raise SweepFormatError(path, problem, MANIFEST_EXPECTED)
     check_manifest(path, manifest)
@@ -465,13 +531,19 @@ def _check_case(path: Path, k: int, entry) -> None:
 
 
 def _case(sweep_dir: Path, manifest: dict, entry: dict, index: int) -> Case:
-    """The case of a sweep's (checked) manifest entry: its run directory, attempts and log."""
+    """The case of a sweep's (checked) manifest entry: its run directory (checked against the
+    entry: ``origin_problems``), attempts and log. A logs/<case>.json that is absent or not
+    JSON gives no attempts; one the reader refuses (a FIFO, a device, too large) makes the
+    case corrupt."""
     name = entry["name"]
-    record = _read_json(sweep_dir / "logs" / f"{name}.json") or {}
-    attempts = record.get("attempts", [])
+    record, log_problem, refused = _read_json_checked(
+        sweep_dir / "logs" / f"{name}.json", JSON_LIMIT, "a case log (logs/CASE.json)")
+    attempts = record.get("attempts", []) if isinstance(record, dict) else []
     log = sweep_dir / "logs" / f"{name}.log"
-    return Case(index=index, name=name, values=dict(entry["values"]),
-                run=load_run(sweep_dir / entry["run_dir"]),
+    run = load_run(sweep_dir / entry["run_dir"], entry)
+    if refused:
+        run.problems.append(f"logs/{name}.json {log_problem}")
+    return Case(index=index, name=name, values=dict(entry["values"]), run=run,
                 attempts=list(attempts) if isinstance(attempts, list) else [],
                 log=log if log.exists() else None, series=manifest["series"], local_name=name)
 

@@ -3,6 +3,7 @@ length in its title. A plot whose cases are absent from the sweep is not drawn."
 
 from __future__ import annotations
 
+import io
 import math
 import subprocess
 from pathlib import Path
@@ -12,6 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .files import FRAME_LIMIT, BoundedReadError, read_bytes_bounded  # noqa: E402
 from .load import Sweep  # noqa: E402
 from .table import TRANSVERSE_PAIR, mean_sd, over_seeds  # noqa: E402
 
@@ -398,10 +400,17 @@ def frame_strip(sweep, rows, out, written, case_name=None, granbox=None, count=4
         return f"case {case.name} has no frames nor snapshots to draw"
     step = max(1, (len(frames) - 1) // (count - 1)) if len(frames) > count else 1
     chosen = frames[::step][:count]
+    images = []
+    for f in chosen:  # read as every file of the report is (no FIFO, no huge file)
+        try:
+            images.append(plt.imread(io.BytesIO(read_bytes_bounded(f, FRAME_LIMIT,
+                                                                   "a PNG frame"))))
+        except (OSError, BoundedReadError) as e:
+            return f"no frame strip for {case.name}: {e}"
     fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.6))
     axes = axes if len(chosen) > 1 else [axes]
-    for a, f in zip(axes, chosen):
-        a.imshow(plt.imread(f))
+    for a, f, image in zip(axes, chosen, images):
+        a.imshow(image)
         a.set_axis_off()
         a.set_title(f.stem, fontsize=8)
     fig.suptitle(f"case {case.name}: frames\n" + describe(sweep, [r for r in rows

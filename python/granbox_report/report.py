@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from .files import BoundedReadError
 from .load import Sweep, SweepFormatError, UnknownCaseError, load_sweep, load_sweeps
 from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
                     parse_windows, seed_spread, series_variation, spread_markdown,
@@ -190,6 +191,6 @@ def main(argv: list[str] | None = None) -> int:
     try:  # write_report selects the cases before it writes anything
         return write_report(a.sweep_dirs, a.output, a.frames, a.reference, a.granbox, windows,
                             cases)
-    except (FileNotFoundError, UnknownCaseError, SweepFormatError) as e:
+    except (FileNotFoundError, UnknownCaseError, SweepFormatError, BoundedReadError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
