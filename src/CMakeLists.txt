@@ -1,5 +1,6 @@
 # One static library per layer; explicit file lists (no globs).
-add_library(granbox_core STATIC core/scene.cpp core/atomic_file.cpp core/doc_blocks.cpp)
+add_library(granbox_core STATIC core/scene.cpp core/atomic_file.cpp core/bounded_read.cpp
+                                core/doc_blocks.cpp)
 target_include_directories(granbox_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(granbox_core PUBLIC GRANBOX_VERSION="${PROJECT_VERSION}")

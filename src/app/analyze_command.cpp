@@ -7,8 +7,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "measure/measures.h"
+#include "output/output_record.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
+#include "prep/packing_prep.h"
+#include "run/checkpoint.h"
+#include "run/run_snapshots.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -53,6 +57,12 @@ void check_analysis_target(const std::string& run_dir, const std::string& out_di
                          "is a granbox run directory (it holds scene.toml): analyze never "
                          "writes over a run's own outputs" +
                              advice);
+      if (p != run)
+        throw InputError(out_dir, 0, "",
+                         "is inside another run, " + p.string() + ": the analysis of " +
+                             run.string() +
+                             " goes into its own analysis/ (the default) or a directory outside "
+                             "any run");
       const fs::path rel = out.lexically_relative(p);
       auto part = rel.begin();
       const std::string first = part->string();
@@ -80,22 +90,17 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
   const std::string out_dir = out_arg.empty() ? run_dir + "/analysis" : out_arg;
   Scene scene;
   std::vector<std::string> files;
+  const std::string source = resolved(run_dir).string();
   try {
     if (!fs::is_directory(run_dir)) throw InputError(run_dir, 0, "", "no such run directory");
     scene = read_scene_file(run_dir + "/scene.toml");
-    files = list_snapshot_files(run_dir);
-    if (files.empty())
+    if (list_snapshot_files(run_dir).empty())
       throw InputError(run_dir, 0, "",
                        "no snapshot files under snapshots/ (was output.contacts off?)");
+    refuse_symlinked_output(out_dir);
     check_analysis_target(run_dir, out_dir);
-    // Every snapshot is read whole before anything is written: a damaged one is refused.
-    for (const std::string& file : files) {
-      try {
-        read_snapshot_file(file);
-      } catch (const std::exception& e) {
-        throw InputError(file, 0, "", std::string(e.what()) + "; nothing was analysed");
-      }
-    }
+    // Every snapshot is checked against the run, and read whole, before anything is written.
+    files = checked_run_snapshots(run_dir, scene, load_packing(run_dir + "/packing.txt"));
     std::error_code ec;
     if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
       throw InputError(out_dir, 0, "", "exists and is not a directory");
@@ -105,6 +110,13 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
                          "analysis directory is not empty; pass --force to replace it");
       refuse_foreign_entries(out_dir, OutputLayout::analysis,
                              "--force replaces only what an earlier granbox analyze wrote");
+      // ... of this run: another run's analysis is that run's.
+      const std::optional<OutputRecord> record = read_output_record(out_dir);
+      if (record && record->source != source)
+        throw InputError(out_dir, 0, "",
+                         "holds the analysis of another run (" + record->source +
+                             "); --force replaces only an earlier analysis of " + source +
+                             ": nothing was removed, choose another directory with -o");
     }
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -113,6 +125,7 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
   try {
     if (force) remove_granbox_outputs(out_dir, OutputLayout::analysis);
     fs::create_directories(out_dir);
+    open_output_record(out_dir, "analyze", source);
     std::size_t next = 0;
     nlohmann::json summary = analyze_snapshots(
         scene,
@@ -123,8 +136,11 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
         },
         out_dir);
     summary["run_dir"] = run_dir;
+    summary["source_run"] = source;  // resolved: the run this analysis is of
+    summary["scene_identity"] = scene_identity_hex(scene);
     summary["snapshots_analyzed"] = files.size();
     write_file_atomic(out_dir + "/summary.json", summary.dump(2) + "\n");
+    close_output_record(out_dir, "analyze", source);
     std::cerr << "analyzed " << files.size() << " snapshots; outputs in " << out_dir << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/bounded_read.h"
 #include "core/error.h"
 
 namespace granbox {
@@ -30,8 +31,10 @@ int check_input(const std::function<void()>& checks) {
 
 std::string run_end_reason(const std::string& run_dir) {
   try {
-    std::ifstream in(std::filesystem::path(run_dir) / "summary.json");
-    return nlohmann::json::parse(in).value("end_reason", std::string());
+    const std::string text =
+        read_bounded((std::filesystem::path(run_dir) / "summary.json").string(), "a run summary",
+                     kJsonFileLimit, "a summary.json");
+    return nlohmann::json::parse(text).value("end_reason", std::string());
   } catch (const std::exception&) {
     return "";
   }

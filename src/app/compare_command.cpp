@@ -21,7 +21,9 @@
 #include "app/install_paths.h"
 #include "compare/compare.h"
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/error.h"
+#include "output/output_record.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
 #include "prep/packing_prep.h"
@@ -83,13 +85,14 @@ bool poll_child(Child& c, bool block) {
 
 // The simulated time of the last row of a run's intruders.csv (progress), s.
 double last_sample_time(const std::string& csv) {
-  std::ifstream in(csv, std::ios::binary | std::ios::ate);
-  if (!in) return 0.0;
-  const std::streamoff size = in.tellg();
-  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
-  in.seekg(from);
-  std::string tail(static_cast<std::size_t>(size - from), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  std::string tail;
+  try {
+    const InputFile in(csv, "a run's intruders.csv");
+    const std::uint64_t from = in.size() > 4096 ? in.size() - 4096 : 0;
+    tail = in.read_range(from, in.size() - from);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
   std::size_t end = tail.find_last_of('\n');
   if (end == std::string::npos || end == 0) return 0.0;
   const std::size_t start = tail.find_last_of('\n', end - 1);
@@ -102,10 +105,9 @@ double last_sample_time(const std::string& csv) {
 }
 
 nlohmann::json read_summary(const std::string& dir) {
-  std::ifstream in(dir + "/summary.json");
-  if (!in) return nullptr;
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(
+        read_bounded(dir + "/summary.json", "a run summary", kJsonFileLimit, "a summary.json"));
   } catch (const std::exception&) {
     return nullptr;
   }
@@ -248,7 +250,7 @@ int compare_command(const CompareArgs& args) {
     if (!scene.prep.packing_file.empty())
       check_packing_for_scene(scene, load_packing(scene.prep.packing_file),
                               scene.prep.packing_file);
-    lock = prepare_run_directory(dir, args.force);
+    lock = prepare_run_directory(dir, args.force, OutputLayout::compare);
   });
   if (refused != 0) return refused;
   try {
@@ -300,6 +302,7 @@ int compare_command(const CompareArgs& args) {
     j["scene_file"] = scene.source_path;
     j["packing_file"] = packing_path;
     write_file_atomic(dir + "/compare.json", j.dump(2) + "\n");
+    close_output_record(dir, "compare");
     std::cout << md;
     if (!args.quiet) std::cerr << "compare: outputs in " << dir << "\n";
     if (comparison.verdict == "incomplete") return 1;

@@ -1,13 +1,17 @@
 // granbox render RUN_DIR: movie frames drawn from a run's saved snapshots.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "output/output_record.h"
 #include "output/run_output.h"
 #include "output/snapshot_io.h"
+#include "prep/packing_prep.h"
 #include "run/frames.h"
+#include "run/run_snapshots.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -17,12 +21,20 @@ int render_command(const RenderArgs& args) {
   Scene scene;
   std::vector<std::string> files;
   FrameSettings settings;
+  std::error_code resolve_ec;
+  fs::path source_path =
+      fs::weakly_canonical(fs::absolute(args.run_dir), resolve_ec).lexically_normal();
+  while (!source_path.has_filename() && source_path != source_path.root_path())
+    source_path = source_path.parent_path();
+  const std::string source = source_path.string();
   try {
     if (!fs::is_directory(args.run_dir))
       throw InputError(args.run_dir, 0, "", "no such run directory");
     scene = read_scene_file(args.run_dir + "/scene.toml");
-    files = list_snapshot_files(args.run_dir);
-    if (files.empty()) throw InputError(args.run_dir, 0, "", "no snapshot files under snapshots/");
+    if (list_snapshot_files(args.run_dir).empty())
+      throw InputError(args.run_dir, 0, "", "no snapshot files under snapshots/");
+    // Every snapshot is checked against the run, and read whole, before a frame is drawn.
+    files = checked_run_snapshots(args.run_dir, scene, load_packing(args.run_dir + "/packing.txt"));
     settings = frame_settings_from_scene(scene, args.run_dir);
     settings.directory = args.out_dir.empty() ? args.run_dir + "/render" : args.out_dir;
     settings.movie = args.movie;
@@ -38,16 +50,45 @@ int render_command(const RenderArgs& args) {
       settings.height = h;
     }
     if (args.follow) scene.output.frame_follow = true;
+    refuse_symlinked_output(settings.directory);
+    std::optional<OutputRecord> record;
     if (fs::exists(settings.directory) && !fs::is_empty(settings.directory)) {
       if (!args.force)
         throw InputError(settings.directory, 0, "", "frame directory is not empty; pass --force");
-      // --force replaces an earlier render's frames, and nothing else.
+      // --force replaces an earlier render's frames of this run, and nothing else.
       refuse_foreign_entries(settings.directory, OutputLayout::frames,
                              "--force replaces only the frames an earlier granbox render wrote");
+      record = read_output_record(settings.directory);
+      if (record && record->source != source)
+        throw InputError(settings.directory, 0, "",
+                         "holds the frames of another run (" + record->source +
+                             "); --force replaces only an earlier render of " + source +
+                             ": nothing was removed, choose another directory with -o");
     }
-    if (!settings.movie.empty() && fs::exists(settings.movie) && !args.force)
-      throw InputError(settings.movie, 0, "",
-                       "the movie file exists; choose another or pass --force");
+    if (!settings.movie.empty()) {
+      std::error_code ec;
+      const fs::file_status st = fs::symlink_status(settings.movie, ec);
+      if (fs::exists(st)) {
+        if (!args.force)
+          throw InputError(settings.movie, 0, "",
+                           "the movie file exists; choose another or pass --force");
+        // Only a movie this frame directory's render wrote, unchanged since.
+        const std::string movie = fs::absolute(settings.movie).lexically_normal().string();
+        std::uint64_t size = 0, sum = 0;
+        const bool ours =
+            fs::is_regular_file(st) && record &&
+            std::any_of(record->files.begin(), record->files.end(), [&](const RecordedFile& f) {
+              return f.external && f.path == movie && file_checksum(movie, size, sum) &&
+                     size == f.size && sum == f.checksum;
+            });
+        if (!ours)
+          throw InputError(settings.movie, 0, "",
+                           "exists and is not a movie an earlier render into " +
+                               settings.directory +
+                               " wrote (or it changed since): --force replaces only that; "
+                               "nothing was removed, choose another --movie");
+      }
+    }
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -58,9 +99,14 @@ int render_command(const RenderArgs& args) {
   try {
     if (args.force && fs::is_directory(settings.directory))
       remove_granbox_outputs(settings.directory, OutputLayout::frames);
+    fs::create_directories(settings.directory);
+    open_output_record(settings.directory, "render", source);
     FrameRecorder recorder(scene, settings);
     for (const std::string& f : files) recorder.on_sample(read_snapshot_file(f));
     recorder.finish();
+    std::vector<std::string> external;
+    if (!settings.movie.empty()) external.push_back(settings.movie);
+    close_output_record(settings.directory, "render", source, external);
     std::cerr << recorder.frames() << " frames from " << files.size() << " snapshots in "
               << settings.directory << (settings.movie.empty() ? "" : "; movie " + settings.movie)
               << "\n";

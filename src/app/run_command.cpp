@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/number_text.h"
 #include "engines/engine.h"
+#include "output/output_record.h"
 #include "output/run_output.h"
 #include "output/snapshot_files.h"
 #include "output/snapshot_io.h"
@@ -24,6 +25,7 @@
 #include "process/process.h"
 #include "run/resumable_csv.h"
 #include "run/run_loop.h"
+#include "run/run_snapshots.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -53,12 +55,9 @@ void verify_checkpoint(const std::string& dir, const Scene& scene, const Packing
   const std::string path = dir + "/checkpoint.bin";
   RunLoopState saved;
   std::string engine_state;
+  const std::string bytes = read_checkpoint_file(path, scene, packing);  // InputError: refused
   try {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot open '" + path + "'");
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    decode_checkpoint(bytes.str(), path, saved, engine_state);
+    decode_checkpoint(bytes, path, saved, engine_state);
   } catch (const std::exception& e) {
     throw InputError(path, 0, "", std::string(e.what()) + "; the run cannot be resumed from it");
   }
@@ -77,14 +76,9 @@ void verify_checkpoint(const std::string& dir, const Scene& scene, const Packing
     if (o.name == "snapshot_files") why = SnapshotFiles::check_saved(dir, o.bytes);
     if (!why.empty()) throw InputError(dir, 0, "", why + "; the run cannot be resumed");
   }
-  // The measures of a resumed run are rebuilt from the saved snapshots: each must be whole.
-  for (const std::string& file : list_snapshot_files(dir)) {
-    try {
-      read_snapshot_file(file);
-    } catch (const std::exception& e) {
-      throw InputError(file, 0, "", std::string(e.what()) + "; the run cannot be resumed");
-    }
-  }
+  // The measures of a resumed run are rebuilt from the saved snapshots: each must be the
+  // run's own, whole and in order.
+  (void)checked_run_snapshots(dir, scene, packing);
   if (scene.run.duration < saved.time)
     throw InputError(dir + "/scene.toml", 0, "run.duration",
                      "run.duration = " + format_plain(scene.run.duration) +
@@ -152,6 +146,12 @@ int resume_command(const RunArgs& args) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  try {  // what the resume writes is the run's (its record open again until the end)
+    open_output_record(dir, "run");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
   if (extend) {
     // The run directory now describes the longer run; it is complete again when it ends.
     write_file_atomic(dir + "/scene.toml", write_scene_toml(scene));
@@ -162,6 +162,7 @@ int resume_command(const RunArgs& args) {
     RunLoop loop(scene, packing, dir, args.quiet, &stop_signal());
     loop.resume_from_checkpoint();
     const RunOutcome outcome = loop.run();
+    close_output_record(dir, "run");
     // A failure is always reported; --quiet only drops the progress and completion lines.
     if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;
@@ -214,6 +215,7 @@ int run_command(const RunArgs& args) {
     save_packing(packing, out_dir + "/packing.txt");
     RunLoop loop(scene, packing, out_dir, args.quiet, &stop_signal());
     const RunOutcome outcome = loop.run();
+    close_output_record(out_dir, "run");
     // A failure is always reported; --quiet only drops the progress and completion lines.
     if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;

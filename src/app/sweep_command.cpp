@@ -18,9 +18,12 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/error.h"
+#include "output/output_record.h"
 #include "prep/packing_prep.h"
 #include "process/process.h"
+#include "run/checkpoint.h"
 #include "scene/scene_io.h"
 #include "scene/sweep.h"
 #include "sweep/sweep_dir.h"
@@ -113,6 +116,43 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
     throw InputError(dir.string(), 0, "",
                      "directory is not empty and holds no sweep (no sweep.json); choose another "
                      "with -o");
+  // A sweep directory holds one series: another series (or this one with cases that are
+  // gone) is refused, never written over its sweep.json.
+  if (fs::exists(dir / "sweep.json")) {
+    json before;
+    try {
+      before = json::parse(read_bounded((dir / "sweep.json").string(), "a sweep manifest",
+                                        kJsonFileLimit, "a sweep.json"));
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError((dir / "sweep.json").string(), 0, "",
+                       std::string("is not a sweep manifest granbox can read (") + e.what() +
+                           "); nothing was changed: choose another -o");
+    }
+    const std::string name = before.value("series", std::string());
+    if (name != series.name)
+      throw InputError((dir / "sweep.json").string(), 0, "",
+                       "this directory holds the sweep of series '" + name + "', not of '" +
+                           series.name + "'; nothing was changed: choose another -o");
+    std::vector<std::string> gone;
+    if (before.contains("cases") && before["cases"].is_array())
+      for (const json& c : before["cases"]) {
+        const std::string case_name = c.value("name", std::string());
+        if (std::none_of(series.cases.begin(), series.cases.end(),
+                         [&](const SweepCase& k) { return k.name == case_name; }))
+          gone.push_back(case_name);
+      }
+    if (!gone.empty()) {
+      std::string list;
+      for (std::size_t k = 0; k < gone.size() && k < 5; ++k) list += (k ? ", " : "") + gone[k];
+      if (gone.size() > 5) list += " and " + std::to_string(gone.size() - 5) + " more";
+      throw InputError((dir / "sweep.json").string(), 0, "",
+                       "the sweep here has cases the series no longer has (" + list +
+                           "): writing it again would drop them from the sweep and its report; "
+                           "nothing was changed: choose another -o");
+    }
+  }
   std::vector<std::string> texts;
   std::vector<std::pair<std::size_t, std::string>> extended;  // case, why it ended
   for (std::size_t k = 0; k < series.cases.size(); ++k) {
@@ -154,6 +194,7 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
     const bool goes_on = reason.empty() || reason == "duration";  // "": not complete
     write_file_atomic((run_dir / "scene.toml").string(), texts[k]);
     if (goes_on) fs::remove(run_dir / "DONE");
+    update_output_record(run_dir.string(), {"scene.toml", "DONE"});  // the sweep rewrote them
     std::cerr << "case " << series.cases[k].name
               << ": extended to run.duration = " << series.cases[k].scene.run.duration << " s"
               << (goes_on ? " (goes on from its checkpoint)"
@@ -177,18 +218,32 @@ void expand_sweep(const Series& series, const SweepArgs& args, const fs::path& d
                                  {"name", c.name},
                                  {"values", values},
                                  {"engine", c.scene.run.engine},
+                                 {"scene_identity", scene_identity_hex(c.scene)},
                                  {"threads", c.scene.run.threads},
                                  {"run_dir", c.name}});
     const fs::path scene_file = dir / c.name / "scene.toml";
+    std::error_code ec;
     if (!fs::exists(scene_file) && !fs::exists(dir / c.name / "checkpoint.bin")) {
       fs::create_directories(dir / c.name);
       try {
         write_file_atomic(scene_file.string(), texts[k]);
+        // The case directory is a run not yet started: its scene.toml is granbox's (the
+        // record lets the case's run --force replace it, and only it).
+        if (!fs::exists(dir / c.name / kOutputRecordName, ec) && fs::exists(scene_file, ec) &&
+            !fs::exists(dir / c.name / "intruders.csv", ec))
+          close_output_record((dir / c.name).string(), "run");
       } catch (const std::exception&) {
         // A cooperating sweep's fresh run of the case wrote its scene.toml at this moment (a
         // fresh run replaces the one there): that one is the case's.
         if (!fs::exists(scene_file)) throw;
       }
+    } else if (!fs::exists(dir / c.name / kOutputRecordName, ec) &&
+               std::distance(fs::directory_iterator(dir / c.name, ec), fs::directory_iterator()) ==
+                   1 &&
+               without_comments(read_text(scene_file)) == without_comments(texts[k])) {
+      // A case expanded by a granbox before records, not started: its scene.toml is the
+      // sweep's (the same text), now recorded as such.
+      close_output_record((dir / c.name).string(), "run");
     }
   }
   write_file_atomic((dir / "sweep.json").string(), manifest.dump(2) + "\n");

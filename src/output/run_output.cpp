@@ -12,8 +12,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/bounded_read.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "output/output_record.h"
 
 namespace granbox {
 
@@ -39,9 +41,11 @@ Owned folder(const char* name, const std::vector<Owned>& inside) { return {name,
 constexpr const char* kResolvedSceneHeader = "# granbox scene, fully resolved";
 
 bool file_starts_with(const fs::path& path, const std::string& prefix) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(prefix.size(), '\0');
-  return in.read(head.data(), static_cast<std::streamsize>(head.size())) && head == prefix;
+  try {  // the one reader rule: a FIFO is never waited on
+    return InputFile(path.string(), "an output").read_prefix(prefix.size()) == prefix;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 bool matches(const std::string& pattern, const std::string& name) {
@@ -115,12 +119,18 @@ const std::vector<Owned> kRunOrCompare = [] {
   return v;
 }();
 
+const std::vector<Owned> kReport = {};  // a report's names are its own: the record alone
+
 const std::vector<Owned>& layout_entries(OutputLayout layout) {
   switch (layout) {
     case OutputLayout::run:
+      return kRun;
+    case OutputLayout::compare:
       return kRunOrCompare;
     case OutputLayout::analysis:
       return kAnalysis;
+    case OutputLayout::report:
+      return kReport;
     case OutputLayout::frames:
       break;
   }
@@ -172,46 +182,140 @@ std::vector<Listed> list_entries(const fs::path& dir, bool& readable) {
   return out;
 }
 
-void collect_foreign(const fs::path& dir, const std::vector<Owned>& owned,
-                     const std::string& prefix, std::vector<std::string>& foreign) {
+// What each layout's command writes in its record, and the records a folder inside it may
+// hold (another command's outputs that go with it: a run's analysis/, render/ and report/;
+// a comparison's two runs).
+OutputLayout layout_of_command(const std::string& command, bool& known) {
+  known = true;
+  if (command == "run") return OutputLayout::run;
+  if (command == "compare") return OutputLayout::compare;
+  if (command == "analyze") return OutputLayout::analysis;
+  if (command == "render") return OutputLayout::frames;
+  if (command == "report") return OutputLayout::report;
+  known = false;
+  return OutputLayout::run;
+}
+
+bool may_hold(OutputLayout outer, OutputLayout inner) {
+  switch (outer) {
+    case OutputLayout::run:
+      return inner == OutputLayout::analysis || inner == OutputLayout::frames ||
+             inner == OutputLayout::report;
+    case OutputLayout::compare:
+      return inner != OutputLayout::compare;
+    case OutputLayout::analysis:
+    case OutputLayout::frames:
+    case OutputLayout::report:
+      break;
+  }
+  return false;
+}
+
+// The ownership of one directory tree under its record: what is granbox's (files, folders
+// in removal order) and what is not (foreign, relative paths with the reason).
+struct Ownership {
+  std::vector<std::string> foreign;
+  std::vector<fs::path> files;    // to remove
+  std::vector<fs::path> folders;  // to remove once empty, innermost first
+  std::vector<fs::path> records;  // the records themselves, removed last
+};
+
+void own_tree(const fs::path& root, OutputLayout layout, const std::string& prefix, Ownership& out);
+
+// dir (relative `rel` under the record's root) under `record`: listed files unchanged, and,
+// while the record is open, the names `owned` gives.
+void own_folder(const fs::path& root, const OutputRecord& record, OutputLayout layout,
+                const std::string& rel, const std::vector<Owned>* owned, const std::string& prefix,
+                Ownership& out) {
   bool readable = true;
-  const std::vector<Listed> entries = list_entries(dir, readable);
+  const std::vector<Listed> entries = list_entries(root / rel, readable);
   if (!readable) {  // what cannot be read cannot be known to be granbox's
-    foreign.push_back(prefix.empty() ? "." : prefix);
+    out.foreign.push_back(prefix + (rel.empty() ? "." : rel));
     return;
   }
   for (const Listed& e : entries) {
-    const Owned* o = e.is_dir || e.is_file ? find_owned(owned, e.name, e.is_dir) : nullptr;
-    if (o == nullptr)
-      foreign.push_back(prefix + e.name + (e.is_dir ? "/" : ""));
-    else if (!written_by_granbox(*o, e))
-      foreign.push_back(prefix + e.name + " (not written by granbox)");
-    else if (e.is_dir)
-      collect_foreign(e.path, *o->inside, prefix + e.name + "/", foreign);
+    const std::string path = rel + e.name;
+    if (rel.empty() && e.name == kOutputRecordName && e.is_file) continue;
+    if (!e.is_dir && !e.is_file) {
+      out.foreign.push_back(prefix + path + " (a symbolic link or special file)");
+      continue;
+    }
+    const Owned* o = owned ? find_owned(*owned, e.name, e.is_dir) : nullptr;
+    if (e.is_dir) {
+      std::error_code ec;
+      if (fs::exists(fs::symlink_status(e.path / kOutputRecordName, ec))) {
+        const std::optional<OutputRecord> inner = read_output_record(e.path.string());
+        bool known = false;
+        const OutputLayout inner_layout =
+            inner ? layout_of_command(inner->command, known) : OutputLayout::run;
+        if (!inner || !known || !may_hold(layout, inner_layout)) {
+          out.foreign.push_back(prefix + path + "/ (" +
+                                (inner ? "the outputs of granbox " + inner->command
+                                       : std::string("a damaged output record")) +
+                                ")");
+          continue;
+        }
+        own_tree(e.path, inner_layout, prefix + path + "/", out);
+        continue;
+      }
+      const std::string inside = path + "/";
+      const bool listed =
+          std::any_of(record.files.begin(), record.files.end(), [&](const RecordedFile& f) {
+            return !f.external && f.path.compare(0, inside.size(), inside) == 0;
+          });
+      const bool named = record.open && o != nullptr && written_by_granbox(*o, e);
+      if (!listed && !named) {
+        out.foreign.push_back(prefix + path + "/");
+        continue;
+      }
+      own_folder(root, record, layout, inside, named ? o->inside : nullptr, prefix, out);
+      out.folders.push_back(e.path);
+      continue;
+    }
+    const auto it =
+        std::find_if(record.files.begin(), record.files.end(),
+                     [&](const RecordedFile& f) { return !f.external && f.path == path; });
+    if (it != record.files.end()) {
+      std::uint64_t size = 0, sum = 0;
+      if (file_checksum(e.path.string(), size, sum) && size == it->size && sum == it->checksum)
+        out.files.push_back(e.path);
+      else
+        out.foreign.push_back(prefix + path + " (changed since granbox wrote it)");
+      continue;
+    }
+    if (record.open && o != nullptr && written_by_granbox(*o, e))
+      out.files.push_back(e.path);
+    else
+      out.foreign.push_back(prefix + path);
   }
 }
 
-void remove_owned(const fs::path& dir, const std::vector<Owned>& owned) {
-  bool readable = true;
-  std::vector<Listed> entries = list_entries(dir, readable);
-  // DONE first, then summary.json: a removal cut short never looks like a complete run.
-  const auto rank = [](const Listed& e) {
-    return e.name == "DONE" ? 0 : e.name == "summary.json" ? 1 : 2;
-  };
-  std::stable_sort(entries.begin(), entries.end(),
-                   [&](const Listed& a, const Listed& b) { return rank(a) < rank(b); });
-  for (const Listed& e : entries) {
-    if (!e.is_dir && !e.is_file) continue;
-    const Owned* o = find_owned(owned, e.name, e.is_dir);
-    if (o == nullptr || !written_by_granbox(*o, e)) continue;
-    std::error_code ec;
-    if (e.is_dir) {
-      remove_owned(e.path, *o->inside);
-      fs::remove(e.path, ec);  // only once empty: whatever else appeared there since stays
-    } else if (!fs::remove(e.path, ec) && ec) {
-      throw std::runtime_error("cannot remove '" + e.path.string() + "': " + ec.message());
-    }
+void own_tree(const fs::path& root, OutputLayout layout, const std::string& prefix,
+              Ownership& out) {
+  const std::optional<OutputRecord> record = read_output_record(root.string());
+  bool known = false;
+  if (!record || layout_of_command(record->command, known) != layout || !known) {
+    out.foreign.push_back(prefix.empty() ? "." : prefix);
+    return;
   }
+  own_folder(root, *record, layout, "", &layout_entries(layout), prefix, out);
+  out.records.push_back(root / kOutputRecordName);
+}
+
+const char* layout_noun(OutputLayout layout) {
+  switch (layout) {
+    case OutputLayout::run:
+      return "a granbox run";
+    case OutputLayout::compare:
+      return "a granbox compare";
+    case OutputLayout::analysis:
+      return "a granbox analyze";
+    case OutputLayout::frames:
+      return "a granbox render";
+    case OutputLayout::report:
+      return "a granbox report";
+  }
+  return "granbox";
 }
 
 }  // namespace
@@ -222,15 +326,31 @@ bool granbox_writes_entry(OutputLayout layout, const std::string& name) {
 }
 
 std::vector<std::string> foreign_entries(const std::string& dir, OutputLayout layout) {
-  std::vector<std::string> foreign;
+  Ownership own;
   std::error_code ec;
-  if (!fs::exists(dir, ec)) return foreign;
-  collect_foreign(dir, layout_entries(layout), "", foreign);
-  std::sort(foreign.begin(), foreign.end());
-  return foreign;
+  if (!fs::exists(dir, ec)) return own.foreign;
+  own_tree(dir, layout, "", own);
+  std::sort(own.foreign.begin(), own.foreign.end());
+  return own.foreign;
 }
 
 void refuse_foreign_entries(const std::string& dir, OutputLayout layout, const std::string& what) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    const std::optional<OutputRecord> record = read_output_record(dir);
+    bool known = false;
+    if (!record)
+      throw InputError(dir, 0, "",
+                       what + ", and this directory holds no record of what granbox wrote there (" +
+                           kOutputRecordName +
+                           "; granbox before 0.2 kept none): nothing was removed: remove it "
+                           "yourself, or choose another directory with -o");
+    if (layout_of_command(record->command, known) != layout || !known)
+      throw InputError(dir, 0, "",
+                       what + ", and this directory holds the outputs of granbox " +
+                           record->command + ", not of " + layout_noun(layout) +
+                           ": nothing was removed: choose another directory with -o");
+  }
   const std::vector<std::string> foreign = foreign_entries(dir, layout);
   if (foreign.empty()) return;
   constexpr std::size_t kNamed = 5;
@@ -241,16 +361,47 @@ void refuse_foreign_entries(const std::string& dir, OutputLayout layout, const s
     names.append(" and ").append(std::to_string(foreign.size() - kNamed)).append(" more");
   throw InputError(dir, 0, "",
                    what + ", and this directory also holds " + std::to_string(foreign.size()) +
-                       (foreign.size() == 1 ? " entry" : " entries") + " granbox did not write (" +
-                       names + "); nothing was removed: move " +
-                       (foreign.size() == 1 ? "it" : "them") + " out of " + dir +
-                       ", or choose another directory with -o");
+                       (foreign.size() == 1 ? " entry" : " entries") +
+                       " granbox did not write, or that changed since (" + names +
+                       "); nothing was removed: move " + (foreign.size() == 1 ? "it" : "them") +
+                       " out of " + dir + ", or choose another directory with -o");
 }
 
 void remove_granbox_outputs(const std::string& dir, OutputLayout layout) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
-  remove_owned(dir, layout_entries(layout));
+  Ownership own;
+  own_tree(dir, layout, "", own);
+  // DONE first, then summary.json: a removal cut short never looks like a complete run; the
+  // records last, so that what is left is still known to be granbox's.
+  const auto rank = [](const fs::path& p) {
+    const std::string n = p.filename().string();
+    return n == "DONE" ? 0 : n == "summary.json" ? 1 : 2;
+  };
+  std::stable_sort(own.files.begin(), own.files.end(),
+                   [&](const fs::path& a, const fs::path& b) { return rank(a) < rank(b); });
+  for (const fs::path& f : own.files)
+    if (!fs::remove(f, ec) && ec)
+      throw std::runtime_error("cannot remove '" + f.string() + "': " + ec.message());
+  std::sort(own.folders.begin(), own.folders.end(), [](const fs::path& a, const fs::path& b) {
+    return a.string().size() > b.string().size();
+  });
+  for (const fs::path& d : own.folders) fs::remove(d, ec);  // only once empty
+  for (const fs::path& r : own.records) {
+    fs::remove(r, ec);
+    if (r.parent_path() != fs::path(dir))
+      fs::remove(r.parent_path(), ec);  // a nested one, if empty
+  }
+}
+
+void refuse_symlinked_output(const std::string& dir) {
+  std::string path = dir;
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(path, ec)))
+    throw InputError(dir, 0, "",
+                     "is a symbolic link: granbox writes only into a directory of its own, never "
+                     "through a link to another place; give the directory it points to with -o");
 }
 
 namespace {
@@ -271,22 +422,18 @@ void check_creatable(const std::string& dir) {
 
 }  // namespace
 
-void check_run_directory(const std::string& dir, bool force) {
+void check_run_directory(const std::string& dir, bool force, OutputLayout layout) {
+  refuse_symlinked_output(dir);
   std::error_code ec;
   if (!fs::exists(dir, ec)) return check_creatable(dir);
   if (!fs::is_directory(dir, ec))
     throw std::invalid_argument(dir + ": output path exists and is not a directory");
   if (fs::is_empty(dir, ec)) return;
+  const std::string noun = layout == OutputLayout::compare ? "comparison" : "run";
   if (!force)
-    throw std::invalid_argument(dir +
-                                ": output directory is not empty; choose another with -o "
-                                "or pass --force to replace an earlier run there");
-  if (!fs::exists(fs::path(dir) / "scene.toml"))
-    throw std::invalid_argument(dir +
-                                ": output directory is not empty and holds no earlier "
-                                "granbox run (no scene.toml); --force only replaces runs");
-  refuse_foreign_entries(dir, OutputLayout::run,
-                         "--force replaces only what an earlier granbox run wrote");
+    throw std::invalid_argument(dir + ": output directory is not empty; choose another with -o " +
+                                "or pass --force to replace an earlier " + noun + " there");
+  refuse_foreign_entries(dir, layout, "--force replaces only what an earlier " + noun + " wrote");
 }
 
 RunDirectoryLock::RunDirectoryLock(const std::string& dir) {
@@ -316,14 +463,15 @@ RunDirectoryLock::~RunDirectoryLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-RunDirectoryLock prepare_run_directory(const std::string& dir, bool force) {
-  check_run_directory(dir, force);
+RunDirectoryLock prepare_run_directory(const std::string& dir, bool force, OutputLayout layout) {
+  check_run_directory(dir, force, layout);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
   RunDirectoryLock lock(dir);
-  check_run_directory(dir, force);  // again, now that no other granbox process can write it
-  if (!fs::is_empty(dir, ec)) remove_granbox_outputs(dir, OutputLayout::run);
+  check_run_directory(dir, force, layout);  // again, now that no other granbox process can write it
+  if (!fs::is_empty(dir, ec)) remove_granbox_outputs(dir, layout);
+  open_output_record(dir, layout == OutputLayout::compare ? "compare" : "run");
   return lock;
 }
 

@@ -3,9 +3,9 @@
 // disk, unwritable file) as std::runtime_error naming the file; what was already written
 // stays valid: CSV rows are written whole and flushed at each sample, JSON files atomically.
 //
-// granbox never deletes or overwrites what it did not write: --force replaces only the
-// entries a granbox command writes in a directory (OutputLayout, below), and refuses a
-// directory that also holds anything else, before anything is removed.
+// granbox never deletes or overwrites what it did not write: --force replaces only what a
+// granbox command recorded writing in a directory (OutputLayout, below; output_record.h),
+// and refuses a directory that also holds anything else, before anything is removed.
 #include <string>
 #include <vector>
 
@@ -13,41 +13,54 @@
 
 namespace granbox {
 
-// What granbox writes in a directory of one kind: what --force may replace there.
-//  run:      a run directory (granbox run; also granbox compare's directory, which holds the
-//            two engines' run directories box2d/ and dem/ beside its own files), with what
-//            granbox analyze (analysis/) and granbox render (render/) add to it by default.
+// The kinds of output directory, one per writing command: what --force may replace there.
+//  run:      a run directory (granbox run), which may also hold what granbox analyze
+//            (analysis/), render (render/) and report (report/) write into it by default.
+//  compare:  a comparison's directory (granbox compare): the two engines' run directories
+//            box2d/ and dem/ beside its own files.
 //  analysis: a granbox analyze output directory.
 //  frames:   a granbox render frame directory (frame_NNNNNN.png).
-// Inside the folders a layout owns (snapshots/, fields/, frames/, dumps/, ...) only the file
-// names granbox writes there are its own; a file also owns its atomic write's NAME.tmp.
-enum class OutputLayout { run, analysis, frames };
+//  report:   a granbox report directory.
+// What a command wrote is its record (output/output_record.h: names, sizes, checksums), kept
+// in the directory; --force replaces what the record lists and is unchanged since, and, while
+// the record is open (a command stopped before its end), the names the command writes there
+// (the layout's list in run_output.cpp). A folder holding a record of its own is another
+// command's: granbox's where the outer kind may hold it (a run's analysis/, a comparison's
+// runs), foreign otherwise.
+enum class OutputLayout { run, compare, analysis, frames, report };
 
 // True when `name` is an entry granbox writes directly in a directory of `layout` (a file,
 // or a folder such as "snapshots"), whatever its contents.
 bool granbox_writes_entry(OutputLayout layout, const std::string& name);
 
-// The entries under `dir` that granbox did not write as `layout`: paths relative to dir,
-// a folder with a trailing '/' (not descended), sorted. A symbolic link, or a file where
-// granbox writes a folder (and the reverse), is foreign too. Empty when dir is absent.
+// The entries under `dir` that are not granbox's as `layout` (above): paths relative to dir,
+// a folder with a trailing '/' (not descended), with the reason where there is one, sorted.
+// A symbolic link, a special file, a file changed since its record, or a directory without a
+// record of `layout` ("."), is foreign. Empty when dir is absent.
 std::vector<std::string> foreign_entries(const std::string& dir, OutputLayout layout);
 
 // Throws InputError (file = dir, exit code 2) when foreign_entries(dir, layout) is not
-// empty: `what` (e.g. "--force replaces only an earlier granbox run"), the first few foreign
-// entries and their count, and what to do. Touches nothing.
+// empty, or dir holds no record or another command's: `what` (e.g. "--force replaces only
+// an earlier granbox run"), the first few foreign entries and their count, and what to do.
+// Touches nothing.
 void refuse_foreign_entries(const std::string& dir, OutputLayout layout, const std::string& what);
 
-// Removes from dir what granbox writes there as `layout`, and nothing else: files by name, a
-// folder only once it is empty. DONE goes first, so that a removal cut short never leaves a
-// directory that looks like a complete run. Call refuse_foreign_entries first.
+// Removes from dir what is granbox's there as `layout` (above), and nothing else: files, a
+// folder only once it is empty, the records last. DONE goes first, so that a removal cut
+// short never leaves a directory that looks like a complete run. Call refuse_foreign_entries
+// first.
 void remove_granbox_outputs(const std::string& dir, OutputLayout layout);
 
-// Whether `dir` may hold a new run; touches nothing. Refuses (std::invalid_argument or
-// InputError, message for the user; exit code 2) an existing non-empty directory unless
-// `force`, and with `force` anything but an earlier granbox run directory (one holding
-// scene.toml) that holds only what granbox wrote (OutputLayout::run), naming what else is
-// there.
-void check_run_directory(const std::string& dir, bool force);
+// Throws InputError (exit code 2) when the output directory `dir` is a symbolic link: granbox
+// never writes through one into a place outside the directory named.
+void refuse_symlinked_output(const std::string& dir);
+
+// Whether `dir` may hold a new run (or comparison, with layout compare); touches nothing.
+// Refuses (std::invalid_argument or InputError, message for the user; exit code 2) a symbolic
+// link, an existing non-empty directory unless `force`, and with `force` anything but an
+// earlier run (comparison) that holds only what its record lists, naming what else is there.
+void check_run_directory(const std::string& dir, bool force,
+                         OutputLayout layout = OutputLayout::run);
 
 // An exclusive lock on a run directory (flock on the directory itself; best effort where the
 // file system has none), held for as long as a granbox process writes there, so that two
@@ -68,9 +81,11 @@ class RunDirectoryLock {
 };
 
 // Creates `dir` for a new run after check_run_directory, locks it, checks it again under the
-// lock, and with `force` removes what an earlier run wrote there (remove_granbox_outputs),
-// nothing else. The lock is held until the returned object goes.
-[[nodiscard]] RunDirectoryLock prepare_run_directory(const std::string& dir, bool force);
+// lock, with `force` removes what an earlier run wrote there (remove_granbox_outputs),
+// nothing else, and opens the directory's record (output_record.h). The lock is held until
+// the returned object goes.
+[[nodiscard]] RunDirectoryLock prepare_run_directory(const std::string& dir, bool force,
+                                                     OutputLayout layout = OutputLayout::run);
 
 // A CSV file written row by row in the one CSV format (core/csv.h); the header names every
 // column with its unit (t_s, x_m, ...).

@@ -7,13 +7,15 @@
 
 namespace granbox {
 
-SnapshotFiles::SnapshotFiles(std::string run_dir) : run_dir_(std::move(run_dir)) {}
+SnapshotFiles::SnapshotFiles(std::string run_dir, SnapshotIdentity identity)
+    : run_dir_(std::move(run_dir)), identity_(std::move(identity)) {}
 
 void SnapshotFiles::on_sample(const SampleView& sample) {
   last_sample_ = sample.step;
   if (!sample.save_contacts) return;
   if (written_ == 0) std::filesystem::create_directories(run_dir_ + "/snapshots");
-  write_snapshot_file(*sample.snapshot, run_dir_ + "/snapshots/" + snapshot_file_name(sample.step));
+  write_snapshot_file(*sample.snapshot, run_dir_ + "/snapshots/" + snapshot_file_name(sample.step),
+                      identity_);
   ++written_;
 }
 

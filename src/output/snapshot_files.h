@@ -6,13 +6,15 @@
 #include <string>
 
 #include "core/run_observer.h"
+#include "output/snapshot_io.h"
 
 namespace granbox {
 
 class SnapshotFiles : public RunObserver {
  public:
-  // run_dir: the run directory; its snapshots/ folder is created with the first file.
-  explicit SnapshotFiles(std::string run_dir);
+  // run_dir: the run directory; its snapshots/ folder is created with the first file. Every
+  // file carries `identity` (the run's).
+  SnapshotFiles(std::string run_dir, SnapshotIdentity identity);
 
   std::string name() const override { return "snapshot_files"; }
   void on_sample(const SampleView& sample) override;
@@ -25,6 +27,7 @@ class SnapshotFiles : public RunObserver {
 
  private:
   std::string run_dir_;
+  SnapshotIdentity identity_;
   std::int32_t written_ = 0;      // snapshot files so far
   std::int64_t last_sample_ = 0;  // engine step of the last sample
 };

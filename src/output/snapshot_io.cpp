@@ -10,25 +10,88 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/byte_codec.h"
+#include "core/error.h"
 
 namespace granbox {
 namespace {
 
-// Layout 2 ends with the checksum of every byte before it (core/byte_codec.h seal); layout 1,
-// the same without it, is still read.
-constexpr char kMagic[8] = {'G', 'B', 'S', 'N', 'A', 'P', '2', '\n'};
+// Layout 3 adds the run's identity to layout 2, which ends with the checksum of every byte
+// before it (core/byte_codec.h seal); layout 1, without either, is still read.
+constexpr char kMagic3[8] = {'G', 'B', 'S', 'N', 'A', 'P', '3', '\n'};
+constexpr char kMagic2[8] = {'G', 'B', 'S', 'N', 'A', 'P', '2', '\n'};
 constexpr char kMagic1[8] = {'G', 'B', 'S', 'N', 'A', 'P', '1', '\n'};
+constexpr std::size_t kEngineBytes = 16;
+constexpr std::size_t kIdentityBytes = 3 * sizeof(std::uint64_t) + kEngineBytes;
+// magic, time, step, three counts
+constexpr std::size_t kCountsBytes =
+    8 + sizeof(double) + sizeof(std::int64_t) + 3 * sizeof(std::int32_t);
 
 // Bytes per body and per contact record in the file.
 constexpr std::size_t kBodyBytes = 2 * sizeof(std::int32_t) + 17 * sizeof(double);
 constexpr std::size_t kContactBytes = 2 * sizeof(std::int32_t) + 7 * sizeof(double);
 
+int layout_of(std::string_view magic) {
+  if (magic == std::string_view(kMagic3, sizeof(kMagic3))) return 3;
+  if (magic == std::string_view(kMagic2, sizeof(kMagic2))) return 2;
+  if (magic == std::string_view(kMagic1, sizeof(kMagic1))) return 1;
+  return 0;
+}
+
+// Reads the header fields after the magic from r (layout given).
+SnapshotHeader read_header_fields(ByteReader& r, int layout, const std::string& source) {
+  SnapshotHeader h;
+  h.layout = layout;
+  if (layout == 3) {
+    h.has_identity = true;
+    h.identity.scene = r.value<std::uint64_t>();
+    h.identity.packing = r.value<std::uint64_t>();
+    const std::string_view engine = r.raw(kEngineBytes);
+    h.identity.engine = std::string(engine.substr(0, engine.find('\0')));
+    h.identity.format = r.value<std::uint64_t>();
+  }
+  h.time = r.value<double>();
+  h.step = r.value<std::int64_t>();
+  h.intruder_count = r.value<std::int32_t>();
+  h.body_count = r.value<std::int32_t>();
+  h.contact_count = r.value<std::int32_t>();
+  if (h.body_count < 0 || h.contact_count < 0 || h.intruder_count < 0 ||
+      h.intruder_count > h.body_count)
+    throw std::runtime_error("snapshot file '" + source + "' has an invalid header");
+  if (h.contact_count > kMaxSnapshotContactsPerBody * std::int64_t{h.body_count} + 64)
+    throw std::runtime_error("snapshot file '" + source + "' is corrupt: its header announces " +
+                             std::to_string(h.contact_count) + " contacts among " +
+                             std::to_string(h.body_count) + " bodies (at most " +
+                             std::to_string(kMaxSnapshotContactsPerBody) + " a body)");
+  h.file_size = kCountsBytes + (layout == 3 ? kIdentityBytes : 0) +
+                static_cast<std::uint64_t>(h.body_count) * kBodyBytes +
+                static_cast<std::uint64_t>(h.contact_count) * kContactBytes +
+                (layout >= 2 ? sizeof(std::uint64_t) : 0);
+  return h;
+}
+
 }  // namespace
 
-std::string encode_snapshot(const Snapshot& s) {
+std::size_t snapshot_header_bytes() { return kCountsBytes + kIdentityBytes; }
+
+SnapshotHeader decode_snapshot_header(std::string_view bytes, const std::string& source) {
+  const int layout = layout_of(bytes.substr(0, 8));
+  if (layout == 0) throw std::runtime_error("'" + source + "' is not a granbox snapshot file");
+  ByteReader r(bytes, "snapshot file '" + source + "' is truncated");
+  r.skip_prefix(bytes.substr(0, 8));
+  return read_header_fields(r, layout, source);
+}
+
+std::string encode_snapshot(const Snapshot& s, const SnapshotIdentity& identity) {
   ByteWriter out;
-  out.raw(std::string_view(kMagic, sizeof(kMagic)));
+  out.raw(std::string_view(kMagic3, sizeof(kMagic3)));
+  out.value(identity.scene);
+  out.value(identity.packing);
+  char engine[kEngineBytes] = {};
+  identity.engine.copy(engine, kEngineBytes);
+  out.raw(std::string_view(engine, kEngineBytes));
+  out.value(identity.format);
   out.value(s.time);
   out.value<std::int64_t>(s.step);
   out.value<std::int32_t>(s.intruder_count);
@@ -55,27 +118,27 @@ std::string encode_snapshot(const Snapshot& s) {
   return bytes;
 }
 
-Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
+Snapshot decode_snapshot(const std::string& bytes, const std::string& source,
+                         SnapshotIdentity* identity) {
   const std::string_view all(bytes);
-  const std::string_view magic = all.substr(0, sizeof(kMagic));
-  const bool sealed = magic == std::string_view(kMagic, sizeof(kMagic));
-  if (!sealed && magic != std::string_view(kMagic1, sizeof(kMagic1)))
-    throw std::runtime_error("'" + source + "' is not a granbox snapshot file");
-  ByteReader r(sealed ? unseal(all, "snapshot file '" + source + "'") : all,
+  const std::string_view magic = all.substr(0, 8);
+  const int layout = layout_of(magic);
+  if (layout == 0) throw std::runtime_error("'" + source + "' is not a granbox snapshot file");
+  ByteReader r(layout >= 2 ? unseal(all, "snapshot file '" + source + "'") : all,
                "snapshot file '" + source + "' is truncated");
   r.skip_prefix(magic);
   const auto bad = [&](const std::string& what) {
     throw std::runtime_error("snapshot file '" + source + "' is corrupt: " + what + " (at byte " +
                              std::to_string(r.offset()) + ")");
   };
+  const SnapshotHeader h = read_header_fields(r, layout, source);
+  if (identity) *identity = h.identity;
   Snapshot s;
-  s.time = r.value<double>();
-  s.step = r.value<std::int64_t>();
-  s.intruder_count = r.value<std::int32_t>();
-  const std::int32_t body_count = r.value<std::int32_t>();
-  const std::int32_t contact_count = r.value<std::int32_t>();
-  if (body_count < 0 || contact_count < 0 || s.intruder_count < 0 || s.intruder_count > body_count)
-    throw std::runtime_error("snapshot file '" + source + "' has an invalid header");
+  s.time = h.time;
+  s.step = h.step;
+  s.intruder_count = h.intruder_count;
+  const std::int32_t body_count = h.body_count;
+  const std::int32_t contact_count = h.contact_count;
   if (static_cast<std::size_t>(body_count) > r.left() / kBodyBytes ||
       static_cast<std::size_t>(contact_count) > r.left() / kContactBytes)
     throw std::runtime_error("snapshot file '" + source + "' is truncated");
@@ -119,16 +182,45 @@ Snapshot decode_snapshot(const std::string& bytes, const std::string& source) {
   return s;
 }
 
-void write_snapshot_file(const Snapshot& snapshot, const std::string& path) {
-  write_file_atomic(path, encode_snapshot(snapshot));
+void write_snapshot_file(const Snapshot& snapshot, const std::string& path,
+                         const SnapshotIdentity& identity) {
+  write_file_atomic(path, encode_snapshot(snapshot, identity));
 }
 
-Snapshot read_snapshot_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open snapshot file '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return decode_snapshot(buffer.str(), path);
+namespace {
+
+// The header of the open file, and the file held to the size it gives.
+SnapshotHeader checked_header(const InputFile& in) {
+  const std::string head = in.read_prefix(snapshot_header_bytes());
+  SnapshotHeader h;
+  try {
+    h = decode_snapshot_header(head, in.path());
+  } catch (const std::runtime_error& e) {
+    throw InputError(in.path(), 0, "", e.what());
+  }
+  if (in.size() != h.file_size)
+    throw InputError(
+        in.path(), 0, "",
+        "is " + human_bytes(in.size()) + " (" + std::to_string(in.size()) +
+            " bytes) where a snapshot of its header's " + std::to_string(h.body_count) +
+            " bodies and " + std::to_string(h.contact_count) + " contacts is " +
+            std::to_string(h.file_size) +
+            " bytes: " + (in.size() < h.file_size ? "truncated" : "it has trailing bytes"));
+  return h;
+}
+
+}  // namespace
+
+SnapshotHeader read_snapshot_header(const std::string& path) {
+  const InputFile in(path, "a snapshot");
+  return checked_header(in);
+}
+
+Snapshot read_snapshot_file(const std::string& path, SnapshotIdentity* identity) {
+  const InputFile in(path, "a snapshot");
+  const SnapshotHeader h = checked_header(in);
+  return decode_snapshot(in.read_all(h.file_size, "a snapshot of its header's counts"), path,
+                         identity);
 }
 
 std::string snapshot_file_name(std::int64_t step) {

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "prep/packing_prep.h"
 
 namespace granbox {
@@ -25,6 +26,9 @@ namespace {
 constexpr const char* format_name = "granbox-packing";
 constexpr int format_version = 1;
 constexpr long long kMaxDisks = 100000000;  // of each kind; far beyond what memory allows
+// A disk line: its kind and three numbers of at most 25 characters each (number() below),
+// with room to spare for spaces and a CR.
+constexpr std::uint64_t kMaxDiskLineBytes = 160;
 
 // A packing file error names no scene key.
 [[noreturn]] void file_error(const std::string& path, int line, const std::string& message) {
@@ -162,11 +166,19 @@ void save_packing(const Packing& p, const std::string& path) {
 }
 
 Packing load_packing(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) file_error(path, 0, "cannot open packing file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return read_packing_text(text.str(), path);
+  // The one reader rule (core/bounded_read.h): a regular file, read only up to what its
+  // header's counts allow (a disk line is at most kMaxDiskLineBytes).
+  const InputFile file(path, "a packing file");
+  const std::string head = file.read_prefix(4096);
+  const std::size_t eol = head.find('\n');
+  if (eol == std::string::npos) return read_packing_text(head, path);  // refused at its header
+  const Header h = read_header(LineReader(path, 1, head.substr(0, eol)));
+  const std::uint64_t disks = static_cast<std::uint64_t>(h.packing.intruder_count) +
+                              static_cast<std::uint64_t>(std::max(0LL, h.small)) +
+                              static_cast<std::uint64_t>(std::max(0LL, h.large));
+  const std::uint64_t limit = eol + 1 + disks * kMaxDiskLineBytes;
+  return read_packing_text(
+      file.read_all(limit, "a packing of its header's " + std::to_string(disks) + " disks"), path);
 }
 
 Packing read_packing_text(const std::string& bytes, const std::string& path) {

@@ -1,12 +1,17 @@
 #include "run/checkpoint.h"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 
+#include "core/bounded_read.h"
 #include "core/byte_codec.h"
+#include "core/number_text.h"
 #include "scene/scene_io.h"
 
 namespace granbox {
@@ -88,11 +93,19 @@ void decode_checkpoint(const std::string& bytes, const std::string& source, RunL
                        std::string& engine_state) {
   const std::string_view all(bytes);
   if (all.substr(0, sizeof(kMagic)) != std::string_view(kMagic, sizeof(kMagic))) {
-    if (all.size() >= sizeof(kMagic) && all.substr(0, kOlderMagic.size()) == kOlderMagic)
-      throw std::runtime_error("checkpoint '" + source + "' was written by an older granbox (" +
-                               std::string(all.substr(0, 7)) +
-                               ": no checksum, no identity of its run); it cannot be verified, "
-                               "so it is not resumed: start the run again");
+    if (all.size() >= sizeof(kMagic) && all.substr(0, kOlderMagic.size()) == kOlderMagic &&
+        all[7] == '\n' && all[6] >= '0' && all[6] <= '9') {
+      const int layout = all[6] - '0';
+      if (layout < kMagic[6] - '0')
+        throw std::runtime_error("checkpoint '" + source + "' was written by an older granbox (" +
+                                 "layout " + std::to_string(layout) +
+                                 ": no checksum, no identity of its run); it cannot be verified, "
+                                 "so it is not resumed: start the run again");
+      throw std::runtime_error("checkpoint '" + source + "' was written by a newer granbox (" +
+                               "layout " + std::to_string(layout) + "; this build reads layout " +
+                               std::string(1, kMagic[6]) +
+                               "): resume it with that granbox, or a later one");
+    }
     throw std::runtime_error("'" + source + "' is not a granbox checkpoint");
   }
   ByteReader r(unseal(all, "checkpoint '" + source + "'"),
@@ -155,6 +168,68 @@ std::string checkpoint_identity_mismatch(const CheckpointIdentity& saved,
   if (saved.packing != now.packing)
     why += (why.empty() ? "" : "; ") +
            std::string("the packing differs from the one it was made from (packing.txt changed)");
+  return why;
+}
+
+}  // namespace granbox
+
+namespace granbox {
+
+std::uint64_t checkpoint_size_limit(const Scene& scene, const Packing& packing) {
+  const double samples = std::ceil(scene.run.duration / scene.run.sample_interval) + 2;
+  const double drag = std::isfinite(samples) ? 16.0 * samples * (packing.intruder_count + 1) : 0;
+  const std::uint64_t scene_bytes = write_scene_toml(scene).size();
+  return kMiB + 2 * scene_bytes + kCheckpointBytesPerDisk * packing.disks.size() +
+         static_cast<std::uint64_t>(std::min(drag, 1e15));
+}
+
+std::string read_checkpoint_file(const std::string& path, const Scene& scene,
+                                 const Packing& packing) {
+  return read_bounded(path, "a checkpoint", checkpoint_size_limit(scene, packing),
+                      "a checkpoint of this run (" + std::to_string(packing.disks.size()) +
+                          " disks, " + std::to_string(packing.intruder_count) +
+                          " intruders, run.duration " + format_plain(scene.run.duration) + " s)");
+}
+
+std::uint64_t scene_fingerprint(const std::string& resolved_scene) {
+  std::uint64_t h = kFnvOffset;
+  for (const auto& [key, line] : scene_keys(resolved_scene)) {
+    if (may_change(key)) continue;
+    h = fnv1a64(line, fnv1a64(std::string_view("\n"), fnv1a64(key, h)));
+    h = fnv1a64(std::string_view("\n"), h);
+  }
+  return h;
+}
+
+std::string scene_identity_hex(const Scene& scene) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx",
+                static_cast<unsigned long long>(
+                    scene_fingerprint(without_comments(write_scene_toml(scene)))));
+  return text;
+}
+
+SnapshotIdentity snapshot_identity(const CheckpointIdentity& id) {
+  SnapshotIdentity s;
+  s.scene = scene_fingerprint(id.scene);
+  s.packing = id.packing;
+  s.engine = id.engine.substr(0, 16);
+  s.format = fnv1a64(id.format);
+  return s;
+}
+
+std::string snapshot_identity_mismatch(const SnapshotIdentity& saved, const SnapshotIdentity& now) {
+  std::vector<std::string> parts;
+  if (saved.engine != now.engine)
+    parts.push_back("it was written by the " + (saved.engine.empty() ? "?" : saved.engine) +
+                    " engine, the run's scene names " + now.engine);
+  if (saved.scene != now.scene) parts.push_back("its scene differs from the run's scene.toml");
+  if (saved.packing != now.packing)
+    parts.push_back("its packing differs from the run's packing.txt (another seed or cell?)");
+  if (saved.format != now.format)
+    parts.push_back("it was written by a build of another byte format");
+  std::string why;
+  for (const std::string& p : parts) why += (why.empty() ? "" : "; ") + p;
   return why;
 }
 

@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "core/packing.h"
+#include "core/scene.h"
+#include "output/snapshot_io.h"
 #include "run/runaway.h"
 
 namespace granbox {
@@ -59,5 +62,31 @@ void decode_checkpoint(const std::string& bytes, const std::string& source, RunL
 // run.threads (dem results do not depend on it), output.checkpoint_interval and the name.
 std::string checkpoint_identity_mismatch(const CheckpointIdentity& saved,
                                          const CheckpointIdentity& now);
+
+// The most bytes a checkpoint of this run can hold (a generous bound: the identity, the
+// engine's state at up to kCheckpointBytesPerDisk a disk, and the drag series' 16 bytes an
+// intruder and a sample over run.duration); a larger file is refused unread.
+inline constexpr std::uint64_t kCheckpointBytesPerDisk = 4096;
+std::uint64_t checkpoint_size_limit(const Scene& scene, const Packing& packing);
+
+// The checkpoint file at `path` under the one reader rule (core/bounded_read.h), bounded by
+// checkpoint_size_limit: InputError for a FIFO, a device, a file beyond the bound.
+std::string read_checkpoint_file(const std::string& path, const Scene& scene,
+                                 const Packing& packing);
+
+// The fingerprint of a resolved scene's keys (comments, and the keys a resume may change,
+// left out): two scenes a checkpoint could continue one another with have the same one.
+std::uint64_t scene_fingerprint(const std::string& resolved_scene);
+
+// scene_fingerprint of a scene as 16 lower-case hex digits: summary.json's and sweep.json's
+// "scene_identity" (the report checks a case's run against its sweep with it).
+std::string scene_identity_hex(const Scene& scene);
+
+// The identity every snapshot of the run carries (output/snapshot_io.h).
+SnapshotIdentity snapshot_identity(const CheckpointIdentity& id);
+
+// Why a snapshot with identity `saved` is not one of the run with identity `now` (which
+// parts differ: its scene, its packing, its engine, the build's byte format); "" when it is.
+std::string snapshot_identity_mismatch(const SnapshotIdentity& saved, const SnapshotIdentity& now);
 
 }  // namespace granbox

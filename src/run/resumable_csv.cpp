@@ -4,18 +4,11 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/bounded_read.h"
 #include "core/byte_codec.h"
 
 namespace granbox {
 namespace {
-
-std::string read_prefix(const std::string& path, std::int64_t bytes) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(std::max<std::int64_t>(bytes, 0)), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return text;
-}
 
 std::string file_name(const std::string& path) {
   const std::size_t slash = path.rfind('/');
@@ -41,7 +34,9 @@ std::string ResumableCsv::save_state() {
   flush();
   const std::int64_t valid = csv_ ? csv_->bytes_written() : 0;
   out.value<std::int64_t>(valid);
-  out.value<std::uint64_t>(fnv1a64(read_prefix(path_, valid)));
+  std::uint64_t got = 0;
+  out.value<std::uint64_t>(InputFile(path_, "an output of this run")
+                               .checksum_prefix(static_cast<std::uint64_t>(valid), got));
   return out.take();
 }
 
@@ -50,11 +45,16 @@ std::string ResumableCsv::check_saved(const std::string& path, const std::string
     ByteReader r(bytes, "the " + file_name(path) + " state is truncated");
     const auto valid = r.value<std::int64_t>();
     const auto sum = r.value<std::uint64_t>();
-    const std::string prefix = read_prefix(path, valid);
-    if (static_cast<std::int64_t>(prefix.size()) < valid)
-      return path + " is shorter (" + std::to_string(prefix.size()) + " bytes) than the " +
+    // The one reader rule (core/bounded_read.h): a FIFO or a device is refused, and the
+    // valid length is checked piece by piece, never held whole.
+    if (valid < 0) return "the " + file_name(path) + " state is corrupt (a negative length)";
+    std::uint64_t got = 0;
+    const std::uint64_t prefix_sum = InputFile(path, "an output the checkpoint continues")
+                                         .checksum_prefix(static_cast<std::uint64_t>(valid), got);
+    if (got < static_cast<std::uint64_t>(valid))
+      return path + " is shorter (" + std::to_string(got) + " bytes) than the " +
              std::to_string(valid) + " bytes the checkpoint continues";
-    if (fnv1a64(prefix) != sum)
+    if (prefix_sum != sum)
       return path + " was changed after the checkpoint was written (its first " +
              std::to_string(valid) + " bytes differ)";
     return "";

@@ -43,14 +43,6 @@ std::string format_hms(double seconds) {
   return buffer;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 CheckpointIdentity run_identity(const Scene& scene, const Packing& packing) {
@@ -94,7 +86,8 @@ RunLoop::RunLoop(const Scene& scene, const Packing& packing, std::string out_dir
   auto drag = std::make_unique<DragMeasure>(scene_.driving, intruders, scene_.run.drag_skip);
   const DragMeasure& drag_measure = *drag;
   observers_.push_back(std::move(drag));
-  observers_.push_back(std::make_unique<SnapshotFiles>(out_dir_));
+  observers_.push_back(
+      std::make_unique<SnapshotFiles>(out_dir_, snapshot_identity(state_.identity)));
   observers_.push_back(std::make_unique<IntruderTable>(out_dir_ + "/intruders.csv", drag_measure));
   observers_.push_back(std::make_unique<EngineTable>(out_dir_ + "/engine.csv", *engine_));
   MeasureOptions measure_options = default_measure_options(scene_);
@@ -131,7 +124,7 @@ void RunLoop::resume_from_checkpoint() {
   const std::string path = out_dir_ + "/checkpoint.bin";
   std::string engine_state;
   const CheckpointIdentity now = state_.identity;
-  decode_checkpoint(read_file(path), path, state_, engine_state);
+  decode_checkpoint(read_checkpoint_file(path, scene_, packing_), path, state_, engine_state);
   if (const std::string why = checkpoint_identity_mismatch(state_.identity, now); !why.empty())
     throw std::runtime_error("checkpoint '" + path + "' does not continue this run: " + why);
   state_.identity = now;
@@ -326,7 +319,7 @@ RunOutcome RunLoop::run() {
       // The engine's state when the run failed (the step a runaway was found), for diagnosis.
       Snapshot failed;
       engine_->snapshot(failed, true);
-      write_snapshot_file(failed, out_dir_ + "/failed_state.gbs");
+      write_snapshot_file(failed, out_dir_ + "/failed_state.gbs", snapshot_identity(state_.identity));
     } catch (const std::exception&) {
       // Already failing; the summary below still records the first error.
     }
@@ -363,6 +356,7 @@ void RunLoop::write_summary(const RunOutcome& outcome) {
   s["scene"] = scene_.name;
   s["scene_file"] = scene_.source_path;
   s["engine"] = std::string(engine_->name());
+  s["scene_identity"] = scene_identity_hex(scene_);  // the report checks it against its sweep
   s["driving_mode"] = scene_.driving.mode == DrivingMode::thrust ? "thrust" : "velocity";
   s["status"] = outcome.status;
   s["end_reason"] = outcome.reason;

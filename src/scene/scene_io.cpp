@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/bounded_read.h"
 #include "scene/engine_catalogue.h"
 #include "scene/scene_document.h"
 #include "scene/scene_keys.h"
@@ -41,15 +42,14 @@ std::string read_scene_text(const std::string& path, const std::string& what) {
     throw InputError(path, 0, "", "is a directory, not a " + what + " file");
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     throw InputError(path, 0, "", "is not a regular file (a " + what + " file is TOML text)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the " + what + " file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "", "cannot read the " + what + " file");
-  std::istringstream lines(text.str());
+  // The one reader rule (core/bounded_read.h): a FIFO, a device or a file beyond any scene
+  // is refused unread.
+  const std::string text =
+      read_bounded(path, "a " + what + " file", kSceneFileLimit, "a " + what + " file");
+  std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     const std::size_t at = line.find_first_not_of(" \t\r\f\v");
-    if (at != std::string::npos && line[at] != '#') return text.str();
+    if (at != std::string::npos && line[at] != '#') return text;
   }
   throw InputError(path, 0, "",
                    "the " + what +
@@ -69,7 +69,8 @@ InputError locate_refusal(const InputError& e, const std::string& path,
       return InputError(path, 0, e.key(), e.message() + " (given by --set)");
   }
   try {
-    const toml::table root = toml::parse_file(path);
+    const toml::table root =
+        toml::parse(read_bounded(path, "a scene file", kSceneFileLimit, "a scene file"), path);
     if (const toml::node* node = root.at_path(e.key()).node(); node && node->source().begin.line)
       return InputError(path, static_cast<int>(node->source().begin.line), e.key(), e.message());
   } catch (const std::exception&) {

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/error.h"
 #include "process/process.h"
 #include "sweep/sweep_dir.h"
@@ -172,8 +173,8 @@ int sweep_case_command(const std::string& sweep_dir, const std::string& case_nam
       try {
         const fs::path summary_path = run_dir / "summary.json";
         if (fs::last_write_time(summary_path) < before) throw std::runtime_error("stale");
-        std::ifstream in(summary_path);
-        const json summary = json::parse(in);
+        const json summary = json::parse(
+            read_bounded(summary_path.string(), "a run summary", kJsonFileLimit, "a summary.json"));
         footer.append(": ").append(summary.value("end_reason", std::string()));
       } catch (const std::exception&) {
       }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/bounded_read.h"
 #include "core/error.h"
 
 namespace granbox {
@@ -17,10 +18,11 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_bounded(path, "a sweep's file", kJsonFileLimit, "a sweep.json or scene.toml");
+  } catch (const std::exception&) {
+    return "";
+  }
 }
 
 std::vector<SweepDirCase> read_sweep_cases(const std::string& sweep_dir) {
@@ -29,7 +31,8 @@ std::vector<SweepDirCase> read_sweep_cases(const std::string& sweep_dir) {
     throw InputError(path.string(), 0, "", "not a sweep directory (no sweep.json)");
   std::vector<SweepDirCase> cases;
   try {
-    const json manifest = json::parse(read_text_file(path.string()));
+    const json manifest = json::parse(
+        read_bounded(path.string(), "a sweep manifest", kJsonFileLimit, "a sweep.json"));
     for (const json& c : manifest.at("cases"))
       cases.push_back({c.at("name").get<std::string>(), c.value("threads", 1)});
   } catch (const json::exception& e) {

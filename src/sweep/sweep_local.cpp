@@ -47,8 +47,18 @@ double intruder_x(const std::string& row) {
 // stops at the far wall, the distance its leading intruder has covered towards that end
 // (a thrust run reaches the wall after a few tenths of its 100 s upper bound).
 double run_progress(const std::string& run_dir, const Scene& scene) {
-  std::ifstream in(std::filesystem::path(run_dir) / "intruders.csv", std::ios::binary);
-  if (!in) return 0.0;
+  // The one reader rule (core/bounded_read.h): the head and the tail, never the whole file.
+  std::string head, tail;
+  try {
+    const InputFile file((std::filesystem::path(run_dir) / "intruders.csv").string(),
+                         "a case's intruders.csv");
+    head = file.read_prefix(64 * 1024);
+    const std::uint64_t back = std::min<std::uint64_t>(file.size(), 4096);
+    tail = file.read_range(file.size() - back, back);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+  std::istringstream in(head);
   std::string header, line;
   std::getline(in, header);
   double x0 = -1e300;  // the leading centre at the first sample
@@ -59,13 +69,6 @@ double run_progress(const std::string& run_dir, const Scene& scene) {
     first_t = t;
     x0 = std::max(x0, intruder_x(line));
   }
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff back = std::min<std::streamoff>(size, 4096);
-  in.seekg(size - back);
-  std::string tail(static_cast<std::size_t>(back), '\0');
-  in.read(tail.data(), back);
   // The complete rows of the last sample (one per intruder).
   std::vector<std::string> rows;
   std::size_t end = tail.find_last_of('\n');

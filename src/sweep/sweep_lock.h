@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/bounded_read.h"
+
 namespace granbox {
 
 inline std::string this_host() {
@@ -44,10 +46,12 @@ struct LockHolder {
 };
 
 inline LockHolder read_lock_holder(const std::string& lock_path) {
-  std::ifstream in(lock_path);
-  std::string line;
-  std::getline(in, line);
-  std::istringstream words(line);
+  std::string head;
+  try {  // the one reader rule: a FIFO or a device is no lock record (never waited on)
+    head = InputFile(lock_path, "a case lock").read_prefix(kSmallFileLimit);
+  } catch (const std::exception&) {
+  }
+  std::istringstream words(head.substr(0, head.find('\n')));
   std::string granbox, command;
   LockHolder h;
   h.known = static_cast<bool>(words >> granbox >> command >> h.pid >> h.host) &&
@@ -57,7 +61,7 @@ inline LockHolder read_lock_holder(const std::string& lock_path) {
 
 // Whether some process holds the lock now (a shared lock is tried for a moment and released).
 inline bool lock_is_held(const std::string& lock_path) {
-  const int fd = ::open(lock_path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(lock_path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return false;  // no lock file: nobody holds it
   const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);  // releases the shared lock, if it was taken

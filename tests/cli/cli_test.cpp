@@ -235,7 +235,19 @@ TEST(Cli, DemSleepingOnAndOffWriteTheSameBytes) {
     for (const auto& e : fs::recursive_directory_iterator(on)) {
       if (!e.is_regular_file()) continue;
       const fs::path rel = fs::relative(e.path(), on);
-      if (rel == "scene.toml" || rel == "summary.json") continue;
+      // The scene (and so its identity, which snapshots carry) differs by run.dem.sleeping;
+      // the output record lists the files with their checksums.
+      if (rel == "scene.toml" || rel == "summary.json" || rel == ".granbox_outputs") continue;
+      if (rel.extension() == ".gbs") {  // the same bytes after the identity
+        constexpr std::size_t kAfterIdentity = 8 + 40;
+        const std::string a = slurp(e.path()), b = slurp(off / rel);
+        ASSERT_GT(a.size(), kAfterIdentity + 8);
+        EXPECT_EQ(a.substr(kAfterIdentity, a.size() - kAfterIdentity - 8),
+                  b.substr(kAfterIdentity, b.size() - kAfterIdentity - 8))
+            << mode << ": " << rel;
+        ++compared;
+        continue;
+      }
       EXPECT_EQ(slurp(e.path()), slurp(off / rel)) << mode << ": " << rel;
       ++compared;
     }
@@ -243,6 +255,8 @@ TEST(Cli, DemSleepingOnAndOffWriteTheSameBytes) {
     auto a = nlohmann::json::parse(slurp(on / "summary.json"));
     auto b = nlohmann::json::parse(slurp(off / "summary.json"));
     a.erase("wall_time_s"), b.erase("wall_time_s");
+    EXPECT_NE(a["scene_identity"], b["scene_identity"]) << mode;  // the scenes differ
+    a.erase("scene_identity"), b.erase("scene_identity");
     EXPECT_EQ(a.dump(), b.dump()) << mode;
     EXPECT_GT(a["engine_diagnostics"]["disks_at_rest_mean"].get<double>(), 100.0) << mode;
   }

@@ -77,7 +77,9 @@ TEST(DataSafety, RunForceRefusesADirectoryHoldingForeignFilesAndTouchesNothing) 
   const Result r = granbox("run " + kShort + " --force -o " + run.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   expect_one_error_line(r);
-  EXPECT_NE(r.err.find("2 entries granbox did not write (analysis/script.py, notes.txt)"),
+  // A folder without a record of its own is the user's as a whole (not descended).
+  EXPECT_NE(r.err.find("2 entries granbox did not write, or that changed since (analysis/, "
+                       "notes.txt)"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("nothing was removed"), std::string::npos) << r.err;
@@ -96,7 +98,9 @@ TEST(DataSafety, RunForceRefusesTheUsersOwnSceneToml) {
   const Result r = granbox("run " + scene + options + " --force -o " + (dir / "exp").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   expect_one_error_line(r);
-  EXPECT_NE(r.err.find("(scene.toml (not written by granbox))"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("holds no record of what granbox wrote there (.granbox_outputs"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(slurp(dir / "exp" / "scene.toml"), mine);
   EXPECT_EQ(contents(dir / "exp").size(), 1u);
   fs::remove_all(dir);
@@ -122,7 +126,8 @@ TEST(DataSafety, RunForceRefusesAForeignFileInsideAGranboxFolder) {
   fs::create_directory_symlink(dir, run / "render");
   const Result link = granbox("run " + kShort + " --force -o " + run.string());
   EXPECT_EQ(link.exit_code, 2) << link.err;
-  EXPECT_NE(link.err.find("(render)"), std::string::npos) << link.err;
+  EXPECT_NE(link.err.find("(render (a symbolic link or special file))"), std::string::npos)
+      << link.err;
   EXPECT_TRUE(fs::is_symlink(run / "render"));
   EXPECT_TRUE(fs::exists(run / "DONE"));
   fs::remove_all(dir);
@@ -144,7 +149,15 @@ TEST(DataSafety, RunForceReplacesWhatGranboxWroteAndOnlyThat) {
   EXPECT_TRUE(fs::exists(run / "dumps" / "particles.dump"));
   EXPECT_FALSE(fs::is_empty(run / "dumps" / "vtk"));
   EXPECT_TRUE(fs::exists(run / "checkpoint.bin"));
-  // What a run cut off mid-write leaves.
+  // What a run cut off mid-write leaves: its record still open (the run never closed it), and
+  // the files it was writing, which the record cannot list yet.
+  {
+    std::string record = slurp(run / ".granbox_outputs");
+    const std::size_t at = record.find("state closed");
+    ASSERT_NE(at, std::string::npos) << record;
+    record.replace(at, 12, "state open");
+    spit(run / ".granbox_outputs", record);
+  }
   spit(run / "summary.json.tmp", "{");
   spit(run / "snapshots" / "snap_000000007.gbs.tmp", "partial");
   spit(run / "NOTE.txt", "granbox is running this run\n");
@@ -163,7 +176,7 @@ TEST(DataSafety, RunForceReplacesWhatGranboxWroteAndOnlyThat) {
   const auto before = contents(run);
   r = granbox("run " + kShort + " --force -o " + run.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("(frames/cover.png)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(frames/)"), std::string::npos) << r.err;  // the run wrote no frames
   EXPECT_EQ(contents(run), before);
   fs::remove_all(dir);
 }
@@ -204,7 +217,11 @@ TEST(DataSafety, AnalyzeRefusesTheRunDirectoryItselfInEverySpelling) {
     const Result r = granbox("analyze " + run.string() + " -o " + out + " --force");
     EXPECT_EQ(r.exit_code, 2) << out << ": " << r.err;
     expect_one_error_line(r);
-    EXPECT_NE(r.err.find("is the run directory itself"), std::string::npos) << r.err;
+    // Through the link: refused as a link before anything else.
+    const bool link = out.find("link") != std::string::npos;
+    EXPECT_NE(r.err.find(link ? "is a symbolic link" : "is the run directory itself"),
+              std::string::npos)
+        << r.err;
   }
   // The run named through the link, and -o the run: refused too.
   const Result via_link =
@@ -266,11 +283,23 @@ TEST(DataSafety, AnalyzeForceReplacesOnlyAnEarlierAnalysis) {
   const fs::path dir = temp_dir("safety_analyze_force");
   const fs::path run = make_run(dir, "run");
   ASSERT_EQ(granbox("analyze " + run.string()).exit_code, 0);
-  spit(run / "analysis" / "fields" / "field_000999999.gbf", "a stale field file");
   ASSERT_EQ(granbox("analyze " + run.string() + " --force").exit_code, 0);
-  EXPECT_FALSE(fs::exists(run / "analysis" / "fields" / "field_000999999.gbf"))
-      << "an earlier analysis is replaced as a whole";
   EXPECT_TRUE(fs::exists(run / "analysis" / "summary.json"));
+  // A file named as analyze names its own, but not in its record, is not its own.
+  spit(run / "analysis" / "fields" / "field_000999999.gbf", "a field file of the user's");
+  Result named = granbox("analyze " + run.string() + " --force");
+  EXPECT_EQ(named.exit_code, 2) << named.err;
+  EXPECT_NE(named.err.find("(fields/field_000999999.gbf)"), std::string::npos) << named.err;
+  fs::remove(run / "analysis" / "fields" / "field_000999999.gbf");
+  // A file of its own that changed since is not replaced either.
+  const std::string drag = slurp(run / "analysis" / "drag.csv");
+  spit(run / "analysis" / "drag.csv", drag + "# my note\n");
+  named = granbox("analyze " + run.string() + " --force");
+  EXPECT_EQ(named.exit_code, 2) << named.err;
+  EXPECT_NE(named.err.find("(drag.csv (changed since granbox wrote it))"), std::string::npos)
+      << named.err;
+  spit(run / "analysis" / "drag.csv", drag);
+  ASSERT_EQ(granbox("analyze " + run.string() + " --force").exit_code, 0);
 
   spit(run / "analysis" / "script.py", "print('mine')\n");
   const auto before = contents(run);

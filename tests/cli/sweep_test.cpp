@@ -375,6 +375,10 @@ TEST(Sweep, AFailedCaseIsRetriedOnceAndReported) {
   ASSERT_EQ(granbox("sweep series.toml -o out --emit parallel", dir).exit_code, 0);
   fs::copy_file(dir / "good.packing", dir / "out" / "resumable" / "packing.txt");
   spit(dir / "out" / "resumable" / "checkpoint.bin", "not a checkpoint");
+  // As a run killed while it wrote them leaves it: its record open (a closed one would list
+  // the files with their checksums, and --force would refuse these as changed since).
+  spit(dir / "out" / "resumable" / ".granbox_outputs",
+       "granbox outputs 1\ncommand run\nstate open\nsource \n");
 
   const Result r = granbox("sweep series.toml -o out --jobs 1", dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;

@@ -3,11 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/byte_codec.h"
 #include "measure/csv.h"
 #include "support/file_size_limit.h"
 
@@ -69,8 +71,8 @@ TEST(SnapshotIo, RejectsTruncatedAndForeignFiles) {
 // and an added byte; a wrong structure under a good checksum (layout 1, unsealed) is refused
 // at the byte where it breaks.
 TEST(SnapshotIo, RefusesEveryDamagedByte) {
-  const std::string good = encode_snapshot(sample_snapshot());
-  ASSERT_EQ(good.substr(0, 8), std::string("GBSNAP2\n"));
+  const std::string good = encode_snapshot(sample_snapshot(), {1, 2, "dem", 3});
+  ASSERT_EQ(good.substr(0, 8), std::string("GBSNAP3\n"));
   for (std::size_t at = 0; at < good.size(); ++at) {
     std::string bad = good;
     bad[at] = static_cast<char>(bad[at] ^ 0x20);
@@ -79,7 +81,8 @@ TEST(SnapshotIo, RefusesEveryDamagedByte) {
   EXPECT_THROW(decode_snapshot(good + "x", "longer"), std::runtime_error);
   EXPECT_THROW(decode_snapshot(good.substr(0, good.size() - 1), "cut"), std::runtime_error);
   // Layout 1 (no checksum) with a body kind of 7: refused, naming the byte.
-  std::string v1 = "GBSNAP1\n" + good.substr(8, good.size() - 16);
+  constexpr std::size_t kIdentity = 8 + 8 + 16 + 8;  // layout 3's identity after the magic
+  std::string v1 = "GBSNAP1\n" + good.substr(8 + kIdentity, good.size() - 16 - kIdentity);
   const std::size_t kind_at = 8 + 8 + 8 + 4 + 4 + 4 + 4;  // header, then body 0's id
   v1[kind_at] = 7;
   try {
@@ -305,4 +308,41 @@ TEST(CsvWriter, FullDiskIsReportedNamingTheFile) {
     EXPECT_NE(what.find("/dev/full"), std::string::npos) << what;
     EXPECT_NE(what.find("No space left"), std::string::npos) << what;
   }
+}
+
+// Layout 3 carries the run's identity; the header alone tells it, the counts and the size the
+// file must have; layout 2 (no identity) is still read, with an empty identity.
+TEST(SnapshotIo, CarriesTheRunsIdentityAndItsHeaderGivesTheFileSize) {
+  const granbox::SnapshotIdentity id{0x1234, 0x5678, "box2d", 0x9abc};
+  const std::string bytes = encode_snapshot(sample_snapshot(), id);
+  granbox::SnapshotIdentity back;
+  const Snapshot s = decode_snapshot(bytes, "memory", &back);
+  EXPECT_EQ(back, id);
+  const granbox::SnapshotHeader h = granbox::decode_snapshot_header(bytes, "memory");
+  EXPECT_EQ(h.layout, 3);
+  EXPECT_TRUE(h.has_identity);
+  EXPECT_EQ(h.identity, id);
+  EXPECT_EQ(h.step, s.step);
+  EXPECT_EQ(h.body_count, static_cast<int>(s.bodies.size()));
+  EXPECT_EQ(h.file_size, bytes.size());
+  // Layout 2: the same without the identity (written by granbox before it).
+  std::string v2 = "GBSNAP2\n" + bytes.substr(8 + 40, bytes.size() - 8 - 40 - 8);
+  const std::uint64_t sum = granbox::fnv1a64(v2);
+  v2.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  const granbox::SnapshotHeader h2 = granbox::decode_snapshot_header(v2, "v2");
+  EXPECT_FALSE(h2.has_identity);
+  EXPECT_EQ(h2.file_size, v2.size());
+  granbox::SnapshotIdentity none{7, 7, "x", 7};
+  EXPECT_EQ(decode_snapshot(v2, "v2", &none).bodies.size(), s.bodies.size());
+  EXPECT_EQ(none, granbox::SnapshotIdentity{});
+}
+
+// A header announcing more contacts than bodies can have is refused before anything else is
+// read (no allocation follows a header's counts unchecked).
+TEST(SnapshotIo, AHeaderAnnouncingImpossibleCountsIsRefused) {
+  std::string bytes = encode_snapshot(sample_snapshot());
+  const std::size_t contacts_at = 8 + 40 + 8 + 8 + 4 + 4;
+  const std::int32_t huge = 2000000000;
+  std::memcpy(bytes.data() + contacts_at, &huge, sizeof huge);
+  EXPECT_THROW(granbox::decode_snapshot_header(bytes, "huge"), std::runtime_error);
 }
