@@ -3,7 +3,7 @@
 # src/sweep, src/compare, src/process (this executable, signals, child processes).
 add_library(granbox_app STATIC scene_commands.cpp run_command.cpp command_support.cpp
   analyze_command.cpp render_command.cpp sweep_command.cpp report_command.cpp
-  compare_command.cpp install_paths.cpp)
+  compare_command.cpp install_paths.cpp options.cpp)
 # What granbox ships beside the binary (install_paths.h): installed, <bin>/../share/granbox;
 # an executable in the build tree reads the source tree's python/ and scripts/.
 file(RELATIVE_PATH granbox_data_from_bin "${CMAKE_INSTALL_FULL_BINDIR}"
@@ -11,7 +11,7 @@ file(RELATIVE_PATH granbox_data_from_bin "${CMAKE_INSTALL_FULL_BINDIR}"
 set_source_files_properties(install_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "GRANBOX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";GRANBOX_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";GRANBOX_DATA_FROM_BIN=\"${granbox_data_from_bin}\"")
 target_include_directories(granbox_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(granbox_app PUBLIC granbox_run granbox_sweep granbox_compare granbox_process
+target_link_libraries(granbox_app PUBLIC CLI11::CLI11 granbox_run granbox_sweep granbox_compare granbox_process
   granbox_scene granbox_prep granbox_engines granbox_measure granbox_output granbox_dumps
   nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -69,11 +69,14 @@ struct ReportArgs {
   std::string windows;                  // --windows T0,T1,...: the mean drag in each window, s
   std::string cases;                    // --cases A,B: only these cases (names in their series)
   bool cases_given = false;             // --cases was given (an empty list is an error)
+  bool force = false;                   // --force: replace an earlier report there
 };
 
 // check_case: with a series, print that case's resolved scene instead of the case list.
 int check_command(const SceneArgs& args, const std::string& check_case = "");
 // Prints every scene key (Markdown); with a file, regenerates that file's key tables in place.
+// granbox options [--update FILE]: the numeric command-line options (app/options.h).
+int options_command(const std::string& update_file);
 int keys_command(const std::string& update_file);
 // Prints every measured quantity (Markdown, or with json the JSON the Python report reads);
 // with a file, regenerates that file's quantity tables in place.

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "core/version.h"
 #include "sweep/sweep_dir.h"
 
@@ -48,14 +49,20 @@ int main(int argc, char** argv) {
                          "<!-- quantities: GROUP --> ... <!-- /quantities -->, e.g. "
                          "docs/measurements.md)");
 
+  std::string options_update;
+  CLI::App* options = app.add_subcommand(
+      "options", "print every numeric command-line option with its type and range (Markdown)");
+  options->add_option("--update", options_update,
+                      "regenerate the option tables of this Markdown file in place (blocks "
+                      "<!-- options: VERB... --> ... <!-- /options -->, e.g. "
+                      "docs/command-line.md)");
+
   granbox::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene, writing outputs to a directory");
   add_scene_options(run, run_args.scene, false);
   run->add_option("--resume", run_args.resume,
                   "continue the run in RUN_DIR from its last checkpoint (no scene, no --set)");
-  run->add_option("--duration", run_args.duration,
-                  "with --resume: run on to T s of simulated time, longer than the run's "
-                  "run.duration (also continues a run that completed by its duration)");
+  granbox::add_checked_option(run, "run", "--duration", run_args.duration);
   run->add_option("-o,--output", run_args.out_dir, "output directory (default runs/<scene name>)");
   run->add_flag("--force", run_args.force,
                 "replace what an earlier granbox run wrote in the directory (refused, "
@@ -73,11 +80,8 @@ int main(int argc, char** argv) {
   compare->add_flag("--force", compare_args.force,
                     "replace an earlier comparison there (only what granbox wrote)");
   compare->add_flag("-q,--quiet", compare_args.quiet, "no progress line");
-  compare->add_option("--jobs", compare_args.jobs,
-                      "2: both engines at once, dem on one thread (default); 1: one after the "
-                      "other");
-  compare->add_option("--frames", compare_args.frames,
-                      "side-by-side frames of the two engines (default 4; 0: none)");
+  granbox::add_checked_option(compare, "compare", "--jobs", compare_args.jobs);
+  granbox::add_checked_option(compare, "compare", "--frames", compare_args.frames);
 
   granbox::SceneArgs prepare_args;
   std::string packing_path;
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
   render->add_option("run_dir", render_args.run_dir, "run directory")->required();
   render->add_option("-o,--output", render_args.out_dir,
                      "frame directory (default RUN_DIR/render)");
-  render->add_option("--every", render_args.every, "simulated seconds between frames");
+  granbox::add_checked_option(render, "render", "--every", render_args.every);
   render->add_option("--size", render_args.size, "frame size WIDTHxHEIGHT, e.g. 1920x1080");
   render->add_option("--movie", render_args.movie, "also encode an H.264 movie (needs ffmpeg)");
   render->add_flag("--follow", render_args.follow, "a window that follows the intruders");
@@ -117,8 +121,7 @@ int main(int argc, char** argv) {
   add_scene_options(sweep, sweep_args.series);
   sweep->add_option("-o,--output", sweep_args.out_dir,
                     "sweep directory (default runs/<series name>)");
-  sweep->add_option("-j,--jobs", sweep_args.jobs,
-                    "worker processes (default: cores / run.threads)");
+  granbox::add_checked_option(sweep, "sweep", "-j,--jobs", sweep_args.jobs);
   sweep->add_option("--emit", sweep_args.emit,
                     "run nothing; write a GNU parallel job list (parallel) or a Slurm "
                     "job-array script (slurm)");
@@ -134,8 +137,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--slurm-time", sweep_args.slurm_time, "--emit slurm: time per task");
   sweep->add_option("--slurm-partition", sweep_args.slurm_partition, "--emit slurm: partition");
   sweep->add_option("--slurm-mem", sweep_args.slurm_mem, "--emit slurm: memory per task");
-  sweep->add_option("--slurm-max-running", sweep_args.slurm_max_running,
-                    "--emit slurm: at most this many tasks at once");
+  granbox::add_checked_option(sweep, "sweep", "--slurm-max-running", sweep_args.slurm_max_running);
   sweep->add_option("--slurm-option", sweep_args.slurm_options,
                     "--emit slurm: an extra #SBATCH option, verbatim (repeatable)");
 
@@ -145,7 +147,7 @@ int main(int argc, char** argv) {
       "sweep-case", "run one case of a sweep directory (skip if complete, resume, retry once)");
   sweep_case->add_option("sweep_dir", case_dir, "sweep directory")->required();
   sweep_case->add_option("case", case_name, "case name");
-  sweep_case->add_option("--index", case_index, "case by 1-based index (Slurm array task id)");
+  granbox::add_checked_option(sweep_case, "sweep-case", "--index", case_index);
 
   granbox::ReportArgs report_args;
   CLI::App* report = app.add_subcommand(
@@ -167,6 +169,9 @@ int main(int argc, char** argv) {
   report->add_option("--windows", report_args.windows,
                      "edges of time windows in s, comma-separated (e.g. 5,20,30,60,100): a "
                      "table of every case's mean drag in each (windows.csv)");
+  report->add_flag("--force", report_args.force,
+                   "replace what an earlier granbox report wrote in the report directory "
+                   "(refused, nothing removed, if it holds anything else)");
   CLI::Option* report_cases =
       report->add_option("--cases", report_args.cases,
                          "only these cases, comma-separated names within their series (e.g. "
@@ -181,6 +186,7 @@ int main(int argc, char** argv) {
   }
   if (*check) return granbox::check_command(check_args, check_case);
   if (*keys) return granbox::keys_command(keys_update);
+  if (*options) return granbox::options_command(options_update);
   if (*quantities) return granbox::quantities_command(quantities_json, quantities_update);
   if (*sweep) return granbox::sweep_command(sweep_args);
   if (*report) {

@@ -13,6 +13,9 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/install_paths.h"
+#include "core/error.h"
+#include "output/output_record.h"
+#include "output/run_output.h"
 #include "process/process.h"
 
 namespace granbox {
@@ -27,6 +30,26 @@ int report_command(const ReportArgs& args) {
                 << ": not a sweep directory (no sweep.json) nor a run directory (no scene.toml)\n";
       return 2;
     }
+  }
+  // The report directory is the report's own: empty, or an earlier report's (its record) with
+  // --force; never through a symbolic link.
+  const std::string out = args.out_dir.empty() ? args.sweep_dirs.front() + "/report" : args.out_dir;
+  try {
+    refuse_symlinked_output(out);
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw InputError(out, 0, "", "exists and is not a directory");
+    if (fs::exists(out, ec) && !fs::is_empty(out, ec)) {
+      if (!args.force)
+        throw InputError(out, 0, "",
+                         "report directory is not empty; pass --force to replace an earlier "
+                         "report there, or choose another with -o");
+      refuse_foreign_entries(out, OutputLayout::report,
+                             "--force replaces only what an earlier granbox report wrote");
+    }
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   }
   const char* python_env = std::getenv("GRANBOX_PYTHON");
   const std::string python = python_env && *python_env ? python_env : "/usr/bin/python3";
@@ -49,7 +72,7 @@ int report_command(const ReportArgs& args) {
   setenv("PYTHONPATH", python_path.c_str(), 1);
 
   std::vector<std::string> argv = {python, "-m", "granbox_report", "--granbox", self_executable()};
-  if (!args.out_dir.empty()) argv.insert(argv.end(), {"-o", args.out_dir});
+  argv.insert(argv.end(), {"-o", out});
   if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames});
   for (const std::string& r : args.references) argv.insert(argv.end(), {"--reference", r});
   if (!args.windows.empty()) argv.insert(argv.end(), {"--windows", args.windows});
@@ -57,7 +80,11 @@ int report_command(const ReportArgs& args) {
   argv.push_back("--");
   argv.insert(argv.end(), args.sweep_dirs.begin(), args.sweep_dirs.end());
   try {
-    return wait_child(spawn(python, argv));
+    if (args.force) remove_granbox_outputs(out, OutputLayout::report);
+    const int code = wait_child(spawn(python, argv));
+    std::error_code ec;
+    if (code != 2 && fs::is_directory(out, ec)) close_output_record(out, "report");
+    return code;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "core/atomic_file.h"
 #include "core/doc_blocks.h"
 #include "core/error.h"
@@ -111,6 +112,16 @@ int keys_command(const std::string& update_file) {
     for (const std::string& path : tables_without_block(updated))
       std::cerr << "warning: " << update_file << " has no key block for [" << path << "]\n";
     return updated;
+  });
+}
+
+int options_command(const std::string& update_file) {
+  if (update_file.empty()) {
+    std::cout << options_markdown({});
+    return 0;
+  }
+  return update_doc_file(update_file, "option tables", [](const std::string& text) {
+    return regenerate_doc_blocks(text, "options", options_markdown);
   });
 }
 

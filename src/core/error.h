@@ -13,7 +13,7 @@ class InputError : public std::runtime_error {
         file_(std::move(file)),
         line_(line),
         key_(std::move(key)),
-        message_(message) {}
+        message_(visible(message)) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }               // 0 when no line applies
   const std::string& key() const { return key_; }  // dotted key, e.g. "grains.packing_fraction"
@@ -28,7 +28,24 @@ class InputError : public std::runtime_error {
     s.append(": ");
     if (!key.empty()) s.append("key '").append(key).append("': ");
     s.append(message);
-    return s;
+    return visible(s);
+  }
+  // Control characters written as \u00XX: a NUL in a value the message quotes must not cut
+  // the message (what() is a C string) before its reason, nor another one break its line.
+  static std::string visible(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u >= 0x20 && u != 0x7f) {
+        out.push_back(c);
+        continue;
+      }
+      static const char kHex[] = "0123456789abcdef";
+      out.append("\\u00").push_back(kHex[u >> 4]);
+      out.push_back(kHex[u & 15]);
+    }
+    return out;
   }
   std::string file_;
   int line_;

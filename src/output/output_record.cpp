@@ -33,8 +33,9 @@ bool parse_hex(const std::string& text, std::uint64_t& v) {
 }
 
 // Every regular file under dir (relative paths), not descending into links or into folders
-// that hold a record of their own.
-void collect_files(const fs::path& dir, const std::string& prefix, std::vector<std::string>& out) {
+// that hold a record of their own; `folders` gets every folder descended.
+void collect_files(const fs::path& dir, const std::string& prefix, std::vector<std::string>& out,
+                   std::vector<std::string>& folders) {
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
@@ -46,7 +47,8 @@ void collect_files(const fs::path& dir, const std::string& prefix, std::vector<s
       out.push_back(prefix + name);
     } else if (fs::is_directory(st)) {
       if (fs::exists(it->path() / kOutputRecordName, st_ec)) continue;  // another command's
-      collect_files(it->path(), prefix + name + "/", out);
+      folders.push_back(prefix + name);
+      collect_files(it->path(), prefix + name + "/", out, folders);
     }
   }
 }
@@ -93,6 +95,12 @@ std::optional<OutputRecord> read_output_record(const std::string& dir) {
       state = true;
     } else if (word == "source") {
       r.source = rest;
+    } else if (word == "dir") {
+      RecordedFile f;
+      f.path = rest;
+      f.folder = true;
+      if (f.path.empty() || f.path[0] == '/') return std::nullopt;
+      r.files.push_back(std::move(f));
     } else if (word == "file" || word == "external") {
       std::istringstream words(rest);
       RecordedFile f;
@@ -124,8 +132,9 @@ void write_output_record(const std::string& dir, const OutputRecord& r) {
   text += std::string("state ") + (r.open ? "open" : "closed") + "\n";
   text += "source " + r.source + "\n";
   for (const RecordedFile& f : r.files)
-    text += std::string(f.external ? "external " : "file ") + std::to_string(f.size) + " " +
-            hex(f.checksum) + " " + f.path + "\n";
+    text += f.folder ? "dir " + f.path + "\n"
+                     : std::string(f.external ? "external " : "file ") + std::to_string(f.size) +
+                           " " + hex(f.checksum) + " " + f.path + "\n";
   write_file_atomic((fs::path(dir) / kOutputRecordName).string(), text);
 }
 
@@ -148,9 +157,16 @@ void close_output_record(const std::string& dir, const std::string& command,
   r.source = source;
   if (source.empty())
     if (auto before = read_output_record(dir)) r.source = before->source;
-  std::vector<std::string> files;
-  collect_files(dir, "", files);
+  std::vector<std::string> files, folders;
+  collect_files(dir, "", files, folders);
   std::sort(files.begin(), files.end());
+  std::sort(folders.begin(), folders.end());
+  for (const std::string& rel : folders) {
+    RecordedFile f;
+    f.path = rel;
+    f.folder = true;
+    r.files.push_back(std::move(f));
+  }
   for (const std::string& rel : files) {
     RecordedFile f;
     f.path = rel;

@@ -10,6 +10,7 @@
 //   state closed                open: the command is writing, or was stopped before its end
 //   source /abs/run/dir         analyze, render: the run they read ("" otherwise)
 //   file 8285 3f1c...e2 scene.toml         size, checksum (16 hex digits), relative path
+//   dir frames                   a folder it made (which may hold another command's record)
 //   external 912345 a1b2...ff /abs/movie.mp4   a file written outside the directory (render
 //   --movie)
 //
@@ -29,6 +30,7 @@ struct RecordedFile {
   std::uint64_t size = 0;
   std::uint64_t checksum = 0;
   bool external = false;  // written outside the directory (an absolute path)
+  bool folder = false;    // a folder it made ("dir PATH"; size and checksum 0)
 };
 
 struct OutputRecord {

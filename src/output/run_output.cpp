@@ -203,9 +203,10 @@ bool may_hold(OutputLayout outer, OutputLayout inner) {
              inner == OutputLayout::report;
     case OutputLayout::compare:
       return inner != OutputLayout::compare;
+    case OutputLayout::report:  // the frame strip's frames (granbox render)
+      return inner == OutputLayout::frames;
     case OutputLayout::analysis:
     case OutputLayout::frames:
-    case OutputLayout::report:
       break;
   }
   return false;
@@ -261,7 +262,8 @@ void own_folder(const fs::path& root, const OutputRecord& record, OutputLayout l
       const std::string inside = path + "/";
       const bool listed =
           std::any_of(record.files.begin(), record.files.end(), [&](const RecordedFile& f) {
-            return !f.external && f.path.compare(0, inside.size(), inside) == 0;
+            return !f.external &&
+                   (f.folder ? f.path == path : f.path.compare(0, inside.size(), inside) == 0);
           });
       const bool named = record.open && o != nullptr && written_by_granbox(*o, e);
       if (!listed && !named) {
@@ -272,9 +274,9 @@ void own_folder(const fs::path& root, const OutputRecord& record, OutputLayout l
       out.folders.push_back(e.path);
       continue;
     }
-    const auto it =
-        std::find_if(record.files.begin(), record.files.end(),
-                     [&](const RecordedFile& f) { return !f.external && f.path == path; });
+    const auto it = std::find_if(
+        record.files.begin(), record.files.end(),
+        [&](const RecordedFile& f) { return !f.external && !f.folder && f.path == path; });
     if (it != record.files.end()) {
       std::uint64_t size = 0, sum = 0;
       if (file_checksum(e.path.string(), size, sum) && size == it->size && sum == it->checksum)
@@ -340,11 +342,12 @@ void refuse_foreign_entries(const std::string& dir, OutputLayout layout, const s
     const std::optional<OutputRecord> record = read_output_record(dir);
     bool known = false;
     if (!record)
-      throw InputError(dir, 0, "",
-                       what + ", and this directory holds no record of what granbox wrote there (" +
-                           kOutputRecordName +
-                           "; granbox before 0.2 kept none): nothing was removed: remove it "
-                           "yourself, or choose another directory with -o");
+      throw InputError(
+          dir, 0, "",
+          what + ", and this directory holds no record of what granbox wrote there (" +
+              kOutputRecordName +
+              "; a granbox from before output records kept none): nothing was removed: remove it "
+              "yourself, or choose another directory with -o");
     if (layout_of_command(record->command, known) != layout || !known)
       throw InputError(dir, 0, "",
                        what + ", and this directory holds the outputs of granbox " +
@@ -383,15 +386,16 @@ void remove_granbox_outputs(const std::string& dir, OutputLayout layout) {
   for (const fs::path& f : own.files)
     if (!fs::remove(f, ec) && ec)
       throw std::runtime_error("cannot remove '" + f.string() + "': " + ec.message());
+  // The records, then every folder deepest first, each only once empty (a nested record's
+  // folder too; the directory itself stays).
+  for (const fs::path& r : own.records) {
+    fs::remove(r, ec);
+    if (r.parent_path() != fs::path(dir)) own.folders.push_back(r.parent_path());
+  }
   std::sort(own.folders.begin(), own.folders.end(), [](const fs::path& a, const fs::path& b) {
     return a.string().size() > b.string().size();
   });
-  for (const fs::path& d : own.folders) fs::remove(d, ec);  // only once empty
-  for (const fs::path& r : own.records) {
-    fs::remove(r, ec);
-    if (r.parent_path() != fs::path(dir))
-      fs::remove(r.parent_path(), ec);  // a nested one, if empty
-  }
+  for (const fs::path& d : own.folders) fs::remove(d, ec);
 }
 
 void refuse_symlinked_output(const std::string& dir) {

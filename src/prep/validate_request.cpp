@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/packing_limits.h"
 #include "prep/grain_counts.h"
 #include "prep/packing_prep.h"
 
@@ -123,8 +124,8 @@ void check_intruders_apart(const Scene& scene, const std::vector<Vec2>& centres)
   }
 }
 
-// Random close packing of bidisperse disks; no zero-overlap state exists above it.
-constexpr double max_packing_fraction = 0.84;
+// Random close packing of bidisperse disks (core/packing_limits.h).
+constexpr double max_packing_fraction = kMaxPackingFraction;
 constexpr double phi_tolerance = 0.002;
 
 void check_grain_number(const Scene& scene) {

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/bounded_read.h"
+#include "core/packing_limits.h"
 #include "scene/engine_catalogue.h"
 #include "scene/key_table.h"
 #include "scene/scene_materials.h"
@@ -93,11 +95,12 @@ Table<GrainSpec> grains_table() {
                      "share of large grains (by split)",
                      "0.5 by area gives N_large/N_small ~ 0.64"),
       row::custom<S>(
-          "packing_fraction", "-", interval(0.0, false, 0.9, true).describe(), "phi, intruders in",
+          "packing_fraction", "-", interval(0.0, false, kMaxPackingFraction, true).describe(),
+          "phi, intruders in",
           "disk area / cell area, intruders included; sets the number of grains (or `count`)",
           [](const Section& s, S& g, const ReadContext&) {
             double phi = 0.0;
-            if (s.number("packing_fraction", phi, interval(0.0, false, 0.9, true)))
+            if (s.number("packing_fraction", phi, interval(0.0, false, kMaxPackingFraction, true)))
               g.packing_fraction = phi;
           },
           [](const S& g) -> ValueText {
@@ -372,6 +375,10 @@ Table<PrepSpec> prep_table() {
             if (path.is_relative()) path = fs::absolute(fs::path(c.base_directory) / path);
             path = path.lexically_normal();
             std::error_code error;
+            if (const std::string kind = non_regular_kind(path.string()); !kind.empty())
+              s.fail("packing_file", path.string() + " is " + kind +
+                                         ", not a regular file (a packing file is read only "
+                                         "from a regular file, or a symbolic link to one)");
             if (!fs::is_regular_file(path, error)) {
               s.fail("packing_file", "packing file not found: " + path.string());
             }

@@ -31,3 +31,9 @@ add_dependencies(data_safety_test granbox)
 add_test(NAME install_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_test PROPERTIES LABELS "unit" TIMEOUT 300)
+
+# A hostile file system (FIFOs, devices, sparse files, links outside, foreign snapshots, other
+# commands' outputs, bad options): one refusal each, never a hang (issue 38).
+granbox_add_test(NAME hostile_fs_test SOURCES hostile_fs_test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(hostile_fs_test granbox)
