@@ -100,7 +100,7 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
     refuse_symlinked_output(out_dir);
     check_analysis_target(run_dir, out_dir);
     // Every snapshot is checked against the run, and read whole, before anything is written.
-    files = checked_run_snapshots(run_dir, scene, load_packing(run_dir + "/packing.txt"));
+    files = checked_run_snapshots(run_dir, scene, load_packing(run_dir + "/packing.txt", scene));
     std::error_code ec;
     if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
       throw InputError(out_dir, 0, "", "exists and is not a directory");

@@ -248,7 +248,7 @@ int compare_command(const CompareArgs& args) {
     }
     dir = args.out_dir.empty() ? "runs/" + scene.name + "-compare" : args.out_dir;
     if (!scene.prep.packing_file.empty())
-      check_packing_for_scene(scene, load_packing(scene.prep.packing_file),
+      check_packing_for_scene(scene, load_packing(scene.prep.packing_file, scene),
                               scene.prep.packing_file);
     lock = prepare_run_directory(dir, args.force, OutputLayout::compare);
   });

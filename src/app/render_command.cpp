@@ -34,7 +34,8 @@ int render_command(const RenderArgs& args) {
     if (list_snapshot_files(args.run_dir).empty())
       throw InputError(args.run_dir, 0, "", "no snapshot files under snapshots/");
     // Every snapshot is checked against the run, and read whole, before a frame is drawn.
-    files = checked_run_snapshots(args.run_dir, scene, load_packing(args.run_dir + "/packing.txt"));
+    files = checked_run_snapshots(args.run_dir, scene,
+                                  load_packing(args.run_dir + "/packing.txt", scene));
     settings = frame_settings_from_scene(scene, args.run_dir);
     settings.directory = args.out_dir.empty() ? args.run_dir + "/render" : args.out_dir;
     settings.movie = args.movie;

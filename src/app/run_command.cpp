@@ -140,7 +140,7 @@ int resume_command(const RunArgs& args) {
                              " s (a resume cannot shorten a run)");
       scene = read_scene_file(scene_path, {"run.duration=" + format_plain(args.duration)});
     }
-    packing = load_packing(dir + "/packing.txt");
+    packing = load_packing(dir + "/packing.txt", scene);
     verify_checkpoint(dir, scene, packing);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -196,7 +196,7 @@ int run_command(const RunArgs& args) {
     check_run_directory(out_dir, args.force);
     for (const std::string& w : scene_warnings(scene)) std::cerr << "warning: " << w << "\n";
     if (!scene.prep.packing_file.empty()) {
-      packing = load_packing(scene.prep.packing_file);
+      packing = load_packing(scene.prep.packing_file, scene);
       check_packing_for_scene(scene, packing, scene.prep.packing_file);
     } else {
       try {

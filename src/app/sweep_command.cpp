@@ -336,7 +336,7 @@ Series load_series(const SceneArgs& args) {
     try {
       validate_packing_request(c.scene);
       if (!c.scene.prep.packing_file.empty())
-        check_packing_for_scene(c.scene, load_packing(c.scene.prep.packing_file),
+        check_packing_for_scene(c.scene, load_packing(c.scene.prep.packing_file, c.scene),
                                 c.scene.prep.packing_file);
     } catch (const InputError& e) {
       // At the key's line (or "given by --set"), unless the case's own sweep value sets it.

@@ -18,6 +18,7 @@
 
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
+#include "prep/grain_counts.h"
 #include "prep/packing_prep.h"
 
 namespace granbox {
@@ -165,9 +166,12 @@ void save_packing(const Packing& p, const std::string& path) {
   write_file_atomic(path, out.str());  // complete or absent, never half a packing
 }
 
-Packing load_packing(const std::string& path) {
-  // The one reader rule (core/bounded_read.h): a regular file, read only up to what its
-  // header's counts allow (a disk line is at most kMaxDiskLineBytes).
+namespace {
+
+// The file's header, then the file up to what the header's counts allow (a disk line is at
+// most kMaxDiskLineBytes); `scene`, when given, must ask for the same counts.
+Packing load_bounded(const std::string& path, const Scene* scene) {
+  // The one reader rule (core/bounded_read.h): a regular file, never read past its bound.
   const InputFile file(path, "a packing file");
   const std::string head = file.read_prefix(4096);
   const std::size_t eol = head.find('\n');
@@ -176,9 +180,35 @@ Packing load_packing(const std::string& path) {
   const std::uint64_t disks = static_cast<std::uint64_t>(h.packing.intruder_count) +
                               static_cast<std::uint64_t>(std::max(0LL, h.small)) +
                               static_cast<std::uint64_t>(std::max(0LL, h.large));
+  if (scene != nullptr) {  // more disks than the scene's packing holds: not read further
+    const prep::GrainCounts want = prep::grain_counts(*scene);
+    const std::size_t intruders = intruder_positions(*scene).size();
+    const std::uint64_t expected = intruders + static_cast<std::uint64_t>(want.small + want.large);
+    if (disks > expected && static_cast<std::size_t>(h.packing.intruder_count) != intruders)
+      file_error(path, 1,
+                 "the packing has " + std::to_string(h.packing.intruder_count) +
+                     " intruders, the scene's intruders.arrangement places " +
+                     std::to_string(intruders) + " (its header says so; not read further)");
+    if (disks > expected)
+      file_error(path, 1,
+                 "the packing has " + std::to_string(h.small) + " small and " +
+                     std::to_string(h.large) +
+                     " large grains, the scene's grains section (packing_fraction or count, "
+                     "split, large_fraction) asks for " +
+                     std::to_string(want.small) + " and " + std::to_string(want.large) +
+                     " (its header says so; not read further)");
+  }
   const std::uint64_t limit = eol + 1 + disks * kMaxDiskLineBytes;
   return read_packing_text(
       file.read_all(limit, "a packing of its header's " + std::to_string(disks) + " disks"), path);
+}
+
+}  // namespace
+
+Packing load_packing(const std::string& path) { return load_bounded(path, nullptr); }
+
+Packing load_packing(const std::string& path, const Scene& scene) {
+  return load_bounded(path, &scene);
 }
 
 Packing read_packing_text(const std::string& bytes, const std::string& path) {

@@ -49,6 +49,10 @@ Packing prepare_packing(const Scene& scene, const std::function<void(double)>& p
 // (file, line, no key) for an unreadable or malformed file.
 void save_packing(const Packing& packing, const std::string& path);
 Packing load_packing(const std::string& path);
+// The same for a packing that is to run with `scene`: its header's counts must be the scene's
+// (intruders placed, small and large grains) before the rest is read, so that the file is
+// read only up to what the scene's packing can be. check_packing_for_scene checks the rest.
+Packing load_packing(const std::string& path, const Scene& scene);
 // The same from the file's text (`path` names it in messages).
 Packing read_packing_text(const std::string& text, const std::string& path);
 

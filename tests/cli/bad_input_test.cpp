@@ -2,6 +2,7 @@
 // line. Every one must give exit code 2, exactly one "error: FILE[:LINE]: [key 'K': ]what"
 // line on stderr, and leave the output directory uncreated.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,6 +54,9 @@ TEST_P(BadInput, ExitsWithCode2AndOneClearLineBeforeAnyWork) {
   std::ofstream(dir / "garbage.packing") << "granbox-packing 1 0.1 0.1 0 1 1 2\nnot a disk line\n";
   fs::create_directories(dir / "occupied");
   std::ofstream(dir / "occupied" / "notes.txt") << "someone's data";
+  // A hostile file system (issue 38): a FIFO where a packing is named, a link as -o.
+  ASSERT_EQ(mkfifo((dir / "fifo.packing").c_str(), 0644), 0);
+  fs::create_directory_symlink(dir / "occupied", dir / "link");
   std::string args = c.extra_args;
   for (std::string::size_type p; (p = args.find("DIR")) != std::string::npos;)
     args.replace(p, 3, dir.string());
@@ -143,6 +147,15 @@ const Case kCases[] = {
      "scene.toml: key 'grains.packing_fraction': .*given by --set"},
     {"packing_check_at_its_line", "name = \"x\"\n[grains]\npacking_fraction = 0.9\n", "",
      "scene.toml:3: key 'grains.packing_fraction'"},
+    // What the file system holds (issue 38; the other verbs' cases: hostile_fs_test.cpp).
+    {"packing_file_fifo", "[prep]\npacking_file = \"fifo.packing\"\n", "",
+     "scene.toml:2: key 'prep.packing_file': .*is a FIFO, not a regular file"},
+    {"output_dir_symlink", "", "-o DIR/link", "link: is a symbolic link"},
+    {"output_dir_symlink_force", "", "-o DIR/link --force", "link: is a symbolic link"},
+    {"output_dir_without_record_force", "", "-o DIR/occupied --force",
+     "holds no record of what granbox wrote there"},
+    {"nul_in_a_value", "[run]\nengine = \"bo\\u0000x\"\n", "",
+     "key 'run.engine': unknown value \"bo\\\\u0000x\"; allowed: \"box2d\", \"dem\""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(kCases),

@@ -9,6 +9,7 @@
 #include "prep/grain_counts.h"
 #include "prep/packing_prep.h"
 #include "run/checkpoint.h"
+#include "run/run_loop.h"
 
 namespace granbox::fuzz {
 namespace {
@@ -91,7 +92,20 @@ void packing_input(std::string_view text) {
 void snapshot_input(std::string_view bytes) {
   for (const std::string& input : {std::string(bytes), sealed(bytes)}) {
     try {
-      (void)decode_snapshot(input, "fuzz.gbs");
+      // The header alone (what the checks of a run's snapshots read first), then the whole
+      // file with its identity; the two must agree on what they both read.
+      const SnapshotHeader h = decode_snapshot_header(input, "fuzz.gbs");
+      SnapshotIdentity id;
+      const Snapshot s = decode_snapshot(input, "fuzz.gbs", &id);
+      if (!(id == h.identity) || s.step != h.step ||
+          s.bodies.size() != static_cast<std::size_t>(h.body_count) ||
+          s.contacts.size() != static_cast<std::size_t>(h.contact_count) ||
+          input.size() != h.file_size)
+        __builtin_trap();  // a finding: the header and the file disagree
+      // ... and against the identity of the seed's run: a mismatch is a reason, never a crash.
+      static const SnapshotIdentity run =
+          snapshot_identity(run_identity(tiny_scene("dem"), tiny_packing(tiny_scene("dem"))));
+      (void)snapshot_identity_mismatch(id, run);
     } catch (const std::runtime_error&) {
     }
   }
@@ -139,7 +153,8 @@ std::string seed_snapshot() {
   for (int k = 0; k < 200; ++k) engine->step();
   Snapshot s;
   engine->snapshot(s, true);
-  const std::string bytes = encode_snapshot(s);
+  const std::string bytes =
+      encode_snapshot(s, snapshot_identity(run_identity(scene, packing)));  // as a run writes it
   return bytes.substr(0, bytes.size() - sizeof(std::uint64_t));
 }
 

@@ -68,9 +68,9 @@ const std::vector<BadCase>& bad_cases() {
       {"NegativeBasalFriction", "[basal.grain]\nstatic = -0.7\n", "basal.grain.static", 2,
        "must be >= 0"},
       {"PackingFractionTooHigh", "[grains]\npacking_fraction = 0.95\n", "grains.packing_fraction",
-       2, "in (0, 0.9]"},
+       2, "in (0, 0.84]"},
       {"PackingFractionZero", "[grains]\npacking_fraction = 0\n", "grains.packing_fraction", 2,
-       "in (0, 0.9]"},
+       "in (0, 0.84]"},
       {"LargeFractionAboveOne", "[grains]\nlarge_fraction = 1.2\n", "grains.large_fraction", 2,
        "in [0, 1]"},
       {"LargeFractionNegative", "[grains]\nlarge_fraction = -0.1\n", "grains.large_fraction", 2,
@@ -166,10 +166,10 @@ INSTANTIATE_TEST_SUITE_P(Rules, BadScene, ::testing::ValuesIn(bad_cases()),
 // The edges of each range are accepted.
 TEST(SceneLimits, InclusiveBoundsAreAccepted) {
   const Scene s = read_scene_string(
-      "[grains]\npacking_fraction = 0.9\nlarge_fraction = 1\n[materials.polyurethane]\nnu = "
+      "[grains]\npacking_fraction = 0.84\nlarge_fraction = 1\n[materials.polyurethane]\nnu = "
       "0.5\n[pairs.grain_grain]\nrestitution = 1.0\nfriction = 0\n",
       "edge.toml");
-  EXPECT_EQ(s.grains.packing_fraction, 0.9);
+  EXPECT_EQ(s.grains.packing_fraction, 0.84);
   EXPECT_EQ(s.grains.large_fraction, 1.0);
   EXPECT_EQ(s.pairs.grain_grain.restitution, 1.0);
   EXPECT_EQ(s.pairs.grain_grain.friction, 0.0);

@@ -73,7 +73,7 @@ TEST(SceneOverride, OutOfRangeValueIsRefused) {
   const InputError e = refused({"grains.packing_fraction=1.5"});
   EXPECT_EQ(e.key(), "grains.packing_fraction");
   EXPECT_EQ(e.line(), 0);
-  EXPECT_THAT(e.what(), HasSubstr("in (0, 0.9]"));
+  EXPECT_THAT(e.what(), HasSubstr("in (0, 0.84]"));
   EXPECT_THAT(e.what(), HasSubstr("--set"));
 }
 
