@@ -140,7 +140,7 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
     summary["scene_identity"] = scene_identity_hex(scene);
     summary["snapshots_analyzed"] = files.size();
     write_file_atomic(out_dir + "/summary.json", summary.dump(2) + "\n");
-    close_output_record(out_dir, "analyze", source);
+    close_layout_record(out_dir, OutputLayout::analysis, source);
     std::cerr << "analyzed " << files.size() << " snapshots; outputs in " << out_dir << "\n";
     return 0;
   } catch (const std::exception& e) {

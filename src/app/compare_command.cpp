@@ -302,7 +302,7 @@ int compare_command(const CompareArgs& args) {
     j["scene_file"] = scene.source_path;
     j["packing_file"] = packing_path;
     write_file_atomic(dir + "/compare.json", j.dump(2) + "\n");
-    close_output_record(dir, "compare");
+    close_layout_record(dir, OutputLayout::compare);
     std::cout << md;
     if (!args.quiet) std::cerr << "compare: outputs in " << dir << "\n";
     if (comparison.verdict == "incomplete") return 1;

@@ -107,7 +107,7 @@ int render_command(const RenderArgs& args) {
     recorder.finish();
     std::vector<std::string> external;
     if (!settings.movie.empty()) external.push_back(settings.movie);
-    close_output_record(settings.directory, "render", source, external);
+    close_layout_record(settings.directory, OutputLayout::frames, source, external);
     std::cerr << recorder.frames() << " frames from " << files.size() << " snapshots in "
               << settings.directory << (settings.movie.empty() ? "" : "; movie " + settings.movie)
               << "\n";

@@ -83,7 +83,7 @@ int report_command(const ReportArgs& args) {
     if (args.force) remove_granbox_outputs(out, OutputLayout::report);
     const int code = wait_child(spawn(python, argv));
     std::error_code ec;
-    if (code != 2 && fs::is_directory(out, ec)) close_output_record(out, "report");
+    if (code != 2 && fs::is_directory(out, ec)) close_layout_record(out, OutputLayout::report);
     return code;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

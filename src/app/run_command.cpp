@@ -162,7 +162,7 @@ int resume_command(const RunArgs& args) {
     RunLoop loop(scene, packing, dir, args.quiet, &stop_signal());
     loop.resume_from_checkpoint();
     const RunOutcome outcome = loop.run();
-    close_output_record(dir, "run");
+    close_layout_record(dir, OutputLayout::run);
     // A failure is always reported; --quiet only drops the progress and completion lines.
     if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;
@@ -215,7 +215,7 @@ int run_command(const RunArgs& args) {
     save_packing(packing, out_dir + "/packing.txt");
     RunLoop loop(scene, packing, out_dir, args.quiet, &stop_signal());
     const RunOutcome outcome = loop.run();
-    close_output_record(out_dir, "run");
+    close_layout_record(out_dir, OutputLayout::run);
     // A failure is always reported; --quiet only drops the progress and completion lines.
     if (!args.quiet || outcome.status == "failed") std::cerr << outcome.message << "\n";
     return outcome.exit_code;

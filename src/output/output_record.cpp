@@ -150,7 +150,8 @@ void open_output_record(const std::string& dir, const std::string& command,
 }
 
 void close_output_record(const std::string& dir, const std::string& command,
-                         const std::string& source, const std::vector<std::string>& external) {
+                         const std::string& source, const std::vector<std::string>& external,
+                         const std::function<bool(const std::string&)>& keep) {
   OutputRecord r;
   r.command = command;
   r.open = false;
@@ -168,6 +169,7 @@ void close_output_record(const std::string& dir, const std::string& command,
     r.files.push_back(std::move(f));
   }
   for (const std::string& rel : files) {
+    if (keep && !keep(rel)) continue;
     RecordedFile f;
     f.path = rel;
     if (file_checksum((fs::path(dir) / rel).string(), f.size, f.checksum))

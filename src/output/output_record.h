@@ -17,6 +17,7 @@
 // While a record is open, the entries a command of its kind writes by name (OutputLayout in
 // run_output.cpp) count as its own too: a run killed before its end can still be replaced.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,9 +56,13 @@ void open_output_record(const std::string& dir, const std::string& command,
 // Closes the record: every regular file under dir (symbolic links not followed; folders
 // holding a record of their own are another command's and left out), with its size and
 // checksum, plus `external` files; state closed. Best effort where a file vanished meanwhile.
+// `keep`, when given, says which files (relative paths) the command may have written: the
+// others (a file someone left in a run directory that granbox before records wrote and a
+// resume continues) are not recorded, so never become the command's.
 void close_output_record(const std::string& dir, const std::string& command,
                          const std::string& source = "",
-                         const std::vector<std::string>& external = {});
+                         const std::vector<std::string>& external = {},
+                         const std::function<bool(const std::string&)>& keep = {});
 
 // Re-records the listed relative paths after this command rewrote them (a sweep's --extend
 // rewrites a case's scene.toml and removes its DONE): present ones get their new size and

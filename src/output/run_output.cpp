@@ -398,6 +398,24 @@ void remove_granbox_outputs(const std::string& dir, OutputLayout layout) {
   for (const fs::path& d : own.folders) fs::remove(d, ec);
 }
 
+void close_layout_record(const std::string& dir, OutputLayout layout, const std::string& source,
+                         const std::vector<std::string>& external) {
+  static const char* const kCommands[] = {"run", "compare", "analyze", "render", "report"};
+  const std::string command = kCommands[static_cast<int>(layout)];
+  const auto named = [layout](const std::string& rel) {
+    const std::vector<Owned>* owned = &layout_entries(layout);
+    if (owned->empty()) return true;  // a report's names are all its own
+    std::size_t at = 0;
+    for (std::size_t slash; (slash = rel.find('/', at)) != std::string::npos; at = slash + 1) {
+      const Owned* o = find_owned(*owned, rel.substr(at, slash - at), true);
+      if (o == nullptr || o->inside == nullptr) return false;
+      owned = o->inside;
+    }
+    return find_owned(*owned, rel.substr(at), false) != nullptr;
+  };
+  close_output_record(dir, command, source, external, named);
+}
+
 void refuse_symlinked_output(const std::string& dir) {
   std::string path = dir;
   while (path.size() > 1 && path.back() == '/') path.pop_back();

@@ -51,6 +51,12 @@ void refuse_foreign_entries(const std::string& dir, OutputLayout layout, const s
 // first.
 void remove_granbox_outputs(const std::string& dir, OutputLayout layout);
 
+// Closes dir's record (output_record.h) for the command of `layout`, recording only the files
+// whose names that command writes (OutputLayout): what else is there never becomes its own.
+void close_layout_record(const std::string& dir, OutputLayout layout,
+                         const std::string& source = "",
+                         const std::vector<std::string>& external = {});
+
 // Throws InputError (exit code 2) when the output directory `dir` is a symbolic link: granbox
 // never writes through one into a place outside the directory named.
 void refuse_symlinked_output(const std::string& dir);

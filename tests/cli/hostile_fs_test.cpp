@@ -297,3 +297,21 @@ TEST_F(HostileFs, AReadOnlyOutputParentIsRefusedBeforeAnyWork) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
 }
+
+// A run written before output records, resumed: what the user left in it never becomes the
+// run's (the record lists only the names a run writes), so a later --force still refuses it.
+TEST_F(HostileFs, AResumedRunWithoutARecordNeverAdoptsTheUsersFiles) {
+  const fs::path run = copy_run("legacy", false);
+  fs::remove(run / ".granbox_outputs");
+  spit(run / "notes.txt", "my notes\n");
+  Result r = bounded("run --resume " + run.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string record = slurp(run / ".granbox_outputs");
+  EXPECT_NE(record.find("state closed"), std::string::npos) << record;
+  EXPECT_NE(record.find(" summary.json\n"), std::string::npos) << record;
+  EXPECT_EQ(record.find("notes.txt"), std::string::npos) << record;
+  r = bounded("run " + kRun + " --force -o " + run.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("(notes.txt)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(run / "notes.txt"), "my notes\n");
+}
