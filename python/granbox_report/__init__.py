@@ -1,7 +1,8 @@
 """Read granbox run and sweep directories into plain Python tables.
 
 The same reader ``granbox report`` uses, for your own scripts and notebooks. Standard library
-only (``tomllib`` needs Python >= 3.11, Debian 12's python3)::
+only (``tomllib`` needs Python >= 3.11, Debian 12's python3; the p values of the report come
+from Debian's scipy where it is installed, stats.py)::
 
     import sys; sys.path.insert(0, "/path/to/granbox/python")
     from granbox_report import load_run, load_sweep
@@ -21,11 +22,16 @@ only (``tomllib`` needs Python >= 3.11, Debian 12's python3)::
 
 A ``Table`` holds the columns of a CSV file (``table.columns``: name -> list of floats).
 Reference: docs/sweep.md, "Reading runs from Python".
+
+The modules, each building only on those before it (no import circle; held by
+tests/python/test_package.py): files (the bounded reader), values, stats, quantities,
+motion, row (the report's row of one case), model (Table, Run, Case, Sweep), load (the
+reader), table (the report's tables), plots, report.
 """
 
 from .files import BoundedReadError
-from .load import (Case, Run, Sweep, SweepFormatError, Table, load_run, load_sweep, load_sweeps,
-                   read_csv)
+from .load import SweepFormatError, load_run, load_sweep, load_sweeps, read_csv
+from .model import Case, Run, Sweep, Table
 
 __all__ = ["BoundedReadError", "Case", "Run", "Sweep", "SweepFormatError", "Table", "load_run",
            "load_sweep", "load_sweeps", "read_csv"]

@@ -2,12 +2,15 @@
 followed) of at most a given size, read in bounded pieces. Anything else (a FIFO, a device, a
 socket, a directory, a file larger than its limit) is refused with a BoundedReadError that
 names the file and what it is, before a byte is read: a report never hangs on a FIFO nor
-reads /dev/zero or a 30 GiB summary.json into memory. Standard library only; imports nothing
-of the package, so that every module of it can build on it."""
+reads /dev/zero or a 30 GiB summary.json into memory. ``read_csv_columns`` reads a granbox
+CSV file through it. Standard library only; imports nothing of the package, so that every
+module of it can build on it."""
 
 from __future__ import annotations
 
+import csv
 import io
+import math
 import os
 import stat
 from pathlib import Path
@@ -214,3 +217,26 @@ def bounded_lines(f: io.TextIOBase, path: str | os.PathLike, limit: int = CSV_LI
             raise BoundedReadError(path, f"has a line longer than {human_size(limit)}, where "
                                          f"{what} has lines of at most {human_size(limit)}")
         yield line
+
+
+def read_csv_columns(path: str | os.PathLike) -> dict[str, list[float]]:
+    """The columns of a granbox CSV file (numbers only; a cell that is not one is NaN), name
+    -> values; {} where the file is absent. A row cut short (an interrupted run) is left out.
+    Read line by line (open_bounded): a BoundedReadError (a ValueError) where it is not a
+    regular file, is larger than CSV_LIMIT or has a line longer than CSV_LINE_LIMIT."""
+    path = Path(path)
+    if not path.exists():
+        return {}
+    with open_bounded(path, CSV_LIMIT, "a CSV file", newline="") as f:
+        reader = csv.reader(bounded_lines(f, path))
+        header = next(reader, [])
+        columns: dict[str, list[float]] = {name: [] for name in header}
+        for row in reader:
+            if len(row) != len(header):
+                continue  # a row cut short by an interrupted run
+            for name, value in zip(header, row):
+                try:
+                    columns[name].append(float(value))
+                except ValueError:
+                    columns[name].append(math.nan)
+    return columns

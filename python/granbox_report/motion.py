@@ -1,12 +1,14 @@
 """How a group moves under constant thrust, from a run's intruders.csv: the distance it
 covered, its mean and median speed, the share of samples in motion (stick-slip), the creep
 speed at the end of the run and the crossing time it implies (docs/results/README.md,
-"Thrust regime map", states the definitions)."""
+"Thrust regime map", states the definitions). Works on any Table (model.py) of intruders.csv
+columns; its median and standard error are stats.py's."""
 
 from __future__ import annotations
 
 import math
-import statistics
+
+from .stats import median, standard_error
 
 # The last part of a run whose mean speed is its creep speed: this share of the run,
 # cut into this many blocks for the standard error.
@@ -77,7 +79,7 @@ def motion(table, end_reason: str, slip_speed: float, wall_x: float) -> dict:
     values["mean_speed_m_s"] = travel / length if length > 0 else math.nan
     steps = [(mean_x[k + 1] - mean_x[k]) / (times[k + 1] - times[k])
              for k in range(len(times) - 1) if times[k + 1] > times[k]]
-    values["median_speed_m_s"] = statistics.median(steps) if steps else math.nan
+    values["median_speed_m_s"] = median(steps) if steps else math.nan
     if math.isfinite(slip_speed):
         moving = [max(top_speed[k], top_speed[k + 1]) >= slip_speed for k in range(len(times) - 1)]
         values["moving_share"] = sum(moving) / len(moving)
@@ -92,7 +94,7 @@ def motion(table, end_reason: str, slip_speed: float, wall_x: float) -> dict:
         blocks = [(mean_x[b] - mean_x[a]) / (times[b] - times[a]) for a, b in zip(edges, edges[1:])]
         values["creep_speed_m_s"] = ((mean_x[window[-1]] - mean_x[window[0]])
                                      / (times[window[-1]] - times[window[0]]))
-        values["creep_speed_stderr_m_s"] = statistics.stdev(blocks) / math.sqrt(len(blocks))
+        values["creep_speed_stderr_m_s"] = standard_error(blocks)
     if end_reason == "far_wall":
         values["crossing_s"], values["crossing_stderr_s"] = length, 0.0
         values["crossing"] = "reached"

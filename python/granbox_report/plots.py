@@ -14,8 +14,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .files import FRAME_LIMIT, BoundedReadError, read_bytes_bounded  # noqa: E402
-from .load import Sweep  # noqa: E402
-from .table import TRANSVERSE_PAIR, mean_sd, over_seeds  # noqa: E402
+from .model import Sweep  # noqa: E402
+from .row import TRANSVERSE_PAIR  # noqa: E402
+from .stats import mean_sd  # noqa: E402
+from .table import over_seeds  # noqa: E402
 
 
 def _finite(*values) -> bool:

@@ -7,10 +7,12 @@ import sys
 from pathlib import Path
 
 from .files import BoundedReadError
-from .load import Sweep, SweepFormatError, UnknownCaseError, load_sweep, load_sweeps
-from .table import (case_row, drag_windows, engine_pairs, markdown_table, pairs_markdown,
-                    parse_windows, seed_spread, series_variation, spread_markdown,
-                    variation_markdown, windows_markdown, write_csv)
+from .load import SweepFormatError, load_sweep, load_sweeps
+from .model import Sweep, UnknownCaseError
+from .row import case_row
+from .table import (drag_windows, engine_pairs, markdown_table, pairs_markdown, parse_windows,
+                    seed_spread, series_variation, spread_markdown, variation_markdown,
+                    windows_markdown, write_csv)
 
 
 def reference_row(path: str | Sweep) -> dict | None:

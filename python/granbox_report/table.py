@@ -1,158 +1,20 @@
-"""The report's table: one row per case of a sweep, written as CSV and Markdown."""
+"""The report's tables over the rows of a sweep's cases (row.py: one row per case), written
+as CSV and Markdown: the cases, the same case on two engines (engine_pairs), over seeds
+(seed_spread, over_seeds), the variation along a series (series_variation, with stats.py's
+analyses of variance) and the drag in time windows (drag_windows, from the runs' intruders.csv).
+Builds on the model (model.py), never on the reader (load.py)."""
 
 from __future__ import annotations
 
 import csv
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING
 
-from .motion import MOTION_COLUMNS, motion
-from .quantities import summary_path
-from .values import drag_samples, is_count
-from .values import finite_number as _number
-
-if TYPE_CHECKING:  # the type only: load.py imports this module
-    from .load import Case
-
-# The pair of intruders whose transverse separation the study follows, per arrangement.
-TRANSVERSE_PAIR = {"type_I": "trailer_lower-trailer_upper", "type_II": "leader_lower-leader_upper",
-                   "type_III": "leader-trailer", "type_IV": "lower-upper"}
-
-
-def _get(d: dict | None, *keys, default=math.nan):
-    for k in keys:
-        if not isinstance(d, dict) or k not in d:
-            return default
-        d = d[k]
-    return d
-
-
-def _stat(d: dict | None, *keys) -> float:
-    """The mean of a summary's time average ({"mean", "stderr", "samples", ...}); NaN where it
-    has no samples (granbox writes a mean of 0 then) or no finite mean."""
-    stat = _get(d, *keys, default=None)
-    if not isinstance(stat, dict) or stat.get("samples") == 0:
-        return math.nan
-    return _number(stat.get("mean"))
-
-
-def _section(scene: dict, name: str) -> dict:
-    section = scene.get(name, {})
-    return section if isinstance(section, dict) else {}
-
-
-def transverse_pair(case: Case) -> dict | None:
-    """The summary's pair record (initial/final dx, dy) that the arrangement is about."""
-    arrangement = _section(case.run.scene, "intruders").get("arrangement", "")
-    pairs = _get(case.run.summary, "measures", "trajectories", "pairs", default=[])
-    wanted = TRANSVERSE_PAIR.get(arrangement)
-    for p in pairs if isinstance(pairs, list) else []:
-        if isinstance(p, dict) and p.get("name") == wanted:
-            return p
-    return None
-
-
-# The columns a run's summary gives: empty (NaN, "") in the row of a case that is not
-# completed, so that a failed, interrupted, missing or corrupt case has no value to average.
-MEASURED_COLUMNS = ["phi", "run_length_s", "drag_mean_N", "drag_stderr_N", "Z_cell", "N_cell",
-                    "rho_cell", "Z_moving_roi", "N_moving_roi", "rho_moving_roi", "final_dx_d",
-                    "final_dy_d", "final_gap_d", "pattern", "time_to_final_s", "wall_time_s"]
-
-
-def case_row(case: Case) -> dict:
-    """Every column of the report for one case: what it is (from its manifest entry and
-    scene), then its values from summary.json. A case that is not completed ("failed",
-    "interrupted", "incomplete", "not started", "corrupt") has empty values (NaN) and its
-    "reason" says why; a completed one has NaN where its summary holds no value."""
-    run = case.run
-    scene = run.scene
-    intr = _section(scene, "intruders")
-    d = _number(intr.get("diameter"))
-    row: dict = {"case": case.name, "status": case.status, "reason": run.reason,
-                 "series": case.series, "series_case": case.local_name or case.name,
-                 # The case apart from its seed: the same group on several seeds or engines.
-                 "group": " ".join([case.series] + [f"{k}={v}" for k, v in sorted(case.values.items())
-                                                    if k != "run.seed"])}
-    for key, value in case.values.items():
-        row[key] = value
-    row.update({
-        "engine": case.engine,
-        "arrangement": intr.get("arrangement", ""),
-        "mode": _section(scene, "driving").get("mode", ""),
-        "dx_d": _number(intr.get("dx")) / d,
-        "dy_d": _number(intr.get("dy")) / d,
-        "gap_d": (_number(intr.get("dy")) - d) / d,  # (Dy - d_int) / d_int
-    })
-    measured = {k: "" if k == "pattern" else math.nan for k in MEASURED_COLUMNS}
-    if case.status == "completed":
-        measured.update(_measured(case, d))
-    end_reason = ""
-    if case.status in ("completed", "failed", "interrupted"):
-        end_reason = str(_get(run.summary, "end_reason", default=""))
-    # The columns in the report's order: the per-intruder drags after the mean drag.
-    per_intruder = [k for k in measured if k not in MEASURED_COLUMNS]
-    row["phi"] = measured["phi"]
-    row["seed"] = _section(scene, "run").get("seed", "")
-    row["run_length_s"] = measured["run_length_s"]
-    row["end_reason"] = end_reason
-    for k in MEASURED_COLUMNS[2:4] + per_intruder + MEASURED_COLUMNS[4:]:
-        row[k] = measured[k]
-    if row["mode"] == "thrust":
-        row.update(_motion(case, end_reason))
-    return row
-
-
-def _motion(case: Case, end_reason: str) -> dict:
-    """The motion columns of a thrust case (motion.py); empty unless it completed."""
-    if case.status != "completed":
-        values = {k: math.nan for k in MOTION_COLUMNS}
-        values["crossing"] = ""
-        return values
-    scene = case.run.scene
-    wall_x = (_number(_section(scene, "cell").get("Lx"))
-              - _number(_section(scene, "run").get("far_wall_distance")))
-    slip = _number(_section(scene, "basal").get("threshold_speed"))
-    return motion(case.run.intruders(), end_reason, slip, wall_x)
-
-
-def _measured(case: Case, d: float) -> dict:
-    """The values of a completed case's summary (NaN where it holds none: no samples, null)."""
-    s = case.run.summary
-    samples = drag_samples(s)  # None: the summary does not say
-    values = {
-        "phi": _number(_get(s, "packing_fraction")),
-        "run_length_s": _number(_get(s, "simulated_time_s")),
-        # No sample interval: granbox writes a mean of 0; one: a standard error of 0.
-        "drag_mean_N": math.nan if samples == 0 else
-        _number(_get(s, "drag_mean_over_intruders_N")),
-        "drag_stderr_N": math.nan if samples is not None and samples < 2 else
-        _number(_get(s, "drag_mean_over_intruders_stderr_N")),
-    }
-    roles = _get(s, "measures", "trajectories", "roles", default=[])
-    roles = roles if isinstance(roles, list) else []
-    for k, intruder in enumerate(_get(s, "intruder", default=[])):
-        role = str(roles[k]) if k < len(roles) else f"intruder_{k}"
-        samples = intruder.get("samples")
-        values[f"drag_{role}_N"] = (math.nan if samples == 0 else
-                                    _number(intruder.get("drag_mean_N")))
-        values[f"drag_{role}_stderr_N"] = (math.nan if is_count(samples) and samples < 2 else
-                                           _number(intruder.get("drag_stderr_N")))
-    for region in ("cell", "moving_roi"):
-        for q in ("Z", "N", "rho"):
-            values[f"{q}_{region}"] = _stat(s, *summary_path("network", q, region))
-    pair = transverse_pair(case)
-    dx, dy = (_number(pair.get("final_dx_m")), _number(pair.get("final_dy_m"))) if pair else \
-        (math.nan, math.nan)
-    values.update({"final_dx_d": dx / d, "final_dy_d": dy / d, "final_gap_d": (dy - d) / d})
-    pattern = _get(s, "measures", "pattern", default="")
-    values["pattern"] = pattern if isinstance(pattern, str) else ""
-    # A single intruder has no pair to settle: its time_to_final_s (0) is no value.
-    pairs = _get(s, "measures", "trajectories", "pairs", default=[])
-    values["time_to_final_s"] = (_number(_get(s, "measures", "trajectories", "time_to_final_s"))
-                                 if isinstance(pairs, list) and pairs else math.nan)
-    values["wall_time_s"] = _number(_get(s, "wall_time_s"))
-    return values
+from .model import Case
+# The row of one case and the statistics were written here before row.py and stats.py held
+# them: importable from here as before (``from granbox_report.table import f_survival``).
+from .row import MEASURED_COLUMNS, TRANSVERSE_PAIR, case_row, transverse_pair  # noqa: F401
+from .stats import betainc, blocked_anova, f_survival, mean_sd, one_way_anova  # noqa: F401
 
 
 def _columns(rows: list[dict]) -> list[str]:
@@ -342,17 +204,6 @@ def pairs_markdown(pairs: list[dict]) -> str:
 SPREAD_QUANTITIES = ["drag_mean_N", "run_length_s", "final_gap_d", "Z_cell", "Z_moving_roi"]
 
 
-def mean_sd(values: list[float]) -> tuple[float, float]:
-    """The mean and the sample standard deviation (NaN for fewer than two values; both NaN for
-    none)."""
-    if not values:
-        return math.nan, math.nan
-    mean = sum(values) / len(values)
-    sd = (math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
-          if len(values) > 1 else math.nan)
-    return mean, sd
-
-
 def over_seeds(rows: list[dict], x_key: str, y_key: str) -> list[dict]:
     """One point per case apart from its seed (the report's group: the same scene but for
     run.seed) of rows of one engine, at its x (e.g. gap_d): the values of y_key on every seed
@@ -405,60 +256,19 @@ def seed_spread(rows: list[dict]) -> list[dict]:
     return out
 
 
-def _betacf(a: float, b: float, x: float) -> float:
-    """Continued fraction of the incomplete beta function (modified Lentz)."""
-    tiny, qab, qap, qam = 1e-300, a + b, a + 1.0, a - 1.0
-    c, d = 1.0, 1.0 - qab * x / qap
-    d = 1.0 / (d if abs(d) > tiny else tiny)
-    h = d
-    for m in range(1, 500):
-        m2 = 2 * m
-        for aa in (m * (b - m) * x / ((qam + m2) * (a + m2)),
-                   -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
-            d = 1.0 + aa * d
-            d = 1.0 / (d if abs(d) > tiny else tiny)
-            c = 1.0 + aa / c
-            c = c if abs(c) > tiny else tiny
-            h *= d * c
-        if abs(d * c - 1.0) < 1e-15:
-            break
-    return h
-
-
-def betainc(a: float, b: float, x: float) -> float:
-    """The regularized incomplete beta function I_x(a, b), 0 <= x <= 1."""
-    if x <= 0.0:
-        return 0.0
-    if x >= 1.0:
-        return 1.0
-    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
-                     + a * math.log(x) + b * math.log1p(-x))
-    if x < (a + 1.0) / (a + b + 2.0):
-        return front * _betacf(a, b, x) / a
-    return 1.0 - front * _betacf(b, a, 1.0 - x) / b
-
-
-def f_survival(f: float, df1: float, df2: float) -> float:
-    """P(F > f) for Fisher's F distribution with (df1, df2) degrees of freedom."""
-    if not math.isfinite(f):
-        return 0.0 if f > 0 else math.nan
-    if f <= 0.0:
-        return 1.0
-    return betainc(df2 / 2.0, df1 / 2.0, df2 / (df2 + df1 * f))
-
-
 VARIATION_QUANTITIES = ["drag_mean_N", "final_gap_d", "Z_moving_roi"]
 
 
 def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[dict]:
     """Is the variation along a series larger than the spread over seeds? Per series, engine
     and quantity, over the cases of the series that completed on two seeds (packings) or more:
-    a one-way analysis of variance. k cases, n runs; between_sd: the sample standard deviation
-    of the cases' means over their seeds; within_sd: the pooled standard deviation over the
-    seeds; F = (between mean square) / (within mean square) with (k - 1, n - k) degrees of
-    freedom, and p = P(F' > F): the chance that the packings alone spread the cases this much
-    (normal errors, the same spread for every case). Needs two cases or more and a spread over
-    seeds above rounding (a pooled sd of more than 1e-9 of the values)."""
+    a one-way analysis of variance (``stats.one_way_anova``). k cases, n runs; between_sd: the
+    sample standard deviation of the cases' means over their seeds; within_sd: the pooled
+    standard deviation over the seeds; F = (between mean square) / (within mean square) with
+    (k - 1, n - k) degrees of freedom, and p = P(F' > F): the chance that the packings alone
+    spread the cases this much (normal errors, the same spread for every case). Needs two
+    cases or more and a spread over seeds above rounding (a pooled sd of more than 1e-9 of the
+    values)."""
     groups: dict[tuple, dict[str, list[dict]]] = {}
     for r in rows:
         if r.get("status") == "completed":
@@ -473,60 +283,36 @@ def series_variation(rows: list[dict], quantities=VARIATION_QUANTITIES) -> list[
                 if len(kept) >= 2:
                     samples.append([r[q] for r in kept])
                     seeded.append([(str(r.get("seed", "")), r[q]) for r in kept])
-            k = len(samples)
-            n = sum(len(v) for v in samples)
-            if k < 2:
-                continue
-            means = [sum(v) / len(v) for v in samples]
-            grand = sum(sum(v) for v in samples) / n
-            ss_between = sum(len(v) * (m - grand) ** 2 for v, m in zip(samples, means))
-            ss_within = sum(sum((x - m) ** 2 for x in v) for v, m in zip(samples, means))
-            df1, df2 = k - 1, n - k
-            scale = max(abs(grand), max(abs(m) for m in means))
-            if ss_within <= (1e-9 * scale) ** 2 * df2:
-                continue  # no spread over seeds (a quantity the scene fixes, up to rounding)
-            f = (ss_between / df1) / (ss_within / df2)
-            mean_of_means = sum(means) / k
-            d = {"series": series, "engine": engine, "quantity": q, "cases": k, "runs": n,
-                 "mean": grand,
-                 "between_sd": math.sqrt(sum((m - mean_of_means) ** 2 for m in means) / df1),
-                 "within_sd": math.sqrt(ss_within / df2),
-                 "F": f, "df1": df1, "df2": df2, "p": f_survival(f, df1, df2)}
-            d.update(_seeds_as_blocks(seeded, scale))
+            anova = one_way_anova(samples)
+            if anova is None:
+                continue  # fewer than two cases, or no spread over seeds (up to rounding)
+            d = {"series": series, "engine": engine, "quantity": q, "cases": len(samples),
+                 "runs": sum(len(v) for v in samples), **anova}
+            d.update(_seeds_as_blocks(seeded))
             out.append(d)
     return out
 
 
-def _seeds_as_blocks(seeded_runs: list[list[tuple[str, float]]], scale: float) -> dict:
+def _seeds_as_blocks(seeded_runs: list[list[tuple[str, float]]]) -> dict:
     """The same cases with the seed as a second factor, where every case ran on the same seeds
-    (once each): a two-way analysis of variance without interaction. Packings made from one seed
-    start from the same random draws (only the intruders' places differ), so a seed can shift
-    every case together; taking that shift out leaves the residual spread. F_blocked with (k - 1, (k - 1)(b - 1)) degrees of freedom for
-    the cases, F_seeds with (b - 1, (k - 1)(b - 1)) for the seeds; NaN where the seeds differ
-    between the cases."""
+    (once each): a two-way analysis of variance without interaction (``stats.blocked_anova``).
+    Packings made from one seed start from the same random draws (only the intruders' places
+    differ), so a seed can shift every case together; taking that shift out leaves the
+    residual spread. F_blocked with (k - 1, (k - 1)(b - 1)) degrees of freedom for the cases,
+    F_seeds with (b - 1, (k - 1)(b - 1)) for the seeds; NaN where the seeds differ between
+    the cases."""
     nan = {"blocked_df2": math.nan, "F_blocked": math.nan, "p_blocked": math.nan,
            "F_seeds": math.nan, "p_seeds": math.nan}
     seeds = sorted(seed for seed, _ in seeded_runs[0]) if seeded_runs else []
     if len(seeds) < 2 or len(set(seeds)) != len(seeds) or any(
             sorted(seed for seed, _ in runs) != seeds for runs in seeded_runs):
         return nan  # not every case on the same seeds, once each
-    seeded = [dict(runs) for runs in seeded_runs]
-    k, b = len(seeded), len(seeds)
-    grand = sum(sum(c.values()) for c in seeded) / (k * b)
-    case_means = [sum(c.values()) / b for c in seeded]
-    seed_means = {s: sum(c[s] for c in seeded) / k for s in seeds}
-    ss_cases = b * sum((m - grand) ** 2 for m in case_means)
-    ss_seeds = k * sum((m - grand) ** 2 for m in seed_means.values())
-    ss_error = sum((c[s] - m - seed_means[s] + grand) ** 2
-                   for c, m in zip(seeded, case_means) for s in seeds)
-    df_error = (k - 1) * (b - 1)
-    if ss_error <= (1e-9 * scale) ** 2 * df_error:
+    anova = blocked_anova([dict(runs) for runs in seeded_runs], seeds)
+    if anova is None:
         return nan
-    ms_error = ss_error / df_error
-    f_cases, f_seeds = ss_cases / (k - 1) / ms_error, ss_seeds / (b - 1) / ms_error
-    return {"blocked_df2": df_error, "F_blocked": f_cases,
-            "p_blocked": f_survival(f_cases, k - 1, df_error),
-            "F_seeds": f_seeds, "p_seeds": f_survival(f_seeds, b - 1, df_error)}
+    return {"blocked_df2": anova["df_error"], "F_blocked": anova["F_groups"],
+            "p_blocked": anova["p_groups"], "F_seeds": anova["F_blocks"],
+            "p_seeds": anova["p_blocks"]}
 
 
 def variation_markdown(variation: list[dict]) -> str:

@@ -1,5 +1,5 @@
 """The values of a summary.json as the report takes them: finite numbers or NaN, counts.
-Imports nothing of the package, so that load.py and table.py both build on it."""
+Imports nothing of the package, so that every module of it can build on it."""
 
 from __future__ import annotations
 
