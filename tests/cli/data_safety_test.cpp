@@ -28,25 +28,10 @@ const std::string kShort = kScenes +
                            "--set run.sample_interval=0.01 --set output.frames_interval=0 "
                            "--quiet";
 
-void spit(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
-}
-
-// Every file under dir (relative path -> contents; a folder -> "<dir>"): what must stay.
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> all;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    all[fs::relative(e.path(), dir).string()] = e.is_symlink()     ? "<link>"
-                                                : e.is_directory() ? "<dir>"
-                                                                   : slurp(e.path());
-  return all;
 }
 
 // A completed run of kShort (and `extra`) in dir/name.

@@ -29,32 +29,7 @@ const std::string kRun = kScenes +
                          "--quiet";
 
 // granbox under `timeout 60`: a hang is exit 124, never a stalled suite.
-Result bounded(const std::string& args) {
-  const fs::path dir = temp_dir("hostile_io");
-  const std::string cmd = "timeout 60 " + kGranbox + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> all;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    all[fs::relative(e.path(), dir).string()] = e.is_symlink()     ? "<link>"
-                                                : e.is_directory() ? "<dir>"
-                                                                   : slurp(e.path());
-  return all;
-}
+Result bounded(const std::string& args) { return granbox_within(60, args); }
 
 class HostileFs : public ::testing::Test {
  protected:
