@@ -1,5 +1,5 @@
 #pragma once
-// What consumes a run as it goes. The run loop (src/app/run_loop.cpp) steps the engine and
+// What consumes a run as it goes. The run loop (src/run/run_loop.cpp) steps the engine and
 // calls every observer, in the order they were added: on_step after every engine step,
 // on_sample at every sample, on_end once when the run ends (completed, interrupted or failed).
 // Measures (drag, the sample measures), writers (intruders.csv, snapshot files, viewer dumps)
