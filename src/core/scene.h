@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/basal_spec.h"
 #include "core/engine_settings.h"
 #include "core/material.h"
 #include "core/vec2.h"
@@ -77,15 +78,6 @@ struct PairTable {
   const PairCoefficients& get(BodyClass a, BodyClass b) const;
 
   bool operator==(const PairTable&) const = default;  // every field
-};
-
-struct BasalSpec {
-  BasalFriction grain{0.70, 0.40};
-  BasalFriction intruder{0.70, 0.70};
-  double threshold_speed = 5e-4;  // v': static regime below, dynamic above, m/s
-  double gravity = 9.81;          // g, only loads the basal friction, m/s^2
-
-  bool operator==(const BasalSpec&) const = default;  // every field
 };
 
 struct RunSpec {

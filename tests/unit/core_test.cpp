@@ -32,10 +32,12 @@ TEST(Core, PairTableIsSymmetric) {
 }
 
 TEST(Core, BasalLimitsSwitchAtThreshold) {
-  BasalFriction mu{0.7, 0.4};
-  const double m = 1e-3, r = 0.002, g = 9.81;
-  BasalLimits slow = basal_limits(mu, m, r, g, 4.9e-4, 5e-4);
-  BasalLimits fast = basal_limits(mu, m, r, g, 5.1e-4, 5e-4);
+  BasalSpec basal;
+  basal.grain = {0.7, 0.4};
+  const double m = 1e-3, r = 0.002, g = basal.gravity;
+  ASSERT_EQ(basal.threshold_speed, 5e-4);
+  BasalLimits slow = basal_limits(basal, false, m, r, 4.9e-4);
+  BasalLimits fast = basal_limits(basal, false, m, r, 5.1e-4);
   EXPECT_FALSE(slow.sliding);
   EXPECT_TRUE(fast.sliding);
   EXPECT_DOUBLE_EQ(slow.max_force, 0.7 * m * g);

@@ -65,8 +65,7 @@ void validate(const Scene& scene, const Packing& packing) {
 Box2dEngineImpl::Box2dEngineImpl(const Scene& scene, const Packing& packing)
     : settings_(box2d_settings(scene.run)),
       driving_(scene.driving),
-      gravity_(scene.basal.gravity),
-      threshold_speed_(scene.basal.threshold_speed),
+      basal_(scene.basal),
       intruder_count_(packing.intruder_count),
       centre_(0.5 * packing.length_x, 0.5 * packing.length_y),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
@@ -180,8 +179,8 @@ void Box2dEngineImpl::impose_driven_velocities(double t) {
 void Box2dEngineImpl::update_basal_limits(const DiskBody& disk) {
   if (!disk.basal) return;  // frozen: the plate holds it without a joint
   const double slip = basal_slip_speed(disk);
-  const BasalLimits limits = basal_limits(disk.basal_coefficients, disk.mass, disk.radius, gravity_,
-                                          slip, threshold_speed_);
+  const BasalLimits limits =
+      basal_limits(basal_, disk.kind == BodyKind::intruder, disk.mass, disk.radius, slip);
   // A velocity-driven disk's basal force is applied analytically (see finish_forces).
   const double max_force = disk.velocity_driven ? 0.0 : limits.max_force;
   disk.basal->SetMaxForce(static_cast<float>(max_force * b2units::force));
@@ -266,7 +265,7 @@ Box2dWorldStats Box2dEngineImpl::world_stats() const {
   for (std::size_t i = intruder_count_; i < disks_.size(); ++i) {
     const DiskBody& d = disks_[i];
     if (!d.body->IsAwake()) continue;
-    stats.awake_static += basal_slip_speed(d) < threshold_speed_ ? 1 : 0;
+    stats.awake_static += basal_sliding(basal_, basal_slip_speed(d)) ? 0 : 1;
     stats.awake_held += steps_ > 0 && held_at_rest(static_cast<int>(i), substep_) ? 1 : 0;
   }
   return stats;

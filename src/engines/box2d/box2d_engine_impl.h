@@ -80,8 +80,7 @@ class Box2dEngineImpl final : public Box2dEngine {
 
   Box2dSettings settings_;
   DrivingSpec driving_;
-  double gravity_;          // m/s^2
-  double threshold_speed_;  // v', m/s
+  BasalSpec basal_;  // the plate (the scene's [basal]; its rule: core/basal.h)
   int intruder_count_;
   Vec2 centre_;  // cell centre = Box2D origin, m
   std::unique_ptr<b2World> world_;

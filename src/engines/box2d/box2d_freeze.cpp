@@ -67,7 +67,7 @@ void Box2dEngineImpl::set_up_freezing(const BasalSpec& basal) {
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     const DiskBody& d = disks_[i];
     const BasalLimits held =
-        basal_limits(d.basal_coefficients, d.mass, d.radius, basal.gravity, 0.0, threshold_speed_);
+        basal_limits(basal, d.kind == BodyKind::intruder, d.mass, d.radius, 0.0);
     capacity_force_[i] = held.max_force * b2units::force;
     capacity_torque_[i] = held.max_torque * b2units::torque;
   }
@@ -128,7 +128,7 @@ bool Box2dEngineImpl::overloaded(int id, double h_last) const {
 // True if the plate held the awake grain at rest in the last step, far from its capacity.
 bool Box2dEngineImpl::held_at_rest(int id, double h_last) const {
   const DiskBody& d = disks_[id];
-  if (!(basal_slip_speed(d) < settings_.freeze_speed * threshold_speed_)) return false;
+  if (!(basal_slip_speed(d) < settings_.freeze_speed * basal_.threshold_speed)) return false;
   if (external_forces_[id] != Vec2::Zero()) return false;
   const double load = settings_.freeze_load;
   const double joint = d.basal->GetReactionForce(1.0f).Length();  // impulse of the last step

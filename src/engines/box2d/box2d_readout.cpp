@@ -54,9 +54,8 @@ void Box2dEngineImpl::finish_forces(BodyState& s) const {
   s.basal_torque = inv_dt * basal_angular_impulse(s.id) / b2units::torque;
   if (d.velocity_driven) {
     // The plate resists the imposed motion with the rule's force, opposite to V.
-    const double slip = s.velocity.norm() + std::abs(s.omega) * s.radius;
-    const BasalLimits limits =
-        basal_limits(d.basal_coefficients, d.mass, d.radius, gravity_, slip, threshold_speed_);
+    const BasalLimits limits = basal_limits(basal_, d.kind == BodyKind::intruder, d.mass, d.radius,
+                                            slip_speed(s.velocity.norm(), s.omega, s.radius));
     const double direction = driving_.velocity > 0 ? 1.0 : (driving_.velocity < 0 ? -1.0 : 0.0);
     s.basal_force = Vec2(-direction * limits.max_force, 0.0);
     // The drive supplies whatever keeps the intruder unaccelerated.

@@ -49,7 +49,6 @@ DiskBody describe_disk(const Scene& scene, const Disk& disk) {
   d.radius = disk.radius;
   d.mass = disk_mass(material.density, disk.radius, height);
   d.inertia = disk_inertia(d.mass, disk.radius);
-  d.basal_coefficients = intruder ? scene.basal.intruder : scene.basal.grain;
   d.velocity_driven = intruder && scene.driving.mode == DrivingMode::velocity;
   return d;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/basal.h"
 #include "core/packing.h"
 #include "core/scene.h"
 #include "engines/box2d/box2d_units.h"
@@ -18,19 +19,18 @@ struct DiskBody {
   b2Body* body = nullptr;            // the Box2D body
   b2FrictionJoint* basal = nullptr;  // friction joint to the static ground body
   BodyKind kind = BodyKind::small_grain;
-  double radius = 0;                 // m
-  double mass = 0;                   // rho pi r^2 h, kg
-  double inertia = 0;                // m r^2 / 2, kg m^2
-  BasalFriction basal_coefficients;  // plate friction of this disk's material
-  bool velocity_driven = false;      // its velocity is imposed (driving.mode velocity)
+  double radius = 0;             // m
+  double mass = 0;               // rho pi r^2 h, kg
+  double inertia = 0;            // m r^2 / 2, kg m^2
+  bool velocity_driven = false;  // its velocity is imposed (driving.mode velocity)
 };
 
 // The speed that selects the basal regime, m/s: that of the fastest point of the disk's face
 // relative to the plate, |v| + |omega| r. A disk spinning in place slides on the plate
 // (dynamic regime) although its centre is at rest.
 inline double basal_slip_speed(const DiskBody& disk) {
-  const double speed = disk.body->GetLinearVelocity().Length() / b2units::velocity;
-  return speed + std::abs(disk.body->GetAngularVelocity()) * disk.radius;
+  return slip_speed(disk.body->GetLinearVelocity().Length() / b2units::velocity,
+                    disk.body->GetAngularVelocity(), disk.radius);
 }
 
 // Solver mass of a velocity-driven intruder, as a multiple of its true mass: large enough

@@ -42,10 +42,7 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   imposed_velocity_ = scene.driving.velocity;
   thrust_ = scene.driving.thrust;
   fix_rotation_ = scene.driving.fix_rotation;
-  basal_[grain_class] = scene.basal.grain;
-  basal_[intruder_class] = scene.basal.intruder;
-  gravity_ = scene.basal.gravity;
-  threshold_speed_ = scene.basal.threshold_speed;
+  basal_ = scene.basal;
   rayleigh_time_ = scene_rayleigh_time(scene);
   make_pair_table(scene, table_);
   box_ = {packing.length_x, packing.length_y, packing.periodic_x};
@@ -59,10 +56,10 @@ DemEngine::DemEngine(const Scene &scene, const Packing &packing) {
   p_ = make_particles(scene, ordered);
   plate_.resize(p_.count);
   for (int i = 0; i < p_.count; ++i) {
-    const BasalFriction &mu = basal_[p_.partner_class[i]];
+    const bool intruder = p_.partner_class[i] == intruder_class;
     PlateConstants &c = plate_[i];
-    const BasalLimits holding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, false);
-    const BasalLimits sliding = basal_limits_in(mu, p_.mass[i], p_.radius[i], gravity_, true);
+    const BasalLimits holding = basal_limits_in(basal_, intruder, p_.mass[i], p_.radius[i], false);
+    const BasalLimits sliding = basal_limits_in(basal_, intruder, p_.mass[i], p_.radius[i], true);
     c.holding_force = holding.max_force, c.holding_torque = holding.max_torque;
     c.sliding_force = sliding.max_force, c.sliding_torque = sliding.max_torque;
     c.mass_per_dt = p_.mass[i] * inverse_dt_;

@@ -83,11 +83,9 @@ class DemEngine final : public Engine {
   double imposed_velocity_ = 0.0;  // m/s
   double thrust_ = 0.0;            // N
   bool fix_rotation_ = true;
-  bool basal_torque_ = true;      // false: no plate torque (peer comparisons only)
-  BasalFriction basal_[2];        // per PartnerClass (grain, intruder)
-  double gravity_ = 0.0;          // m/s^2
-  double threshold_speed_ = 0.0;  // m/s
-  double rayleigh_time_ = 0.0;    // s
+  bool basal_torque_ = true;    // false: no plate torque (peer comparisons only)
+  BasalSpec basal_;             // the plate (the scene's [basal]; its rule: core/basal.h)
+  double rayleigh_time_ = 0.0;  // s
   const NormalLawEntry *law_ = nullptr;
   EngineSettings law_settings_;  // a copy of run.dem's law parameters (law_->parameters)
   PairConstants table_[9];       // [3 * class_i + class_j]

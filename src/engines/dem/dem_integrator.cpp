@@ -85,7 +85,7 @@ DemEngine::BodyPass DemEngine::body_pass() {
           box_,
           dt_,
           thrust_,
-          threshold_speed_,
+          basal_.threshold_speed,
           intruder_count_,
           velocity_mode_,
           fix_rotation_,
@@ -148,7 +148,7 @@ template <bool kGrain>
   // (the fastest point of the face relative to the plate), as the box2d engine
   // does. A disk at rest has |v| = +0 without the square root (the same bits).
   const double speed = (v_x == 0.0 && v_y == 0.0) ? 0.0 : std::sqrt(v_x * v_x + v_y * v_y);
-  const bool sliding = speed + std::fabs(w) * r >= threshold_speed;
+  const bool sliding = slip_speed(speed, w, r) >= threshold_speed;
   const BasalLimits limits{sliding ? c.sliding_force : c.holding_force,
                            sliding ? c.sliding_torque : c.holding_torque, sliding};
   bool held = false, spin_held = false;
