@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,17 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The absolute path, symbolic links of its existing part resolved, without "." / ".." or a
-// trailing separator: two spellings of one directory compare equal.
-fs::path resolved(const fs::path& p) {
-  std::error_code ec;
-  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
-  if (ec) r = fs::absolute(p);
-  r = r.lexically_normal();
-  while (!r.has_filename() && r != r.root_path()) r = r.parent_path();
-  return r;
-}
-
 bool is_run_directory(const fs::path& dir) {
   std::error_code ec;
   return fs::is_directory(dir, ec) && fs::exists(dir / "scene.toml", ec);
@@ -41,7 +31,7 @@ bool is_run_directory(const fs::path& dir) {
 // directory inside a run that is one of the run's own entries (fields/, snapshots/, ...)
 // rather than under its analysis/ or beside its entries under a name of its own.
 void check_analysis_target(const std::string& run_dir, const std::string& out_dir) {
-  const fs::path run = resolved(run_dir), out = resolved(out_dir);
+  const fs::path run = resolved_path(run_dir), out = resolved_path(out_dir);
   const std::string advice =
       "; analyze writes into RUN_DIR/analysis (the default) or a directory outside any run";
   if (out == run)
@@ -90,7 +80,7 @@ int analyze_command(const std::string& run_dir, const std::string& out_arg, bool
   const std::string out_dir = out_arg.empty() ? run_dir + "/analysis" : out_arg;
   Scene scene;
   std::vector<std::string> files;
-  const std::string source = resolved(run_dir).string();
+  const std::string source = resolved_path(run_dir).string();
   try {
     if (!fs::is_directory(run_dir)) throw InputError(run_dir, 0, "", "no such run directory");
     scene = read_scene_file(run_dir + "/scene.toml");

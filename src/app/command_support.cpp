@@ -29,6 +29,16 @@ int check_input(const std::function<void()>& checks) {
   }
 }
 
+std::filesystem::path resolved_path(const std::filesystem::path& p) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+  if (ec) r = fs::absolute(p);
+  r = r.lexically_normal();
+  while (!r.has_filename() && r != r.root_path()) r = r.parent_path();
+  return r;
+}
+
 std::string run_end_reason(const std::string& run_dir) {
   try {
     const std::string text =

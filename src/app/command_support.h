@@ -1,6 +1,7 @@
 #pragma once
 // What the granbox subcommands share: the exit code of refused input and why a run
 // directory's run ended (this executable and its child processes: process/process.h).
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -15,5 +16,10 @@ int check_input(const std::function<void()>& checks);
 // summary.json's end_reason of the run in run_dir ("duration", "far_wall", "stalled", ...);
 // "" when there is no readable summary.
 std::string run_end_reason(const std::string& run_dir);
+
+// The absolute path, symbolic links of its existing part resolved, without "." / ".." or a
+// trailing separator: two spellings of one directory compare equal (analyze's and render's
+// targets, and the source run their records name).
+std::filesystem::path resolved_path(const std::filesystem::path& p);
 
 }  // namespace granbox

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "output/output_record.h"
@@ -21,12 +22,7 @@ int render_command(const RenderArgs& args) {
   Scene scene;
   std::vector<std::string> files;
   FrameSettings settings;
-  std::error_code resolve_ec;
-  fs::path source_path =
-      fs::weakly_canonical(fs::absolute(args.run_dir), resolve_ec).lexically_normal();
-  while (!source_path.has_filename() && source_path != source_path.root_path())
-    source_path = source_path.parent_path();
-  const std::string source = source_path.string();
+  const std::string source = resolved_path(args.run_dir).string();
   try {
     if (!fs::is_directory(args.run_dir))
       throw InputError(args.run_dir, 0, "", "no such run directory");
